@@ -1,0 +1,431 @@
+//! Monte Carlo: simulated tracks through the real estimators, with statistics per output time.
+//!
+//! Run `r` of seed `S` always draws from its own stream (`NormalStream::new(S, r)`),
+//! runs are grouped in fixed chunks of [`CHUNK_RUNS`], each chunk sums its runs in
+//! order, and chunk sums are added in chunk order. So a parallel run gives the same bits
+//! as a serial one, and native the same as wasm32 (the arithmetic is IEEE and the
+//! random stream uses `libm`).
+
+use std::sync::Arc;
+
+use super::exact::{ErrorCurves, exact_curves};
+use super::stats::chi2_quantile;
+use crate::estimate::EstimatorKind;
+use crate::estimate::filter::{FilterDesign, Sym2};
+use crate::estimate::fixed_sample;
+use crate::model::random::NormalStream;
+use crate::model::scenario::MAX_RUN_SAMPLES;
+use crate::model::track::simulate;
+use crate::model::{Scenario, ScenarioError, SvmeModel};
+
+/// Runs per chunk: the unit of work between threads and between UI frames.
+pub const CHUNK_RUNS: usize = 64;
+
+/// Largest number of runs.
+pub const MAX_RUNS: usize = 1_000_000;
+
+/// Statistics of the current-time position error and the velocity error at one output
+/// time, over the runs. Error = estimate − truth, total (SVME + noise).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct McPoint {
+    /// Time of the last sample used, s.
+    pub t_s: f64,
+    /// Mean position error, u.
+    pub mean_pos: f64,
+    /// Half-width of the 95 % confidence interval of the mean position error, u.
+    pub mean_pos_ci: f64,
+    /// RMS position error, u.
+    pub rms_pos: f64,
+    /// 95 % confidence limits of the RMS position error, u.
+    pub rms_pos_lo: f64,
+    /// Upper limit, u.
+    pub rms_pos_hi: f64,
+    /// Mean velocity error, u/s.
+    pub mean_vel: f64,
+    /// Half-width of the 95 % confidence interval of the mean velocity error, u/s.
+    pub mean_vel_ci: f64,
+    /// RMS velocity error, u/s.
+    pub rms_vel: f64,
+    /// 95 % confidence limits of the RMS velocity error, u/s.
+    pub rms_vel_lo: f64,
+    /// Upper limit, u/s.
+    pub rms_vel_hi: f64,
+    /// Exact RMS position error from the exact curves, u.
+    pub exact_rms_pos: f64,
+    /// Exact RMS velocity error, u/s.
+    pub exact_rms_vel: f64,
+    /// Mean normalised estimation error squared of `[U, U̇]` against the estimator's own covariance.
+    pub nees: f64,
+    /// 95 % limits of the mean NEES of a consistent estimator (χ² with 2·runs degrees of freedom, / runs).
+    pub nees_lo: f64,
+    /// Upper limit.
+    pub nees_hi: f64,
+}
+
+/// The result of a Monte Carlo.
+#[derive(Clone, Debug)]
+pub struct McResult {
+    /// The estimator.
+    pub kind: EstimatorKind,
+    /// Number of runs.
+    pub runs: usize,
+    /// One point per output time.
+    pub points: Vec<McPoint>,
+}
+
+/// Sums over runs at each output time: e, e², v, v², NEES.
+#[derive(Clone, Debug)]
+struct Sums {
+    data: Vec<[f64; 5]>,
+}
+
+impl Sums {
+    fn new(n: usize) -> Self {
+        Self {
+            data: vec![[0.0; 5]; n],
+        }
+    }
+    fn add(&mut self, other: &Self) {
+        for (a, b) in self.data.iter_mut().zip(&other.data) {
+            for (x, y) in a.iter_mut().zip(b) {
+                *x += y;
+            }
+        }
+    }
+}
+
+/// What every run of one Monte Carlo shares: the scenario, gains, output times, exact curves.
+#[derive(Debug)]
+struct Prepared {
+    s: Scenario,
+    kind: EstimatorKind,
+    design: Option<FilterDesign>,
+    /// Sample indices (≥ 1) reported.
+    out_samples: Vec<usize>,
+    /// Output slot of each sample (`u32::MAX` where not reported).
+    slot: Vec<u32>,
+    /// `P⁻¹` of the estimator's reported covariance at each output, as (i11, i12, i22).
+    p_inv: Vec<[f64; 3]>,
+    exact: ErrorCurves,
+}
+
+/// A Monte Carlo in progress, advanced chunk by chunk (for a UI that must keep drawing)
+/// or all at once ([`McJob::run_all`], parallel on native).
+#[derive(Debug)]
+pub struct McJob {
+    prep: Arc<Prepared>,
+    runs: usize,
+    next_chunk: usize,
+    total: Sums,
+}
+
+fn inverse(p: &Sym2) -> [f64; 3] {
+    let det = p.p11 * p.p22 - p.p12 * p.p12;
+    if det > 0.0 && p.p11 > 0.0 && det.is_finite() {
+        [p.p22 / det, -p.p12 / det, p.p11 / det]
+    } else {
+        [f64::NAN; 3]
+    }
+}
+
+impl McJob {
+    /// Prepares a Monte Carlo of `runs` runs of `kind`, reporting every `every`-th sample
+    /// (and the last). Checks the scenario and the size of the work.
+    pub fn new(s: &Scenario, kind: EstimatorKind, runs: usize, every: usize) -> Result<Self, ScenarioError> {
+        s.validate()?;
+        if runs == 0 || runs > MAX_RUNS {
+            return Err(ScenarioError {
+                field: "runs",
+                value: runs.to_string(),
+                range: "must be between 1 and 1,000,000",
+            });
+        }
+        if every == 0 {
+            return Err(ScenarioError {
+                field: "every",
+                value: "0".into(),
+                range: "must be a whole number ≥ 1",
+            });
+        }
+        let n = s.n_samples();
+        let events = n + s.calibration_times().len();
+        if runs as f64 * events as f64 > MAX_RUN_SAMPLES {
+            return Err(ScenarioError {
+                field: "runs",
+                value: runs.to_string(),
+                range: "runs × samples must stay below 2e10 (reduce the runs, the rate or the tracking time)",
+            });
+        }
+        let design = FilterDesign::new(s, kind);
+        let exact = exact_curves(s, kind);
+        let mut slot = vec![u32::MAX; n];
+        let mut out_samples = Vec::new();
+        for k in 1..n {
+            if (k - 1) % every == 0 || k == n - 1 {
+                slot[k] = out_samples.len() as u32;
+                out_samples.push(k);
+            }
+        }
+        let p_inv = out_samples
+            .iter()
+            .map(|&k| inverse(&exact.points[k - 1].reported_psin))
+            .collect();
+        let prep = Prepared {
+            s: s.clone(),
+            kind,
+            design,
+            out_samples,
+            slot,
+            p_inv,
+            exact,
+        };
+        let n_out = prep.out_samples.len();
+        Ok(Self {
+            prep: Arc::new(prep),
+            runs,
+            next_chunk: 0,
+            total: Sums::new(n_out),
+        })
+    }
+
+    /// Number of chunks in all.
+    pub fn chunks(&self) -> usize {
+        self.runs.div_ceil(CHUNK_RUNS)
+    }
+
+    /// Runs finished so far.
+    pub fn runs_done(&self) -> usize {
+        (self.next_chunk * CHUNK_RUNS).min(self.runs)
+    }
+
+    /// Total runs.
+    pub fn runs(&self) -> usize {
+        self.runs
+    }
+
+    /// True when every run is done.
+    pub fn is_done(&self) -> bool {
+        self.next_chunk >= self.chunks()
+    }
+
+    /// Runs the next `max_chunks` chunks on this thread.
+    pub fn step(&mut self, max_chunks: usize) {
+        for _ in 0..max_chunks {
+            if self.is_done() {
+                return;
+            }
+            let part = run_chunk(&self.prep, self.next_chunk, self.runs);
+            self.total.add(&part);
+            self.next_chunk += 1;
+        }
+    }
+
+    /// Runs every remaining chunk, in parallel on native when `parallel`, calling
+    /// `progress(runs_done)` between batches; stops early (returning `false`) when
+    /// `keep_going` returns false.
+    pub fn run_all(&mut self, parallel: bool, mut progress: impl FnMut(usize) -> bool) -> bool {
+        while !self.is_done() {
+            let batch = if parallel { 4 * threads() } else { 1 };
+            let first = self.next_chunk;
+            let last = (first + batch).min(self.chunks());
+            let parts = chunks_in(&self.prep, first..last, self.runs, parallel);
+            for part in &parts {
+                self.total.add(part);
+            }
+            self.next_chunk = last;
+            if !progress(self.runs_done()) {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// The statistics of the runs done so far (all of them once [`McJob::is_done`]).
+    pub fn result(&self) -> McResult {
+        let m = self.runs_done().max(1) as f64;
+        let chi_lo = chi2_quantile(0.025, m);
+        let chi_hi = chi2_quantile(0.975, m);
+        let nees_lo = chi2_quantile(0.025, 2.0 * m) / m;
+        let nees_hi = chi2_quantile(0.975, 2.0 * m) / m;
+        let prep = &self.prep;
+        let points = prep
+            .out_samples
+            .iter()
+            .zip(&self.total.data)
+            .map(|(&k, sums)| {
+                let ex = &prep.exact.points[k - 1];
+                let total = ex.total_psin();
+                let [se, see, sv, svv, snees] = *sums;
+                let (mean_pos, rms_pos) = (se / m, (see / m).sqrt());
+                let (mean_vel, rms_vel) = (sv / m, (svv / m).sqrt());
+                let ci = |mean: f64, ss: f64| {
+                    if m < 2.0 {
+                        return 0.0;
+                    }
+                    let var = ((ss - m * mean * mean) / (m - 1.0)).max(0.0);
+                    1.959_963_984_540_054 * (var / m).sqrt()
+                };
+                McPoint {
+                    t_s: prep.s.t_s(k),
+                    mean_pos,
+                    mean_pos_ci: ci(mean_pos, see),
+                    rms_pos,
+                    rms_pos_lo: rms_pos * (m / chi_hi).sqrt(),
+                    rms_pos_hi: rms_pos * (m / chi_lo).sqrt(),
+                    mean_vel,
+                    mean_vel_ci: ci(mean_vel, svv),
+                    rms_vel,
+                    rms_vel_lo: rms_vel * (m / chi_hi).sqrt(),
+                    rms_vel_hi: rms_vel * (m / chi_lo).sqrt(),
+                    exact_rms_pos: total.p11.max(0.0).sqrt(),
+                    exact_rms_vel: total.p22.max(0.0).sqrt(),
+                    nees: snees / m,
+                    nees_lo,
+                    nees_hi,
+                }
+            })
+            .collect();
+        McResult {
+            kind: prep.kind,
+            runs: self.runs_done(),
+            points,
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn threads() -> usize {
+    1
+}
+
+fn chunks_in(prep: &Arc<Prepared>, range: std::ops::Range<usize>, runs: usize, parallel: bool) -> Vec<Sums> {
+    #[cfg(not(target_arch = "wasm32"))]
+    if parallel {
+        use rayon::prelude::*;
+        return range.into_par_iter().map(|c| run_chunk(prep, c, runs)).collect();
+    }
+    let _ = parallel;
+    range.map(|c| run_chunk(prep, c, runs)).collect()
+}
+
+/// Convenience: a whole Monte Carlo, parallel on native.
+pub fn monte_carlo(s: &Scenario, kind: EstimatorKind, runs: usize, every: usize) -> Result<McResult, ScenarioError> {
+    let mut job = McJob::new(s, kind, runs, every)?;
+    job.run_all(true, |_| true);
+    Ok(job.result())
+}
+
+fn run_chunk(prep: &Prepared, chunk: usize, runs: usize) -> Sums {
+    let first = chunk * CHUNK_RUNS;
+    let last = (first + CHUNK_RUNS).min(runs);
+    let mut sums = Sums::new(prep.out_samples.len());
+    let fast = prep.s.svme != SvmeModel::GaussMarkov
+        && prep.s.estimators.calibration.is_none()
+        && matches!(
+            prep.kind,
+            EstimatorKind::Recursive | EstimatorKind::MemoryLimited | EstimatorKind::Kalman
+        );
+    match (&prep.design, fast) {
+        (Some(design), true) => {
+            let mut r = first;
+            while r < last {
+                let lanes = (last - r).min(LANES);
+                plain_filter_block(prep, design, r as u64, lanes, &mut sums);
+                r += lanes;
+            }
+        }
+        _ => {
+            for r in first..last {
+                generic_run(prep, r as u64, &mut sums);
+            }
+        }
+    }
+    sums
+}
+
+fn accumulate(sums: &mut [f64; 5], p_inv: &[f64; 3], eu: f64, ev: f64) {
+    sums[0] += eu;
+    sums[1] += eu * eu;
+    sums[2] += ev;
+    sums[3] += ev * ev;
+    sums[4] += p_inv[0] * eu * eu + 2.0 * p_inv[1] * eu * ev + p_inv[2] * ev * ev;
+}
+
+/// Any estimator: simulate the track, run the estimator on it.
+fn generic_run(prep: &Prepared, run: u64, sums: &mut Sums) {
+    let s = &prep.s;
+    let tr = simulate(s, run);
+    let est = match &prep.design {
+        Some(d) => d.run(&tr.z, &tr.z_cal),
+        None => fixed_sample::run(&tr.t_s, &tr.z),
+    };
+    for (slot, &k) in prep.out_samples.iter().enumerate() {
+        let Some(&[u, v]) = est.get(k - 1) else { continue };
+        let (Some(acc), Some(p_inv)) = (sums.data.get_mut(slot), prep.p_inv.get(slot)) else {
+            continue;
+        };
+        accumulate(acc, p_inv, u - tr.truth[k], v - s.u_dot);
+    }
+}
+
+/// Runs processed side by side by the plain-filter kernel.
+const LANES: usize = 8;
+
+/// The plain two-state filters on a shape SVME, `lanes` runs in lock step. Draws the
+/// same numbers in the same order as [`simulate`] (amplitude, then one noise per sample).
+fn plain_filter_block(prep: &Prepared, d: &FilterDesign, first_run: u64, lanes: usize, sums: &mut Sums) {
+    let s = &prep.s;
+    let dt = d.dt_s;
+    let mut rng: Vec<NormalStream> = (0..lanes as u64)
+        .map(|l| NormalStream::new(s.seed, first_run + l))
+        .collect();
+    let mut amp = [0.0; LANES];
+    let mut u = [0.0; LANES];
+    let mut v = [0.0; LANES];
+    let truth = |k: usize| s.u0 + s.u_dot * s.t_s(k);
+    let shape = |k: usize| s.svme.shape(s.t_s(k), s.tn_s);
+    let (s0, s1, t0, t1) = (shape(0), shape(1), truth(0), truth(1));
+    for l in 0..lanes {
+        amp[l] = s.sigma_am * rng[l].normal();
+        let z0 = t0 + amp[l] * s0 + s.sigma_n * rng[l].normal();
+        let z1 = t1 + amp[l] * s1 + s.sigma_n * rng[l].normal();
+        u[l] = z1;
+        v[l] = (z1 - z0) / dt;
+    }
+    let mut record = |k: usize, u: &[f64; LANES], v: &[f64; LANES], tk: f64| {
+        let slot = prep.slot[k];
+        if slot == u32::MAX {
+            return;
+        }
+        let (Some(acc), Some(p_inv)) = (sums.data.get_mut(slot as usize), prep.p_inv.get(slot as usize)) else {
+            return;
+        };
+        let mut local = [0.0; 5];
+        for l in 0..lanes {
+            accumulate(&mut local, p_inv, u[l] - tk, v[l] - s.u_dot);
+        }
+        for (a, b) in acc.iter_mut().zip(local) {
+            *a += b;
+        }
+    };
+    record(1, &u, &v, t1);
+    for ev in &d.events {
+        let Some(k) = ev.sample else { continue };
+        let (k1, k2) = (ev.gain[0], ev.gain[1]);
+        let tk = truth(k);
+        let sk = ev.h[2];
+        for l in 0..lanes {
+            let z = tk + amp[l] * sk + s.sigma_n * rng[l].normal();
+            let up = u[l] + v[l] * dt;
+            let innov = z - up;
+            u[l] = up + k1 * innov;
+            v[l] += k2 * innov;
+        }
+        record(k, &u, &v, tk);
+    }
+}

@@ -1,0 +1,400 @@
+//! The headless command line: `svme-lab curves` and `svme-lab mc` write CSV to stdout.
+//!
+//! Bad arguments give one line on stderr naming the argument and its valid range,
+//! exit code 2, and nothing on stdout.
+
+use std::io::{IsTerminal as _, Write};
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::analysis::closed_form::{self, ClosedForm};
+use crate::analysis::exact::exact_curves;
+use crate::analysis::monte_carlo::McJob;
+use crate::estimate::EstimatorKind;
+use crate::model::{Calibration, Scenario, SvmeModel};
+
+/// Exit code for bad arguments.
+pub const EXIT_USAGE: i32 = 2;
+
+/// SVME Lab: slowly varying measurement errors and radar trajectory estimates.
+///
+/// With no subcommand, opens the interactive app (when built with it).
+#[derive(Parser, Debug)]
+#[command(name = "svme-lab", version, about, long_about = None)]
+pub struct Cli {
+    /// Headless subcommand.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// Headless subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Error curves as CSV: closed forms (`continuous`, `printed`) or exact discrete curves of an estimator.
+    Curves(CurvesArgs),
+    /// Monte Carlo statistics as CSV, with the exact curves beside them.
+    Mc(McArgs),
+}
+
+/// Scenario options shared by the subcommands.
+#[derive(Args, Debug, Clone)]
+pub struct ScenarioArgs {
+    /// SVME model: sine, linear, constant, gauss-markov.
+    #[arg(long, default_value = "sine", value_parser = parse_shape)]
+    pub shape: SvmeModel,
+    /// SVME correlation interval Tn, s (0.001 … 1e7).
+    #[arg(long, default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub tn: f64,
+    /// RMS of the SVME amplitude σ_am, u (0 … 1e9).
+    #[arg(long = "sigma-am", default_value_t = 1.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub sigma_am: f64,
+    /// Sample rate, Hz (0.001 … 1e5).
+    #[arg(long, default_value_t = 10.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub rate: f64,
+    /// RMS of the white measurement noise σ_n, u (0 … 1e9).
+    #[arg(long, default_value_t = 0.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub noise: f64,
+    /// Tracking time, s (default: Tn).
+    #[arg(long = "t-max", value_parser = parse_f64, allow_negative_numbers = true)]
+    pub t_max: Option<f64>,
+    /// True coordinate at t = 0, u.
+    #[arg(long, default_value_t = 10_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub u0: f64,
+    /// True coordinate rate, u/s.
+    #[arg(long = "u-dot", default_value_t = -150.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub u_dot: f64,
+    /// Process noise density of the Kalman, augmented and consider filters, u²/s³ (0 … 1e12).
+    #[arg(long, default_value_t = 0.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub q: f64,
+    /// Memory limit of the memory-limited filter, samples (2 … 1e9).
+    #[arg(long = "n-max", default_value_t = 100, value_parser = parse_count)]
+    pub n_max: usize,
+    /// Calibration measurement rate for the augmented filter, Hz (off when absent).
+    #[arg(long = "cal-rate", value_parser = parse_f64, allow_negative_numbers = true)]
+    pub cal_rate: Option<f64>,
+    /// RMS noise of a calibration measurement, u (> 0).
+    #[arg(long = "cal-noise", default_value_t = 0.2, value_parser = parse_f64, allow_negative_numbers = true)]
+    pub cal_noise: f64,
+    /// Random seed.
+    #[arg(long, default_value_t = 1, value_parser = parse_seed)]
+    pub seed: u64,
+}
+
+/// Options of `curves`.
+#[derive(Args, Debug)]
+pub struct CurvesArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// continuous | printed (closed forms) or ls | recursive | memory | kalman | augmented | consider (exact discrete).
+    #[arg(long, default_value = "continuous")]
+    method: String,
+    /// Rows of a closed-form curve, evenly spaced over (0, t_max] (1 … 1e6).
+    #[arg(long, default_value_t = 200, value_parser = parse_count)]
+    points: usize,
+    /// Discrete methods: write every K-th sample (and the last) (≥ 1).
+    #[arg(long, default_value_t = 1, value_parser = parse_count)]
+    every: usize,
+}
+
+/// Options of `mc`.
+#[derive(Args, Debug)]
+pub struct McArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Number of runs (1 … 1,000,000).
+    #[arg(long, default_value_t = 1000, value_parser = parse_count)]
+    runs: usize,
+    /// ls | recursive | memory | kalman | augmented | consider.
+    #[arg(long, default_value = "kalman")]
+    estimator: String,
+    /// Write every K-th sample (and the last) (≥ 1).
+    #[arg(long, default_value_t = 1, value_parser = parse_count)]
+    every: usize,
+    /// Run on one thread (the numbers are the same either way).
+    #[arg(long)]
+    serial: bool,
+}
+
+fn parse_f64(s: &str) -> Result<f64, String> {
+    s.trim().parse::<f64>().map_err(|_| format!("'{s}' is not a number"))
+}
+
+fn parse_count(s: &str) -> Result<usize, String> {
+    s.trim()
+        .parse::<usize>()
+        .map_err(|_| format!("'{s}' is not a whole number ≥ 0"))
+}
+
+fn parse_seed(s: &str) -> Result<u64, String> {
+    s.trim()
+        .parse::<u64>()
+        .map_err(|_| format!("'{s}' is not a whole number between 0 and 2^64 − 1"))
+}
+
+fn parse_shape(s: &str) -> Result<SvmeModel, String> {
+    SvmeModel::from_name(s).ok_or_else(|| format!("unknown model '{s}': one of sine, linear, constant, gauss-markov"))
+}
+
+/// A usage error: one line for stderr.
+#[derive(Debug)]
+pub struct UsageError(pub String);
+
+fn usage(msg: impl Into<String>) -> UsageError {
+    UsageError(msg.into())
+}
+
+/// The command-line flag of a scenario field.
+fn flag_of(field: &str) -> &'static str {
+    match field {
+        "tn_s" => "--tn",
+        "sigma_am" => "--sigma-am",
+        "rate_hz" => "--rate",
+        "sigma_n" => "--noise",
+        "t_max_s" => "--t-max",
+        "u0" => "--u0",
+        "u_dot" => "--u-dot",
+        "n_max" => "--n-max",
+        "q" => "--q",
+        "calibration.rate_hz" => "--cal-rate",
+        "calibration.sigma" => "--cal-noise",
+        "runs" => "--runs",
+        "every" => "--every",
+        _ => "argument",
+    }
+}
+
+impl ScenarioArgs {
+    /// The scenario these options describe, validated.
+    pub fn scenario(&self) -> Result<Scenario, UsageError> {
+        let mut s = Scenario {
+            tn_s: self.tn,
+            sigma_am: self.sigma_am,
+            rate_hz: self.rate,
+            sigma_n: self.noise,
+            t_max_s: self.t_max.unwrap_or(self.tn),
+            u0: self.u0,
+            u_dot: self.u_dot,
+            svme: self.shape,
+            seed: self.seed,
+            ..Scenario::default()
+        };
+        s.estimators.q = self.q;
+        s.estimators.n_max = self.n_max;
+        s.estimators.calibration = self.cal_rate.map(|rate_hz| Calibration {
+            rate_hz,
+            sigma: self.cal_noise,
+        });
+        s.validate()
+            .map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
+        Ok(s)
+    }
+}
+
+fn estimator_of(name: &str, flag: &str) -> Result<EstimatorKind, UsageError> {
+    EstimatorKind::from_name(name).ok_or_else(|| {
+        usage(format!(
+            "{flag} '{name}' is unknown: one of ls, recursive, memory, kalman, augmented, consider"
+        ))
+    })
+}
+
+/// Header of `curves`.
+pub const CURVES_HEADER: &str = "t,e0,v,en,psi0_11,psi0_12,psi0_22,psin_11,psin_12,psin_22,\
+noise_psin_11,noise_psin_12,noise_psin_22,total_psin_11,total_psin_12,total_psin_22";
+
+/// Header of `mc`.
+pub const MC_HEADER: &str = "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,\
+exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi";
+
+/// Writes the `curves` CSV.
+pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    let s = args.scenario.scenario()?;
+    let closed: Option<fn(f64, f64) -> ClosedForm> = match (args.method.as_str(), s.svme) {
+        ("continuous", SvmeModel::Sine) => Some(closed_form::sine_corrected),
+        ("printed", SvmeModel::Sine) => Some(closed_form::sine_printed),
+        ("continuous", SvmeModel::Linear) => Some(closed_form::linear_corrected),
+        ("printed", SvmeModel::Linear) => Some(closed_form::linear_printed),
+        ("continuous" | "printed", SvmeModel::Constant) => Some(closed_form::constant),
+        ("continuous" | "printed", SvmeModel::GaussMarkov) => {
+            return Err(usage(
+                "--method continuous|printed: closed forms exist for --shape sine, linear and constant only",
+            ));
+        }
+        _ => None,
+    };
+    if let Some(f) = closed {
+        if args.points == 0 || args.points > 1_000_000 {
+            return Err(usage(format!(
+                "--points = {}: must be between 1 and 1,000,000",
+                args.points
+            )));
+        }
+        let mut text = String::with_capacity(args.points * 200);
+        text.push_str(CURVES_HEADER);
+        text.push('\n');
+        let var = s.sigma_am * s.sigma_am;
+        for k in 1..=args.points {
+            let t = s.t_max_s * k as f64 / args.points as f64;
+            let cf = f(t, s.tn_s);
+            let (_, noise_n) = closed_form::noise_continuous(t, s.rate_hz, s.sigma_n);
+            let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
+            let total = pn.plus(&noise_n);
+            row(
+                &mut text,
+                &[t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22],
+            );
+            text.pop();
+            text.push(',');
+            row(
+                &mut text,
+                &[noise_n.p11, noise_n.p12, noise_n.p22, total.p11, total.p12, total.p22],
+            );
+        }
+        return out
+            .write_all(text.as_bytes())
+            .map_err(|e| usage(format!("cannot write output: {e}")));
+    }
+    if args.method == "continuous" || args.method == "printed" {
+        return Err(usage("--method: internal mismatch"));
+    }
+    let kind = EstimatorKind::from_name(&args.method).ok_or_else(|| {
+        usage(format!(
+            "--method '{}' is unknown: one of continuous, printed, ls, recursive, memory, kalman, augmented, consider",
+            args.method
+        ))
+    })?;
+    if args.every == 0 {
+        return Err(usage("--every = 0: must be a whole number ≥ 1"));
+    }
+    let curves = exact_curves(&s, kind);
+    let mut text = String::with_capacity(curves.points.len() / args.every * 250 + 256);
+    text.push_str(CURVES_HEADER);
+    text.push('\n');
+    let last = curves.points.len().saturating_sub(1);
+    for (j, p) in curves.points.iter().enumerate() {
+        if j % args.every != 0 && j != last {
+            continue;
+        }
+        let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
+        row(
+            &mut text,
+            &[p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22],
+        );
+        text.pop();
+        text.push(',');
+        row(&mut text, &[nn.p11, nn.p12, nn.p22, tot.p11, tot.p12, tot.p22]);
+    }
+    out.write_all(text.as_bytes())
+        .map_err(|e| usage(format!("cannot write output: {e}")))
+}
+
+fn row(text: &mut String, values: &[f64]) {
+    use std::fmt::Write as _;
+    for (i, v) in values.iter().enumerate() {
+        if i > 0 {
+            text.push(',');
+        }
+        let _ = write!(text, "{v}");
+    }
+    text.push('\n');
+}
+
+/// Runs the Monte Carlo and writes its CSV.
+pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    let s = args.scenario.scenario()?;
+    let kind = estimator_of(&args.estimator, "--estimator")?;
+    let mut job = McJob::new(&s, kind, args.runs, args.every)
+        .map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
+    let show = std::io::stderr().is_terminal();
+    let total = job.runs();
+    job.run_all(!args.serial, |done| {
+        if show {
+            let width = 40;
+            let filled = done * width / total.max(1);
+            eprint!(
+                "\r[{}{}] {done}/{total} runs",
+                "#".repeat(filled),
+                " ".repeat(width - filled)
+            );
+        }
+        true
+    });
+    if show {
+        eprintln!();
+    }
+    let res = job.result();
+    let mut text = String::with_capacity(res.points.len() * 250 + 256);
+    text.push_str(MC_HEADER);
+    text.push('\n');
+    for p in &res.points {
+        row(
+            &mut text,
+            &[
+                p.t_s,
+                p.mean_pos,
+                p.rms_pos,
+                p.rms_pos_lo,
+                p.rms_pos_hi,
+                p.mean_vel,
+                p.rms_vel,
+                p.rms_vel_lo,
+                p.rms_vel_hi,
+                p.exact_rms_pos,
+                p.exact_rms_vel,
+                p.nees,
+                p.nees_lo,
+                p.nees_hi,
+            ],
+        );
+    }
+    out.write_all(text.as_bytes())
+        .map_err(|e| usage(format!("cannot write output: {e}")))
+}
+
+/// Parses the arguments and runs a subcommand; returns the process exit code.
+/// `None` means no subcommand was given (the caller opens the app or prints help).
+pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Option<i32> {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            return Some(match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    let _ = e.print();
+                    0
+                }
+                _ => {
+                    let rendered = e.render().to_string();
+                    let line = rendered
+                        .lines()
+                        .next()
+                        .unwrap_or("error: bad arguments")
+                        .trim()
+                        .to_owned();
+                    eprintln!("{line}");
+                    EXIT_USAGE
+                }
+            });
+        }
+    };
+    let command = cli.command?;
+    let stdout = std::io::stdout();
+    let mut lock = stdout.lock();
+    let result = match &command {
+        Command::Curves(a) => curves(a, &mut lock),
+        Command::Mc(a) => mc(a, &mut lock),
+    };
+    Some(match result {
+        Ok(()) => 0,
+        Err(UsageError(msg)) => {
+            eprintln!("error: {msg}");
+            EXIT_USAGE
+        }
+    })
+}
+
+/// The help text, for `svme-lab` with no arguments when there is no app.
+pub fn print_help() {
+    use clap::CommandFactory as _;
+    let _ = Cli::command().print_help();
+}

@@ -1,0 +1,69 @@
+//! Fixed-sample least squares: the straight line fitted to all samples in `[0, t]`.
+//!
+//! With regressors `h(t) = [1, t]` the line's parameters at epoch 0 are
+//! `θ = (HᵀH)⁻¹ Hᵀ z`; the position at the last sample is `θ₀ + θ₁·t`.
+
+use nalgebra::{Matrix2, Vector2};
+
+use super::filter::Sym2;
+
+/// Running sums of the normal equations of a straight-line fit.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Gram {
+    n: f64,
+    st: f64,
+    stt: f64,
+}
+
+impl Gram {
+    /// Adds a sample at time `t_s`.
+    pub fn add(&mut self, t_s: f64) {
+        self.n += 1.0;
+        self.st += t_s;
+        self.stt += t_s * t_s;
+    }
+
+    /// `HᵀH` for the samples so far.
+    pub fn matrix(&self) -> Matrix2<f64> {
+        Matrix2::new(self.n, self.st, self.st, self.stt)
+    }
+
+    /// `(HᵀH)⁻¹` (epoch-0 parameters), `None` before two distinct samples.
+    pub fn inverse(&self) -> Option<Sym2> {
+        self.matrix().try_inverse().map(|m| Sym2::from_matrix(&m))
+    }
+}
+
+/// Least-squares line through `(t_i, z_i)`: `(value at epoch 0, slope)`.
+///
+/// `None` with fewer than two distinct times.
+pub fn fit_line(t_s: &[f64], z: &[f64]) -> Option<(f64, f64)> {
+    let mut gram = Gram::default();
+    let mut rhs = Vector2::zeros();
+    for (&t, &zi) in t_s.iter().zip(z) {
+        gram.add(t);
+        rhs += Vector2::new(zi, t * zi);
+    }
+    let theta = gram.matrix().try_inverse()? * rhs;
+    Some((theta[0], theta[1]))
+}
+
+/// The fixed-sample estimates after every sample from the second on, by running sums:
+/// `[value at the last sample, slope]`, index 0 is sample 1.
+pub fn run(t_s: &[f64], z: &[f64]) -> Vec<[f64; 2]> {
+    let mut gram = Gram::default();
+    let mut rhs = Vector2::zeros();
+    let mut out = Vec::with_capacity(t_s.len().saturating_sub(1));
+    for (i, (&t, &zi)) in t_s.iter().zip(z).enumerate() {
+        gram.add(t);
+        rhs += Vector2::new(zi, t * zi);
+        if i >= 1 {
+            let Some(inv) = gram.matrix().try_inverse() else {
+                continue;
+            };
+            let theta = inv * rhs;
+            out.push([theta[0] + theta[1] * t, theta[1]]);
+        }
+    }
+    out
+}

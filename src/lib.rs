@@ -1,0 +1,27 @@
+//! SVME Lab: how slowly varying measurement errors (SVME) distort the estimates of a
+//! straight radar trajectory, after Kovalenko et al., *The influence of measurement
+//! errors on the estimates of target trajectory parameters*.
+//!
+//! Conventions, everywhere: error = estimate − truth; time in s, rate in Hz, the
+//! coordinate `U` in a unit `u` (m, mrad, …), its rate in u/s. SVME-induced errors are
+//! reported per unit amplitude `ΔUmax` and their covariances scaled by `σ_am²`.
+//!
+//! Module map:
+//! * [`model`]: the scenario (parameters and validation), the SVME models, the random
+//!   stream, simulated tracks.
+//! * [`estimate`]: the fixed-sample least squares and the recursive filters (gain schedules).
+//! * [`analysis`]: the paper's closed forms (printed and corrected), exact discrete error
+//!   curves for every estimator, Monte Carlo with confidence limits and NEES.
+//! * `cli` (native): the headless `curves` and `mc` commands.
+//!
+//! The numerical core never depends on egui; the app lives behind the `gui` feature.
+
+pub mod analysis;
+pub mod estimate;
+pub mod model;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
+
+pub use estimate::EstimatorKind;
+pub use model::{Scenario, ScenarioError, SvmeModel};

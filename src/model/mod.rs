@@ -1,0 +1,9 @@
+//! What is being measured: the scenario, the SVME models, the simulated measurements.
+
+pub mod random;
+pub mod scenario;
+pub mod svme;
+pub mod track;
+
+pub use scenario::{Calibration, EstimatorSettings, Scenario, ScenarioError};
+pub use svme::SvmeModel;

@@ -1,0 +1,266 @@
+//! The parameters of one simulated tracking experiment, and their validation.
+//!
+//! Units: time in seconds, rate in hertz, the coordinate `U` in an arbitrary unit `u`
+//! (metres for range, milliradians for an angle…), its rate in `u/s`.
+
+use serde::{Deserialize, Serialize};
+
+use super::svme::SvmeModel;
+
+/// Largest number of samples a single track may have (keeps exact curves and a
+/// Monte Carlo run within memory and within seconds).
+pub const MAX_SAMPLES: usize = 2_000_000;
+
+/// Largest Monte Carlo workload, in run × sample steps (a few seconds on one core).
+pub const MAX_RUN_SAMPLES: f64 = 2.0e10;
+
+/// Estimator settings shared by the whole scenario.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct EstimatorSettings {
+    /// Memory limit of the memory-limited recursive filter: after this many samples its
+    /// gains stay fixed at the values they had at the `n_max`-th sample.
+    pub n_max: usize,
+    /// White-acceleration spectral density of the Kalman filter with process noise, `u²/s³`.
+    pub q: f64,
+    /// Calibration measurements of the SVME itself, fed to the bias-augmented filter.
+    pub calibration: Option<Calibration>,
+}
+
+impl Default for EstimatorSettings {
+    fn default() -> Self {
+        Self {
+            n_max: 100,
+            q: 0.0,
+            calibration: None,
+        }
+    }
+}
+
+/// A reference target of known position measured at its own rate: each calibration
+/// measurement sees the SVME plus its own white noise.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Calibration {
+    /// Calibration measurement rate, Hz.
+    pub rate_hz: f64,
+    /// RMS white noise of a calibration measurement, `u` (must be > 0).
+    pub sigma: f64,
+}
+
+impl Default for Calibration {
+    fn default() -> Self {
+        Self {
+            rate_hz: 0.1,
+            sigma: 0.2,
+        }
+    }
+}
+
+/// One tracking experiment: a straight trajectory, its SVME and noise, the estimators' settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Scenario {
+    /// SVME correlation interval `Tn`, s (the paper sets it equal to the tracking interval).
+    pub tn_s: f64,
+    /// RMS of the SVME amplitude `σ_am`, `u` (RMS of the process for Gauss–Markov).
+    pub sigma_am: f64,
+    /// Measurement (revisit) rate, Hz; samples at `t_i = i / rate_hz`.
+    pub rate_hz: f64,
+    /// RMS of the white measurement noise `σ_n`, `u`.
+    pub sigma_n: f64,
+    /// Tracking time: the last sample is at or before `t_max_s`, s.
+    pub t_max_s: f64,
+    /// True coordinate at `t = 0`, `u`.
+    pub u0: f64,
+    /// True rate of the coordinate, `u/s`.
+    pub u_dot: f64,
+    /// The SVME model.
+    pub svme: SvmeModel,
+    /// Estimator settings.
+    pub estimators: EstimatorSettings,
+    /// Seed of the Monte Carlo random stream.
+    pub seed: u64,
+}
+
+impl Default for Scenario {
+    /// The paper's setting: sinusoidal SVME, `Tn` = 60 s tracked over one `Tn`, 10 Hz, no white noise.
+    fn default() -> Self {
+        Self {
+            tn_s: 60.0,
+            sigma_am: 1.0,
+            rate_hz: 10.0,
+            sigma_n: 0.0,
+            t_max_s: 60.0,
+            u0: 10_000.0,
+            u_dot: -150.0,
+            svme: SvmeModel::Sine,
+            estimators: EstimatorSettings::default(),
+            seed: 1,
+        }
+    }
+}
+
+/// A scenario parameter out of its valid range.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field} = {value}: {range}")]
+pub struct ScenarioError {
+    /// The parameter's name as in a saved scenario (`tn_s`, `rate_hz`, …).
+    pub field: &'static str,
+    /// The offending value, as text.
+    pub value: String,
+    /// The valid range, in words with units.
+    pub range: &'static str,
+}
+
+fn check(field: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ScenarioError> {
+    if value.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(ScenarioError {
+            field,
+            value: format!("{value}"),
+            range,
+        })
+    }
+}
+
+impl Scenario {
+    /// Checks every parameter; the first bad one is reported with its valid range.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        check(
+            "tn_s",
+            self.tn_s,
+            self.tn_s >= 1e-3 && self.tn_s <= 1e7,
+            "must be between 0.001 s and 1e7 s",
+        )?;
+        check(
+            "sigma_am",
+            self.sigma_am,
+            (0.0..=1e9).contains(&self.sigma_am),
+            "must be between 0 and 1e9 u",
+        )?;
+        check(
+            "rate_hz",
+            self.rate_hz,
+            self.rate_hz >= 1e-3 && self.rate_hz <= 1e5,
+            "must be between 0.001 Hz and 1e5 Hz",
+        )?;
+        check(
+            "sigma_n",
+            self.sigma_n,
+            (0.0..=1e9).contains(&self.sigma_n),
+            "must be between 0 and 1e9 u",
+        )?;
+        check(
+            "t_max_s",
+            self.t_max_s,
+            self.t_max_s > 0.0 && self.t_max_s <= 1e8,
+            "must be > 0 s and ≤ 1e8 s",
+        )?;
+        check(
+            "u0",
+            self.u0,
+            self.u0.abs() <= 1e12,
+            "must be a finite number with |u0| ≤ 1e12 u",
+        )?;
+        check(
+            "u_dot",
+            self.u_dot,
+            self.u_dot.abs() <= 1e9,
+            "must be a finite number with |u_dot| ≤ 1e9 u/s",
+        )?;
+        let samples = self.t_max_s * self.rate_hz;
+        if samples < 1.0 - 1e-9 {
+            return Err(ScenarioError {
+                field: "t_max_s",
+                value: format!("{}", self.t_max_s),
+                range: "must span at least two samples (t_max_s ≥ 1 / rate_hz)",
+            });
+        }
+        if samples + 1.0 > MAX_SAMPLES as f64 {
+            return Err(ScenarioError {
+                field: "t_max_s",
+                value: format!("{}", self.t_max_s),
+                range: "t_max_s × rate_hz must be below 2,000,000 samples",
+            });
+        }
+        let e = &self.estimators;
+        if e.n_max < 2 || e.n_max > 1_000_000_000 {
+            return Err(ScenarioError {
+                field: "n_max",
+                value: e.n_max.to_string(),
+                range: "must be a whole number between 2 and 1e9 samples",
+            });
+        }
+        check(
+            "q",
+            e.q,
+            (0.0..=1e12).contains(&e.q),
+            "must be between 0 and 1e12 u²/s³",
+        )?;
+        if let Some(cal) = &e.calibration {
+            check(
+                "calibration.rate_hz",
+                cal.rate_hz,
+                cal.rate_hz >= 1e-4 && cal.rate_hz <= 1e5,
+                "must be between 0.0001 Hz and 1e5 Hz",
+            )?;
+            check(
+                "calibration.sigma",
+                cal.sigma,
+                cal.sigma >= 1e-9 && cal.sigma <= 1e9,
+                "must be between 1e-9 u and 1e9 u",
+            )?;
+            if cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {
+                return Err(ScenarioError {
+                    field: "calibration.rate_hz",
+                    value: format!("{}", cal.rate_hz),
+                    range: "calibration.rate_hz × t_max_s must be below 2,000,000 measurements",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of samples `n` with `t_i = i / rate_hz ≤ t_max_s`, `i = 0 … n − 1`.
+    pub fn n_samples(&self) -> usize {
+        // The small tolerance keeps `t_max = k / rate` from losing its last sample to rounding.
+        (self.t_max_s * self.rate_hz * (1.0 + 1e-12) + 1e-9).floor() as usize + 1
+    }
+
+    /// Sample interval, s.
+    pub fn dt_s(&self) -> f64 {
+        1.0 / self.rate_hz
+    }
+
+    /// Time of sample `i`, s.
+    pub fn t_s(&self, i: usize) -> f64 {
+        i as f64 / self.rate_hz
+    }
+
+    /// Design variance of a measurement for the filters: `σ_n²`, or 1 when `σ_n = 0`
+    /// (the gains of a filter with process noise are undefined for noise-free data).
+    pub fn design_r(&self) -> f64 {
+        if self.sigma_n > 0.0 {
+            self.sigma_n * self.sigma_n
+        } else {
+            1.0
+        }
+    }
+
+    /// Calibration measurement times, s: `j / rate` for `j ≥ 1`, after the second
+    /// main sample (the filters start from the first two samples) and up to `t_max_s`.
+    pub fn calibration_times(&self) -> Vec<f64> {
+        let Some(cal) = self.estimators.calibration else {
+            return Vec::new();
+        };
+        let t_start = self.t_s(1);
+        let t_end = self.t_s(self.n_samples() - 1);
+        let count = (t_end * cal.rate_hz + 1e-9).floor() as usize;
+        (1..=count)
+            .map(|j| j as f64 / cal.rate_hz)
+            .filter(|&t| t > t_start && t <= t_end)
+            .collect()
+    }
+}

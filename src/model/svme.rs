@@ -1,0 +1,81 @@
+//! Slowly varying measurement error (SVME) models.
+//!
+//! The paper's two models (eqs. 1 and 2) are a known shape times a random amplitude
+//! `ΔUmax ~ N(0, σ_am²)`. Two more are offered for comparison: a constant offset (the
+//! same amplitude at every sample) and a first-order Gauss–Markov process with
+//! correlation time `Tn`, a random process rather than shape × amplitude.
+
+use serde::{Deserialize, Serialize};
+
+/// Which slowly varying error rides on the measurements.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SvmeModel {
+    /// Eq. 1: `ΔU(t) = ΔUmax·(1 − 2t/Tn)`, a linear drift through zero at `Tn/2`.
+    Linear,
+    /// Eq. 2: `ΔU(t) = ΔUmax·sin(2πt/Tn)`.
+    Sine,
+    /// A constant offset `ΔU(t) = ΔUmax` (e.g. a fixed misalignment).
+    Constant,
+    /// A stationary first-order Gauss–Markov process: RMS `σ_am`, correlation time `Tn`,
+    /// autocorrelation `σ_am²·exp(−|τ|/Tn)`.
+    GaussMarkov,
+}
+
+impl SvmeModel {
+    /// Every model, in the order the CLI and the app list them.
+    pub const ALL: [Self; 4] = [Self::Sine, Self::Linear, Self::Constant, Self::GaussMarkov];
+
+    /// Short machine name, as used on the command line and in saved scenarios.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Linear => "linear",
+            Self::Sine => "sine",
+            Self::Constant => "constant",
+            Self::GaussMarkov => "gauss-markov",
+        }
+    }
+
+    /// Parses a machine name (also accepts `gm` and `sin`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "linear" => Some(Self::Linear),
+            "sine" | "sin" => Some(Self::Sine),
+            "constant" => Some(Self::Constant),
+            "gauss-markov" | "gm" => Some(Self::GaussMarkov),
+            _ => None,
+        }
+    }
+
+    /// True for the models that are a known shape times a random amplitude.
+    pub fn is_shape(self) -> bool {
+        !matches!(self, Self::GaussMarkov)
+    }
+
+    /// The shape `s(t)` with `ΔU(t) = ΔUmax·s(t)`, for the shape models.
+    ///
+    /// For the Gauss–Markov model there is no shape; it returns 1, which is the
+    /// coefficient with which the process state enters a measurement.
+    pub fn shape(self, t_s: f64, tn_s: f64) -> f64 {
+        match self {
+            Self::Linear => 1.0 - 2.0 * t_s / tn_s,
+            // libm, not the platform's sin: the same bits on x86_64 and wasm32.
+            Self::Sine => libm::sin(std::f64::consts::TAU * t_s / tn_s),
+            Self::Constant | Self::GaussMarkov => 1.0,
+        }
+    }
+
+    /// One-step transition of the SVME state over `dt_s`: 1 for a fixed amplitude,
+    /// `exp(−dt/Tn)` for the Gauss–Markov process.
+    pub fn transition(self, dt_s: f64, tn_s: f64) -> f64 {
+        match self {
+            Self::GaussMarkov => libm::exp(-dt_s / tn_s),
+            _ => 1.0,
+        }
+    }
+
+    /// Correlation of the SVME state at two times `dt_s` apart (the state's variance is `σ_am²`).
+    pub fn correlation(self, dt_s: f64, tn_s: f64) -> f64 {
+        self.transition(dt_s.abs(), tn_s)
+    }
+}
