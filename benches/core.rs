@@ -1,1 +1,56 @@
-fn main() {}
+//! Benchmarks of the numerical core: `cargo bench --no-default-features --bench core`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use svme_lab::analysis::exact::exact_curves;
+use svme_lab::analysis::monte_carlo::McJob;
+use svme_lab::estimate::EstimatorKind;
+use svme_lab::model::{Scenario, SvmeModel};
+
+fn exact_default(c: &mut Criterion) {
+    let s = Scenario::default();
+    c.bench_function("exact curves, default scenario, all 6 estimators", |b| {
+        b.iter(|| {
+            for kind in EstimatorKind::ALL {
+                std::hint::black_box(exact_curves(&s, kind));
+            }
+        })
+    });
+}
+
+/// The workload: 1000 runs × 6001 samples (Tn 60 s at 100 Hz), sine SVME, σ_n = 1, Kalman q = 0.
+fn mc_workload() -> Scenario {
+    Scenario { tn_s: 60.0, t_max_s: 60.0, rate_hz: 100.0, sigma_n: 1.0, svme: SvmeModel::Sine, ..Scenario::default() }
+}
+
+fn monte_carlo(c: &mut Criterion) {
+    let s = mc_workload();
+    let mut g = c.benchmark_group("monte carlo 1000 runs x 6001 samples, Kalman q=0");
+    g.sample_size(20);
+    for (name, parallel) in [("one core", false), ("all cores", true)] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut job = McJob::new(&s, EstimatorKind::Kalman, 1000, 1).expect("valid");
+                job.run_all(parallel, |_| true);
+                std::hint::black_box(job.result())
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, exact_default, monte_carlo);
+
+fn normals(c: &mut Criterion) {
+    c.bench_function("6,001,000 normal deviates", |b| {
+        b.iter(|| {
+            let mut rng = svme_lab::model::random::NormalStream::new(1, 0);
+            let mut acc = 0.0;
+            for _ in 0..6_001_000 {
+                acc += rng.normal();
+            }
+            std::hint::black_box(acc)
+        })
+    });
+}
+criterion_group!(extra, normals);
+criterion_main!(benches, extra);

@@ -67,7 +67,7 @@ pub struct ScenarioArgs {
     #[arg(long, default_value_t = 0.0, value_parser = parse_f64, allow_negative_numbers = true)]
     pub q: f64,
     /// Memory limit of the memory-limited filter, samples (2 … 1e9).
-    #[arg(long = "n-max", default_value_t = 100, value_parser = parse_count)]
+    #[arg(long = "n-max", default_value_t = 100, value_parser = parse_count, allow_negative_numbers = true)]
     pub n_max: usize,
     /// Calibration measurement rate for the augmented filter, Hz (off when absent).
     #[arg(long = "cal-rate", value_parser = parse_f64, allow_negative_numbers = true)]
@@ -76,7 +76,7 @@ pub struct ScenarioArgs {
     #[arg(long = "cal-noise", default_value_t = 0.2, value_parser = parse_f64, allow_negative_numbers = true)]
     pub cal_noise: f64,
     /// Random seed.
-    #[arg(long, default_value_t = 1, value_parser = parse_seed)]
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
 }
 
@@ -89,10 +89,10 @@ pub struct CurvesArgs {
     #[arg(long, default_value = "continuous")]
     method: String,
     /// Rows of a closed-form curve, evenly spaced over (0, t_max] (1 … 1e6).
-    #[arg(long, default_value_t = 200, value_parser = parse_count)]
+    #[arg(long, default_value_t = 200, value_parser = parse_count, allow_negative_numbers = true)]
     points: usize,
     /// Discrete methods: write every K-th sample (and the last) (≥ 1).
-    #[arg(long, default_value_t = 1, value_parser = parse_count)]
+    #[arg(long, default_value_t = 1, value_parser = parse_count, allow_negative_numbers = true)]
     every: usize,
 }
 
@@ -102,13 +102,13 @@ pub struct McArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
     /// Number of runs (1 … 1,000,000).
-    #[arg(long, default_value_t = 1000, value_parser = parse_count)]
+    #[arg(long, default_value_t = 1000, value_parser = parse_count, allow_negative_numbers = true)]
     runs: usize,
     /// ls | recursive | memory | kalman | augmented | consider.
     #[arg(long, default_value = "kalman")]
     estimator: String,
     /// Write every K-th sample (and the last) (≥ 1).
-    #[arg(long, default_value_t = 1, value_parser = parse_count)]
+    #[arg(long, default_value_t = 1, value_parser = parse_count, allow_negative_numbers = true)]
     every: usize,
     /// Run on one thread (the numbers are the same either way).
     #[arg(long)]
@@ -120,15 +120,11 @@ fn parse_f64(s: &str) -> Result<f64, String> {
 }
 
 fn parse_count(s: &str) -> Result<usize, String> {
-    s.trim()
-        .parse::<usize>()
-        .map_err(|_| format!("'{s}' is not a whole number ≥ 0"))
+    s.trim().parse::<usize>().map_err(|_| format!("'{s}' is not a whole number ≥ 0"))
 }
 
 fn parse_seed(s: &str) -> Result<u64, String> {
-    s.trim()
-        .parse::<u64>()
-        .map_err(|_| format!("'{s}' is not a whole number between 0 and 2^64 − 1"))
+    s.trim().parse::<u64>().map_err(|_| format!("'{s}' is not a whole number between 0 and 2^64 − 1"))
 }
 
 fn parse_shape(s: &str) -> Result<SvmeModel, String> {
@@ -180,21 +176,15 @@ impl ScenarioArgs {
         };
         s.estimators.q = self.q;
         s.estimators.n_max = self.n_max;
-        s.estimators.calibration = self.cal_rate.map(|rate_hz| Calibration {
-            rate_hz,
-            sigma: self.cal_noise,
-        });
-        s.validate()
-            .map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
+        s.estimators.calibration = self.cal_rate.map(|rate_hz| Calibration { rate_hz, sigma: self.cal_noise });
+        s.validate().map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
         Ok(s)
     }
 }
 
 fn estimator_of(name: &str, flag: &str) -> Result<EstimatorKind, UsageError> {
     EstimatorKind::from_name(name).ok_or_else(|| {
-        usage(format!(
-            "{flag} '{name}' is unknown: one of ls, recursive, memory, kalman, augmented, consider"
-        ))
+        usage(format!("{flag} '{name}' is unknown: one of ls, recursive, memory, kalman, augmented, consider"))
     })
 }
 
@@ -224,10 +214,7 @@ pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> 
     };
     if let Some(f) = closed {
         if args.points == 0 || args.points > 1_000_000 {
-            return Err(usage(format!(
-                "--points = {}: must be between 1 and 1,000,000",
-                args.points
-            )));
+            return Err(usage(format!("--points = {}: must be between 1 and 1,000,000", args.points)));
         }
         let mut text = String::with_capacity(args.points * 200);
         text.push_str(CURVES_HEADER);
@@ -239,20 +226,12 @@ pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> 
             let (_, noise_n) = closed_form::noise_continuous(t, s.rate_hz, s.sigma_n);
             let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
             let total = pn.plus(&noise_n);
-            row(
-                &mut text,
-                &[t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22],
-            );
+            row(&mut text, &[t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22]);
             text.pop();
             text.push(',');
-            row(
-                &mut text,
-                &[noise_n.p11, noise_n.p12, noise_n.p22, total.p11, total.p12, total.p22],
-            );
+            row(&mut text, &[noise_n.p11, noise_n.p12, noise_n.p22, total.p11, total.p12, total.p22]);
         }
-        return out
-            .write_all(text.as_bytes())
-            .map_err(|e| usage(format!("cannot write output: {e}")));
+        return out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")));
     }
     if args.method == "continuous" || args.method == "printed" {
         return Err(usage("--method: internal mismatch"));
@@ -276,16 +255,12 @@ pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> 
             continue;
         }
         let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
-        row(
-            &mut text,
-            &[p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22],
-        );
+        row(&mut text, &[p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22]);
         text.pop();
         text.push(',');
         row(&mut text, &[nn.p11, nn.p12, nn.p22, tot.p11, tot.p12, tot.p22]);
     }
-    out.write_all(text.as_bytes())
-        .map_err(|e| usage(format!("cannot write output: {e}")))
+    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 
 fn row(text: &mut String, values: &[f64]) {
@@ -311,11 +286,7 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
         if show {
             let width = 40;
             let filled = done * width / total.max(1);
-            eprint!(
-                "\r[{}{}] {done}/{total} runs",
-                "#".repeat(filled),
-                " ".repeat(width - filled)
-            );
+            eprint!("\r[{}{}] {done}/{total} runs", "#".repeat(filled), " ".repeat(width - filled));
         }
         true
     });
@@ -347,8 +318,7 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
             ],
         );
     }
-    out.write_all(text.as_bytes())
-        .map_err(|e| usage(format!("cannot write output: {e}")))
+    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 
 /// Parses the arguments and runs a subcommand; returns the process exit code.
@@ -365,12 +335,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
                 }
                 _ => {
                     let rendered = e.render().to_string();
-                    let line = rendered
-                        .lines()
-                        .next()
-                        .unwrap_or("error: bad arguments")
-                        .trim()
-                        .to_owned();
+                    let line = rendered.lines().next().unwrap_or("error: bad arguments").trim().to_owned();
                     eprintln!("{line}");
                     EXIT_USAGE
                 }

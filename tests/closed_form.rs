@@ -1,4 +1,5 @@
 //! The paper's closed forms against values computed independently of them.
+#![allow(clippy::excessive_precision, clippy::approx_constant)] // reference values keep the digits they were computed with
 
 use svme_lab::analysis::closed_form::{
     eq4, eq12_corrected, eq12_printed, linear_corrected, linear_printed, sine_corrected, sine_printed,
@@ -7,55 +8,15 @@ use svme_lab::analysis::closed_form::{
 /// (t/Tn, e0, v·Tn, en) from mpmath at 50 digits, evaluating the corrected closed forms
 /// (their derivation is in docs/errata.md and is checked by docs/derive_errata.py).
 const MPMATH: [(f64, f64, f64, f64); 9] = [
-    (
-        1e-7,
-        8.268_340_448_079_796_6e-21,
-        6.283_185_307_179_214_4,
-        6.283_185_307_179_297_1e-7,
-    ),
-    (
-        1e-5,
-        8.268_340_446_525_566_3e-15,
-        6.283_185_303_458_833_3,
-        6.283_185_304_285_667_3e-5,
-    ),
-    (
-        1e-3,
-        8.268_324_904_235_731_4e-9,
-        6.283_148_099_705_859_5,
-        0.006_283_156_368_030_763_8,
-    ),
-    (
-        0.01,
-        8.266_786_190_216_437_5e-6,
-        6.279_465_136_827_845_2,
-        0.062_802_918_154_468_668,
-    ),
-    (
-        0.1,
-        0.008_114_174_210_706_482_6,
-        5.916_894_394_140_744_3,
-        0.599_803_613_624_780_91,
-    ),
-    (
-        0.25,
-        0.114_770_682_054_218_86,
-        4.174_792_722_506_899_9,
-        1.158_468_862_680_943_8,
-    ),
+    (1e-7, 8.268_340_448_079_796_6e-21, 6.283_185_307_179_214_4, 6.283_185_307_179_297_1e-7),
+    (1e-5, 8.268_340_446_525_566_3e-15, 6.283_185_303_458_833_3, 6.283_185_304_285_667_3e-5),
+    (1e-3, 8.268_324_904_235_731_4e-9, 6.283_148_099_705_859_5, 0.006_283_156_368_030_763_8),
+    (0.01, 8.266_786_190_216_437_5e-6, 6.279_465_136_827_845_2, 0.062_802_918_154_468_668),
+    (0.1, 0.008_114_174_210_706_482_6, 5.916_894_394_140_744_3, 0.599_803_613_624_780_91),
+    (0.25, 0.114_770_682_054_218_86, 4.174_792_722_506_899_9, 1.158_468_862_680_943_8),
     (0.5, 0.636_619_772_367_581_34, 0.0, 0.636_619_772_367_581_34),
-    (
-        0.816_378_4,
-        1.146_244_188_681_583_4,
-        -2.523_984_848_392_696_2,
-        -0.914_282_523_473_488_45,
-    ),
-    (
-        1.0,
-        0.954_929_658_551_372_01,
-        -1.909_859_317_102_744,
-        -0.954_929_658_551_372_01,
-    ),
+    (0.816_378_4, 1.146_244_188_681_583_4, -2.523_984_848_392_696_2, -0.914_282_523_473_488_45),
+    (1.0, 0.954_929_658_551_372_01, -1.909_859_317_102_744, -0.954_929_658_551_372_01),
 ];
 
 fn close(got: f64, want: f64, rel: f64, abs: f64) -> bool {
@@ -68,11 +29,7 @@ fn corrected_sine_matches_high_precision_reference() {
         for &(r, e0, v_tn, en) in &MPMATH {
             let cf = sine_corrected(r * tn, tn);
             assert!(close(cf.e0, e0, 1e-9, 0.0), "e0 at t/Tn = {r}: {} vs {e0}", cf.e0);
-            assert!(
-                close(cf.v * tn, v_tn, 1e-9, 1e-13),
-                "v·Tn at t/Tn = {r}: {} vs {v_tn}",
-                cf.v * tn
-            );
+            assert!(close(cf.v * tn, v_tn, 1e-9, 1e-13), "v·Tn at t/Tn = {r}: {} vs {v_tn}", cf.v * tn);
             assert!(close(cf.en, en, 1e-9, 0.0), "en at t/Tn = {r}: {} vs {en}", cf.en);
         }
     }
@@ -128,22 +85,9 @@ fn corrected_sine_solves_the_least_squares_functional() {
         let (a, b_unit) = ls_by_quadrature(x);
         let cf = sine_corrected(t, tn);
         let v = b_unit / t;
-        assert!(
-            close(cf.e0, a, 1e-9, 0.0),
-            "e0 at t/Tn = {r}: {} vs quadrature {a}",
-            cf.e0
-        );
-        assert!(
-            close(cf.v, v, 1e-9, 1e-13 / tn),
-            "v at t/Tn = {r}: {} vs quadrature {v}",
-            cf.v
-        );
-        assert!(
-            close(cf.en, a + b_unit, 1e-9, 1e-15),
-            "en at t/Tn = {r}: {} vs {}",
-            cf.en,
-            a + b_unit
-        );
+        assert!(close(cf.e0, a, 1e-9, 0.0), "e0 at t/Tn = {r}: {} vs quadrature {a}", cf.e0);
+        assert!(close(cf.v, v, 1e-9, 1e-13 / tn), "v at t/Tn = {r}: {} vs quadrature {v}", cf.v);
+        assert!(close(cf.en, a + b_unit, 1e-9, 1e-15), "en at t/Tn = {r}: {} vs {}", cf.en, a + b_unit);
         r *= 1.37;
     }
 }
@@ -152,10 +96,8 @@ fn corrected_sine_solves_the_least_squares_functional() {
 fn series_and_direct_forms_join_smoothly() {
     // Either side of x = 1, where the evaluation switches.
     let tn = 2.0 * std::f64::consts::PI;
-    for (lo, hi) in [(1.0 - 1e-14, 1.0 + 1e-14)] {
-        let (a, b) = (sine_corrected(lo, tn), sine_corrected(hi, tn));
-        assert!((a.e0 - b.e0).abs() < 1e-12 && (a.v - b.v).abs() < 1e-12 && (a.en - b.en).abs() < 1e-12);
-    }
+    let (a, b) = (sine_corrected(1.0 - 1e-14, tn), sine_corrected(1.0 + 1e-14, tn));
+    assert!((a.e0 - b.e0).abs() < 1e-12 && (a.v - b.v).abs() < 1e-12 && (a.en - b.en).abs() < 1e-12);
 }
 
 #[test]
@@ -184,11 +126,7 @@ fn printed_and_corrected_differ_exactly_where_the_errata_say() {
         let (c, p) = (sine_corrected(t, tn), sine_printed(t, tn));
         // Eq. 9, eq. 11 and the ψn lines are right as printed.
         assert!((c.e0 - p.e0).abs() < 1e-12 * c.e0.abs().max(1.0));
-        for (a, b) in [
-            (c.psi0.p11, p.psi0.p11),
-            (c.psi0.p12, p.psi0.p12),
-            (c.psi0.p22, p.psi0.p22),
-        ] {
+        for (a, b) in [(c.psi0.p11, p.psi0.p11), (c.psi0.p12, p.psi0.p12), (c.psi0.p22, p.psi0.p22)] {
             assert!((a - b).abs() <= 1e-10 * a.abs().max(1e-12));
         }
         for (a, b) in [(c.psin.p11, p.psin.p11), (c.psin.p12, p.psin.p12)] {

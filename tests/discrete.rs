@@ -10,12 +10,7 @@ use svme_lab::model::track::simulate;
 use svme_lab::model::{Calibration, Scenario, SvmeModel};
 
 fn scenario(svme: SvmeModel, rate_hz: f64, sigma_n: f64) -> Scenario {
-    Scenario {
-        svme,
-        rate_hz,
-        sigma_n,
-        ..Scenario::default()
-    }
+    Scenario { svme, rate_hz, sigma_n, ..Scenario::default() }
 }
 
 /// Relative agreement, with a floor of 1e-4 × `scale` for values crossing zero.
@@ -41,19 +36,11 @@ fn fixed_sample_curve_matches_a_direct_solve() {
             let z: Vec<f64> = t.iter().map(|&ti| svme.shape(ti, s.tn_s)).collect();
             let (a, b) = direct_ls(&t, &z);
             let p = &curves.points[n - 2];
-            assert!(
-                (p.e0 - a).abs() < 1e-12 && (p.v - b).abs() < 1e-13,
-                "n = {n}: {} {} vs {a} {b}",
-                p.e0,
-                p.v
-            );
+            assert!((p.e0 - a).abs() < 1e-12 && (p.v - b).abs() < 1e-13, "n = {n}: {} {} vs {a} {b}", p.e0, p.v);
             // Noise part: the unit-variance LS covariance is (HᵀH)⁻¹ from a dense inverse.
             let h = DMatrix::from_fn(n, 2, |i, j| if j == 0 { 1.0 } else { t[i] });
             let inv = (h.transpose() * &h).try_inverse().expect("invertible");
-            let s1 = Scenario {
-                sigma_n: 1.0,
-                ..s.clone()
-            };
+            let s1 = Scenario { sigma_n: 1.0, ..s.clone() };
             let q = &exact_curves(&s1, EstimatorKind::FixedSample).points[n - 2];
             let tn = t[n - 1];
             let var_now = inv[(0, 0)] + 2.0 * tn * inv[(0, 1)] + tn * tn * inv[(1, 1)];
@@ -65,39 +52,19 @@ fn fixed_sample_curve_matches_a_direct_solve() {
 
 #[test]
 fn growing_memory_filter_equals_fixed_sample_at_every_sample() {
-    for (svme, rate, noise) in [
-        (SvmeModel::Sine, 10.0, 0.0),
-        (SvmeModel::Sine, 100.0, 1.0),
-        (SvmeModel::Linear, 3.0, 0.5),
-    ] {
+    for (svme, rate, noise) in
+        [(SvmeModel::Sine, 10.0, 0.0), (SvmeModel::Sine, 100.0, 1.0), (SvmeModel::Linear, 3.0, 0.5)]
+    {
         let s = scenario(svme, rate, noise);
         let ls = exact_curves(&s, EstimatorKind::FixedSample);
         let kf = exact_curves(&s, EstimatorKind::Recursive);
-        let kq0 = exact_curves(
-            &Scenario {
-                estimators: Default::default(),
-                ..s.clone()
-            },
-            EstimatorKind::Kalman,
-        );
+        let kq0 = exact_curves(&Scenario { estimators: Default::default(), ..s.clone() }, EstimatorKind::Kalman);
         assert_eq!(ls.points.len(), kf.points.len());
         let scale_v = ls.points.iter().map(|p| p.v.abs()).fold(0.0, f64::max);
         for ((a, b), c) in ls.points.iter().zip(&kf.points).zip(&kq0.points) {
-            assert!(
-                rel_close(a.en, b.en, 1e-9, 1.0),
-                "en at {}: {} vs {}",
-                a.t_s,
-                a.en,
-                b.en
-            );
+            assert!(rel_close(a.en, b.en, 1e-9, 1.0), "en at {}: {} vs {}", a.t_s, a.en, b.en);
             assert!(rel_close(a.v, b.v, 1e-9, scale_v), "v at {}: {} vs {}", a.t_s, a.v, b.v);
-            assert!(
-                rel_close(a.e0, b.e0, 1e-9, 1.0),
-                "e0 at {}: {} vs {}",
-                a.t_s,
-                a.e0,
-                b.e0
-            );
+            assert!(rel_close(a.e0, b.e0, 1e-9, 1.0), "e0 at {}: {} vs {}", a.t_s, a.e0, b.e0);
             assert_eq!(b.en, c.en, "q = 0 Kalman is the growing-memory filter");
             if noise > 0.0 {
                 assert!(rel_close(a.noise_psin.p11, b.noise_psin.p11, 1e-9, 0.0));
@@ -108,24 +75,15 @@ fn growing_memory_filter_equals_fixed_sample_at_every_sample() {
             }
         }
         // And on one noisy measurement stream, against the direct solve.
-        let s_noisy = Scenario {
-            sigma_n: 0.7,
-            ..s.clone()
-        };
+        let s_noisy = Scenario { sigma_n: 0.7, ..s.clone() };
         let tr = simulate(&s_noisy, 3);
-        let kf_run = FilterDesign::new(&s_noisy, EstimatorKind::Recursive)
-            .expect("recursive")
-            .run(&tr.z, &[]);
+        let kf_run = FilterDesign::new(&s_noisy, EstimatorKind::Recursive).expect("recursive").run(&tr.z, &[]);
         let ls_run = fixed_sample::run(&tr.t_s, &tr.z);
         for k in [1usize, 2, 5, tr.z.len() / 2, tr.z.len() - 1] {
             let (a, b) = direct_ls(&tr.t_s[..=k], &tr.z[..=k]);
             let u_now = a + b * tr.t_s[k];
             for est in [kf_run[k - 1], ls_run[k - 1]] {
-                assert!(
-                    rel_close(est[0], u_now, 1e-9, 1.0),
-                    "U at sample {k}: {} vs {u_now}",
-                    est[0]
-                );
+                assert!(rel_close(est[0], u_now, 1e-9, 1.0), "U at sample {k}: {} vs {u_now}", est[0]);
                 assert!(rel_close(est[1], b, 1e-9, 1.0), "U̇ at sample {k}: {} vs {b}", est[1]);
             }
         }
@@ -150,23 +108,15 @@ fn alpha_beta_gains_are_the_classic_growing_memory_gains() {
 fn linear_svme_is_reproduced_exactly_by_every_line_tracker() {
     // The linear SVME is itself a straight line, so every unbiased line estimator returns it.
     for q in [0.0, 1e-4, 1.0, 100.0] {
-        for kind in [
-            EstimatorKind::FixedSample,
-            EstimatorKind::Recursive,
-            EstimatorKind::MemoryLimited,
-            EstimatorKind::Kalman,
-        ] {
+        for kind in
+            [EstimatorKind::FixedSample, EstimatorKind::Recursive, EstimatorKind::MemoryLimited, EstimatorKind::Kalman]
+        {
             let mut s = scenario(SvmeModel::Linear, 5.0, 0.3);
             s.estimators.q = q;
             s.estimators.n_max = 7;
             for p in exact_curves(&s, kind).points {
                 let want_en = 1.0 - 2.0 * p.t_s / s.tn_s;
-                assert!(
-                    (p.en - want_en).abs() < 1e-9,
-                    "{kind:?} q={q} en at {}: {} vs {want_en}",
-                    p.t_s,
-                    p.en
-                );
+                assert!((p.en - want_en).abs() < 1e-9, "{kind:?} q={q} en at {}: {} vs {want_en}", p.t_s, p.en);
                 assert!((p.v + 2.0 / s.tn_s).abs() < 1e-9, "{kind:?} q={q} v at {}", p.t_s);
                 assert!((p.e0 - 1.0).abs() < 1e-9, "{kind:?} q={q} e0 at {}", p.t_s);
             }
@@ -205,38 +155,22 @@ fn discrete_curves_approach_the_continuous_ones_at_first_order_in_the_sample_int
         let mut prev_raw: Option<[f64; 3]> = None;
         let mut prev_rem: Option<[f64; 3]> = None;
         for rate in [8.0, 16.0, 32.0, 64.0, 128.0] {
-            let s = Scenario {
-                rate_hz: rate,
-                t_max_s: t,
-                ..Scenario::default()
-            };
-            let p = *exact_curves(&s, EstimatorKind::FixedSample)
-                .points
-                .last()
-                .expect("points");
+            let s = Scenario { rate_hz: rate, t_max_s: t, ..Scenario::default() };
+            let p = *exact_curves(&s, EstimatorKind::FixedSample).points.last().expect("points");
             assert!((p.t_s - t).abs() < 1e-9);
             let cf = sine_corrected(t, tn);
             let delta = 1.0 / rate;
             let (r0, rt) = (-cf.e0, (std::f64::consts::TAU * t / tn).sin() - cf.en);
-            let first = [
-                (delta / t) * (2.0 * r0 - rt),
-                (3.0 * delta / (t * t)) * (rt - r0),
-                (delta / t) * (2.0 * rt - r0),
-            ];
+            let first =
+                [(delta / t) * (2.0 * r0 - rt), (3.0 * delta / (t * t)) * (rt - r0), (delta / t) * (2.0 * rt - r0)];
             let raw = [p.e0 - cf.e0, p.v - cf.v, p.en - cf.en];
             let rem = [raw[0] - first[0], raw[1] - first[1], raw[2] - first[2]];
             if let (Some(pr), Some(pm)) = (prev_raw, prev_rem) {
                 for i in 0..3 {
                     let order1 = pr[i] / raw[i];
                     let order2 = pm[i] / rem[i];
-                    assert!(
-                        (order1 - 2.0).abs() < 0.1,
-                        "t={t} rate={rate} comp {i}: error ratio {order1}"
-                    );
-                    assert!(
-                        (order2 - 4.0).abs() < 0.25,
-                        "t={t} rate={rate} comp {i}: remainder ratio {order2}"
-                    );
+                    assert!((order1 - 2.0).abs() < 0.1, "t={t} rate={rate} comp {i}: error ratio {order1}");
+                    assert!((order2 - 4.0).abs() < 0.25, "t={t} rate={rate} comp {i}: remainder ratio {order2}");
                 }
             }
             prev_raw = Some(raw);
@@ -250,13 +184,7 @@ fn svme_aware_filters_report_their_true_covariance() {
     // With the SVME model matched and no process noise, the augmented and consider filters'
     // own covariance equals the true total error covariance; the plain filter's does not.
     for svme in [SvmeModel::Sine, SvmeModel::GaussMarkov, SvmeModel::Constant] {
-        for cal in [
-            None,
-            Some(Calibration {
-                rate_hz: 0.5,
-                sigma: 0.3,
-            }),
-        ] {
+        for cal in [None, Some(Calibration { rate_hz: 0.5, sigma: 0.3 })] {
             let mut s = scenario(svme, 5.0, 0.5);
             s.sigma_am = 2.0;
             s.estimators.calibration = cal;
@@ -276,10 +204,7 @@ fn svme_aware_filters_report_their_true_covariance() {
             }
             let plain = exact_curves(&s, EstimatorKind::Recursive);
             let p = plain.points.last().expect("points");
-            assert!(
-                p.total_psin().p11 > 2.0 * p.reported_psin.p11,
-                "{svme:?}: plain filter is over-confident"
-            );
+            assert!(p.total_psin().p11 > 2.0 * p.reported_psin.p11, "{svme:?}: plain filter is over-confident");
         }
     }
 }
@@ -288,15 +213,9 @@ fn svme_aware_filters_report_their_true_covariance() {
 fn calibration_helps_the_augmented_filter() {
     let mut s = scenario(SvmeModel::Sine, 10.0, 0.5);
     let base = exact_curves(&s, EstimatorKind::Augmented);
-    s.estimators.calibration = Some(Calibration {
-        rate_hz: 1.0,
-        sigma: 0.1,
-    });
+    s.estimators.calibration = Some(Calibration { rate_hz: 1.0, sigma: 0.1 });
     let cal = exact_curves(&s, EstimatorKind::Augmented);
-    let (a, b) = (
-        base.points.last().expect("p").total_psin(),
-        cal.points.last().expect("p").total_psin(),
-    );
+    let (a, b) = (base.points.last().expect("p").total_psin(), cal.points.last().expect("p").total_psin());
     assert!(b.p11 < a.p11 && b.p22 < a.p22, "{a:?} vs {b:?}");
 }
 
@@ -314,12 +233,7 @@ fn gauss_markov_fixed_sample_matches_a_dense_covariance() {
         let m_inv = (h.transpose() * &h).try_inverse().expect("inv");
         let cov0 = &m_inv * h.transpose() * c * &h * &m_inv;
         let p = curves.points[n - 2].svme_psi0;
-        assert!(
-            rel_close(p.p11, cov0[(0, 0)], 1e-9, 1.0),
-            "n={n}: {} vs {}",
-            p.p11,
-            cov0[(0, 0)]
-        );
+        assert!(rel_close(p.p11, cov0[(0, 0)], 1e-9, 1.0), "n={n}: {} vs {}", p.p11, cov0[(0, 0)]);
         assert!(rel_close(p.p12, cov0[(0, 1)], 1e-9, 1.0));
         assert!(rel_close(p.p22, cov0[(1, 1)], 1e-9, 1.0));
     }

@@ -31,13 +31,7 @@ pub struct ClosedForm {
 
 impl ClosedForm {
     fn from_errors(e0: f64, v: f64, en: f64) -> Self {
-        Self {
-            e0,
-            v,
-            en,
-            psi0: Sym2::outer(e0, v),
-            psin: Sym2::outer(en, v),
-        }
+        Self { e0, v, en, psi0: Sym2::outer(e0, v), psin: Sym2::outer(en, v) }
     }
 }
 
@@ -102,16 +96,8 @@ pub fn sine_printed(t_s: f64, tn_s: f64) -> ClosedForm {
     let en = tn_s / (2.0 * PI * t_s) * (3.0 * tn_s * s / (4.0 * PI * t_s) - 2.0 * c - 1.0);
     let k = tn_s * tn_s / (PI * PI);
     let t2 = t_s * t_s;
-    let psi0 = Sym2 {
-        p11: 4.0 * k / t2 * a * a,
-        p12: 6.0 * k / (t2 * t_s) * a * b,
-        p22: 9.0 * k / (t2 * t2) * b * b,
-    };
-    let psin = Sym2 {
-        p11: k / t2 * cn * cn,
-        p12: 3.0 * k / (t2 * t_s) * cn * b,
-        p22: psi0.p22,
-    };
+    let psi0 = Sym2 { p11: 4.0 * k / t2 * a * a, p12: 6.0 * k / (t2 * t_s) * a * b, p22: 9.0 * k / (t2 * t2) * b * b };
+    let psin = Sym2 { p11: k / t2 * cn * cn, p12: 3.0 * k / (t2 * t_s) * cn * b, p22: psi0.p22 };
     ClosedForm { e0, v, en, psi0, psin }
 }
 
@@ -126,11 +112,7 @@ pub fn linear_corrected(t_s: f64, tn_s: f64) -> ClosedForm {
 pub fn linear_printed(t_s: f64, tn_s: f64) -> ClosedForm {
     let m = 1.0 - 2.0 * t_s / tn_s;
     let mut cf = ClosedForm::from_errors(1.0, -2.0 / tn_s, m);
-    cf.psin = Sym2 {
-        p11: m * m,
-        p12: 2.0 * m * m / tn_s,
-        p22: 4.0 / (tn_s * tn_s),
-    };
+    cf.psin = Sym2 { p11: m * m, p12: 2.0 * m * m / tn_s, p22: 4.0 / (tn_s * tn_s) };
     cf
 }
 
@@ -142,11 +124,7 @@ pub fn constant(_t_s: f64, _tn_s: f64) -> ClosedForm {
 /// Eq. 12 as printed: `ψ0(Tn)` per unit `σ_am²`.
 pub fn eq12_printed(tn_s: f64) -> Sym2 {
     let p2 = PI * PI;
-    Sym2 {
-        p11: 9.0 / p2,
-        p12: 18.0 / (p2 * tn_s),
-        p22: 36.0 / (p2 * tn_s * tn_s),
-    }
+    Sym2 { p11: 9.0 / p2, p12: 18.0 / (p2 * tn_s), p22: 36.0 / (p2 * tn_s * tn_s) }
 }
 
 /// Eq. 12 corrected (the cross term is negative).
@@ -158,11 +136,7 @@ pub fn eq12_corrected(tn_s: f64) -> Sym2 {
 
 /// Eq. 4 (linear SVME at `t = Tn`) as printed, which agrees with the corrected eq. 3.
 pub fn eq4(tn_s: f64) -> Sym2 {
-    Sym2 {
-        p11: 1.0,
-        p12: 2.0 / tn_s,
-        p22: 4.0 / (tn_s * tn_s),
-    }
+    Sym2 { p11: 1.0, p12: 2.0 / tn_s, p22: 4.0 / (tn_s * tn_s) }
 }
 
 /// Continuous limit of the white-noise covariance of the fixed sample over `[0, t]` at
@@ -171,16 +145,5 @@ pub fn noise_continuous(t_s: f64, rate_hz: f64, sigma_n: f64) -> (Sym2, Sym2) {
     let k = sigma_n * sigma_n / rate_hz;
     let t2 = t_s * t_s;
     let p22 = 12.0 * k / (t2 * t_s);
-    (
-        Sym2 {
-            p11: 4.0 * k / t_s,
-            p12: -6.0 * k / t2,
-            p22,
-        },
-        Sym2 {
-            p11: 4.0 * k / t_s,
-            p12: 6.0 * k / t2,
-            p22,
-        },
-    )
+    (Sym2 { p11: 4.0 * k / t_s, p12: -6.0 * k / t2, p22 }, Sym2 { p11: 4.0 * k / t_s, p12: 6.0 * k / t2, p22 })
 }

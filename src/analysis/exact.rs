@@ -87,14 +87,13 @@ fn finish(
         Some((en, v)) => Sym2::outer(en, v),
         None => svme_n,
     };
-    let psi0_unit = psin_unit.to_epoch0(t_s);
+    let psi0_unit = match shape_e {
+        Some((en, v)) => Sym2::outer(en - v * t_s, v),
+        None => psin_unit.to_epoch0(t_s),
+    };
     let (e0, v, en) = match shape_e {
         Some((en, v)) => (en - v * t_s, v, en),
-        None => (
-            psi0_unit.p11.max(0.0).sqrt(),
-            psin_unit.p22.max(0.0).sqrt(),
-            psin_unit.p11.max(0.0).sqrt(),
-        ),
+        None => (psi0_unit.p11.max(0.0).sqrt(), psin_unit.p22.max(0.0).sqrt(), psin_unit.p11.max(0.0).sqrt()),
     };
     CurvePoint {
         t_s,
@@ -140,14 +139,7 @@ fn recursive_curves(s: &Scenario, d: &FilterDesign) -> Vec<CurvePoint> {
 
     let mut out = Vec::with_capacity(d.n_samples.saturating_sub(1));
     let shape_of = |e: &Vector3<f64>| if gm { None } else { Some((e[0], e[1])) };
-    out.push(finish(
-        s,
-        s.t_s(1),
-        shape_of(&e),
-        Sym2::from_uv_block(&c),
-        Sym2::from_uv_block(&noise),
-        d.p1_filter,
-    ));
+    out.push(finish(s, s.t_s(1), shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), d.p1_filter));
     for ev in &d.events {
         let f = Matrix3::new(1.0, ev.dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, ev.phi_bias);
         let a = Matrix3::identity() - ev.gain * ev.h.transpose();
@@ -162,14 +154,7 @@ fn recursive_curves(s: &Scenario, d: &FilterDesign) -> Vec<CurvePoint> {
         }
         noise = af * noise * af.transpose() + kkt * ev.r_true;
         if ev.sample.is_some() {
-            let pt = finish(
-                s,
-                ev.t_s,
-                shape_of(&e),
-                Sym2::from_uv_block(&c),
-                Sym2::from_uv_block(&noise),
-                ev.p_filter,
-            );
+            let pt = finish(s, ev.t_s, shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), ev.p_filter);
             out.push(pt);
         }
     }
@@ -218,14 +203,7 @@ fn fixed_sample_curves(s: &Scenario) -> Vec<CurvePoint> {
             finish(s, t, None, Sym2::from_matrix(&covn), noise, reported)
         } else {
             let theta = inv * rhs;
-            finish(
-                s,
-                t,
-                Some((theta[0] + theta[1] * t, theta[1])),
-                Sym2::default(),
-                noise,
-                reported,
-            )
+            finish(s, t, Some((theta[0] + theta[1] * t, theta[1])), Sym2::default(), noise, reported)
         };
         out.push(pt);
     }

@@ -73,7 +73,7 @@ pub struct McResult {
     pub points: Vec<McPoint>,
 }
 
-/// Sums over runs at each output time: e, e², v, v², NEES.
+/// Sums over runs at each output time: e, e², v, v², e·v (the NEES follows from the second moments).
 #[derive(Clone, Debug)]
 struct Sums {
     data: Vec<[f64; 5]>,
@@ -81,9 +81,7 @@ struct Sums {
 
 impl Sums {
     fn new(n: usize) -> Self {
-        Self {
-            data: vec![[0.0; 5]; n],
-        }
+        Self { data: vec![[0.0; 5]; n] }
     }
     fn add(&mut self, other: &Self) {
         for (a, b) in self.data.iter_mut().zip(&other.data) {
@@ -107,6 +105,19 @@ struct Prepared {
     /// `P⁻¹` of the estimator's reported covariance at each output, as (i11, i12, i22).
     p_inv: Vec<[f64; 3]>,
     exact: ErrorCurves,
+    /// The plain-filter kernel's per-sample table, when that kernel applies.
+    plain: Option<Vec<PlainStep>>,
+}
+
+/// What the plain-filter kernel needs per sample, packed (the full [`crate::estimate::filter::Event`]
+/// is five times larger and would stream from memory once per block of runs).
+#[derive(Clone, Copy, Debug)]
+struct PlainStep {
+    truth: f64,
+    shape: f64,
+    k1: f64,
+    k2: f64,
+    slot: u32,
 }
 
 /// A Monte Carlo in progress, advanced chunk by chunk (for a UI that must keep drawing)
@@ -119,13 +130,14 @@ pub struct McJob {
     total: Sums,
 }
 
+/// `P⁻¹` as (i11, i12, i22), with the condition number capped at 1e12: a filter whose
+/// SVME direction is unobservable (the linear SVME in the augmented filter) reports a
+/// nearly singular covariance, whose exact inverse is rounding noise.
 fn inverse(p: &Sym2) -> [f64; 3] {
-    let det = p.p11 * p.p22 - p.p12 * p.p12;
-    if det > 0.0 && p.p11 > 0.0 && det.is_finite() {
-        [p.p22 / det, -p.p12 / det, p.p11 / det]
-    } else {
-        [f64::NAN; 3]
-    }
+    let p11 = p.p11.max(f64::MIN_POSITIVE);
+    let p22 = p.p22.max(f64::MIN_POSITIVE);
+    let det = (p11 * p22 - p.p12 * p.p12).max(1e-12 * p11 * p22);
+    [p22 / det, -p.p12 / det, p11 / det]
 }
 
 impl McJob {
@@ -141,11 +153,7 @@ impl McJob {
             });
         }
         if every == 0 {
-            return Err(ScenarioError {
-                field: "every",
-                value: "0".into(),
-                range: "must be a whole number ≥ 1",
-            });
+            return Err(ScenarioError { field: "every", value: "0".into(), range: "must be a whole number ≥ 1" });
         }
         let n = s.n_samples();
         let events = n + s.calibration_times().len();
@@ -160,32 +168,34 @@ impl McJob {
         let exact = exact_curves(s, kind);
         let mut slot = vec![u32::MAX; n];
         let mut out_samples = Vec::new();
-        for k in 1..n {
+        for (k, slot_k) in slot.iter_mut().enumerate().skip(1) {
             if (k - 1) % every == 0 || k == n - 1 {
-                slot[k] = out_samples.len() as u32;
+                *slot_k = out_samples.len() as u32;
                 out_samples.push(k);
             }
         }
-        let p_inv = out_samples
-            .iter()
-            .map(|&k| inverse(&exact.points[k - 1].reported_psin))
-            .collect();
-        let prep = Prepared {
-            s: s.clone(),
-            kind,
-            design,
-            out_samples,
-            slot,
-            p_inv,
-            exact,
-        };
+        let p_inv = out_samples.iter().map(|&k| inverse(&exact.points[k - 1].reported_psin)).collect();
+        let kernel = s.svme != SvmeModel::GaussMarkov
+            && s.estimators.calibration.is_none()
+            && matches!(kind, EstimatorKind::Recursive | EstimatorKind::MemoryLimited | EstimatorKind::Kalman);
+        let plain = design.as_ref().filter(|_| kernel).map(|d| {
+            d.events
+                .iter()
+                .filter_map(|ev| {
+                    let k = ev.sample?;
+                    Some(PlainStep {
+                        truth: s.u0 + s.u_dot * s.t_s(k),
+                        shape: ev.h[2],
+                        k1: ev.gain[0],
+                        k2: ev.gain[1],
+                        slot: slot[k],
+                    })
+                })
+                .collect()
+        });
+        let prep = Prepared { s: s.clone(), kind, design, out_samples, slot, p_inv, exact, plain };
         let n_out = prep.out_samples.len();
-        Ok(Self {
-            prep: Arc::new(prep),
-            runs,
-            next_chunk: 0,
-            total: Sums::new(n_out),
-        })
+        Ok(Self { prep: Arc::new(prep), runs, next_chunk: 0, total: Sums::new(n_out) })
     }
 
     /// Number of chunks in all.
@@ -252,10 +262,13 @@ impl McJob {
             .out_samples
             .iter()
             .zip(&self.total.data)
-            .map(|(&k, sums)| {
+            .zip(&prep.p_inv)
+            .map(|((&k, sums), p_inv)| {
                 let ex = &prep.exact.points[k - 1];
                 let total = ex.total_psin();
-                let [se, see, sv, svv, snees] = *sums;
+                let [se, see, sv, svv, sev] = *sums;
+                let [i11, i12, i22] = *p_inv;
+                let snees = i11 * see + 2.0 * i12 * sev + i22 * svv;
                 let (mean_pos, rms_pos) = (se / m, (see / m).sqrt());
                 let (mean_vel, rms_vel) = (sv / m, (svv / m).sqrt());
                 let ci = |mean: f64, ss: f64| {
@@ -285,11 +298,7 @@ impl McJob {
                 }
             })
             .collect();
-        McResult {
-            kind: prep.kind,
-            runs: self.runs_done(),
-            points,
-        }
+        McResult { kind: prep.kind, runs: self.runs_done(), points }
     }
 }
 
@@ -324,19 +333,15 @@ fn run_chunk(prep: &Prepared, chunk: usize, runs: usize) -> Sums {
     let first = chunk * CHUNK_RUNS;
     let last = (first + CHUNK_RUNS).min(runs);
     let mut sums = Sums::new(prep.out_samples.len());
-    let fast = prep.s.svme != SvmeModel::GaussMarkov
-        && prep.s.estimators.calibration.is_none()
-        && matches!(
-            prep.kind,
-            EstimatorKind::Recursive | EstimatorKind::MemoryLimited | EstimatorKind::Kalman
-        );
-    match (&prep.design, fast) {
-        (Some(design), true) => {
+    match (&prep.design, &prep.plain) {
+        (Some(design), Some(steps)) => {
             let mut r = first;
-            while r < last {
-                let lanes = (last - r).min(LANES);
-                plain_filter_block(prep, design, r as u64, lanes, &mut sums);
-                r += lanes;
+            while r + LANES <= last {
+                plain_filter_block::<LANES>(prep, design.dt_s, steps, r as u64, &mut sums);
+                r += LANES;
+            }
+            for run in r..last {
+                plain_filter_block::<1>(prep, design.dt_s, steps, run as u64, &mut sums);
             }
         }
         _ => {
@@ -348,12 +353,13 @@ fn run_chunk(prep: &Prepared, chunk: usize, runs: usize) -> Sums {
     sums
 }
 
-fn accumulate(sums: &mut [f64; 5], p_inv: &[f64; 3], eu: f64, ev: f64) {
+#[inline(always)]
+fn accumulate(sums: &mut [f64; 5], eu: f64, ev: f64) {
     sums[0] += eu;
     sums[1] += eu * eu;
     sums[2] += ev;
     sums[3] += ev * ev;
-    sums[4] += p_inv[0] * eu * eu + 2.0 * p_inv[1] * eu * ev + p_inv[2] * ev * ev;
+    sums[4] += eu * ev;
 }
 
 /// Any estimator: simulate the track, run the estimator on it.
@@ -366,66 +372,82 @@ fn generic_run(prep: &Prepared, run: u64, sums: &mut Sums) {
     };
     for (slot, &k) in prep.out_samples.iter().enumerate() {
         let Some(&[u, v]) = est.get(k - 1) else { continue };
-        let (Some(acc), Some(p_inv)) = (sums.data.get_mut(slot), prep.p_inv.get(slot)) else {
-            continue;
-        };
-        accumulate(acc, p_inv, u - tr.truth[k], v - s.u_dot);
+        let Some(acc) = sums.data.get_mut(slot) else { continue };
+        accumulate(acc, u - tr.truth[k], v - s.u_dot);
     }
 }
 
-/// Runs processed side by side by the plain-filter kernel.
-const LANES: usize = 8;
+/// Sum of `L` values (a power of two) as a balanced tree.
+#[inline(always)]
+fn tree_sum<const L: usize>(mut x: [f64; L]) -> f64 {
+    let mut width = L;
+    while width > 1 {
+        width /= 2;
+        for i in 0..width {
+            x[i] += x[i + width];
+        }
+    }
+    x[0]
+}
 
-/// The plain two-state filters on a shape SVME, `lanes` runs in lock step. Draws the
-/// same numbers in the same order as [`simulate`] (amplitude, then one noise per sample).
-fn plain_filter_block(prep: &Prepared, d: &FilterDesign, first_run: u64, lanes: usize, sums: &mut Sums) {
+/// Runs processed side by side by the plain-filter kernel.
+const LANES: usize = 16;
+
+/// The plain two-state filters on a shape SVME, `L` runs in lock step. Draws the same
+/// numbers in the same order as [`simulate`] (amplitude, then one noise per sample).
+fn plain_filter_block<const L: usize>(prep: &Prepared, dt: f64, steps: &[PlainStep], first_run: u64, sums: &mut Sums) {
     let s = &prep.s;
-    let dt = d.dt_s;
-    let mut rng: Vec<NormalStream> = (0..lanes as u64)
-        .map(|l| NormalStream::new(s.seed, first_run + l))
-        .collect();
-    let mut amp = [0.0; LANES];
-    let mut u = [0.0; LANES];
-    let mut v = [0.0; LANES];
-    let truth = |k: usize| s.u0 + s.u_dot * s.t_s(k);
+    let mut rng: [NormalStream; L] = std::array::from_fn(|l| NormalStream::new(s.seed, first_run + l as u64));
+    let mut amp = [0.0; L];
+    let mut u = [0.0; L];
+    let mut v = [0.0; L];
     let shape = |k: usize| s.svme.shape(s.t_s(k), s.tn_s);
-    let (s0, s1, t0, t1) = (shape(0), shape(1), truth(0), truth(1));
-    for l in 0..lanes {
+    let (s0, s1) = (shape(0), shape(1));
+    let (t0, t1) = (s.u0 + s.u_dot * s.t_s(0), s.u0 + s.u_dot * s.t_s(1));
+    for l in 0..L {
         amp[l] = s.sigma_am * rng[l].normal();
         let z0 = t0 + amp[l] * s0 + s.sigma_n * rng[l].normal();
         let z1 = t1 + amp[l] * s1 + s.sigma_n * rng[l].normal();
         u[l] = z1;
         v[l] = (z1 - z0) / dt;
     }
-    let mut record = |k: usize, u: &[f64; LANES], v: &[f64; LANES], tk: f64| {
-        let slot = prep.slot[k];
-        if slot == u32::MAX {
-            return;
-        }
-        let (Some(acc), Some(p_inv)) = (sums.data.get_mut(slot as usize), prep.p_inv.get(slot as usize)) else {
+    let u_dot = s.u_dot;
+    let mut record = |slot: u32, u: &[f64; L], v: &[f64; L], truth: f64| {
+        let Some(acc) = sums.data.get_mut(slot as usize) else {
             return;
         };
-        let mut local = [0.0; 5];
-        for l in 0..lanes {
-            accumulate(&mut local, p_inv, u[l] - tk, v[l] - s.u_dot);
-        }
-        for (a, b) in acc.iter_mut().zip(local) {
-            *a += b;
-        }
+        let eu: [f64; L] = std::array::from_fn(|l| u[l] - truth);
+        let ev: [f64; L] = std::array::from_fn(|l| v[l] - u_dot);
+        // Pairwise sums over the lanes: short dependency chains, fixed order.
+        acc[0] += tree_sum(eu);
+        acc[1] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * eu[l]));
+        acc[2] += tree_sum(ev);
+        acc[3] += tree_sum::<L>(std::array::from_fn(|l| ev[l] * ev[l]));
+        acc[4] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * ev[l]));
     };
-    record(1, &u, &v, t1);
-    for ev in &d.events {
-        let Some(k) = ev.sample else { continue };
-        let (k1, k2) = (ev.gain[0], ev.gain[1]);
-        let tk = truth(k);
-        let sk = ev.h[2];
-        for l in 0..lanes {
-            let z = tk + amp[l] * sk + s.sigma_n * rng[l].normal();
-            let up = u[l] + v[l] * dt;
-            let innov = z - up;
-            u[l] = up + k1 * innov;
-            v[l] += k2 * innov;
+    record(prep.slot[1], &u, &v, t1);
+    let sigma_n = s.sigma_n;
+    // Draw a block of noise first, then filter it: the filter loop has no calls in it and
+    // vectorises across lanes; each lane still draws its numbers in sample order.
+    const BLOCK: usize = 64;
+    let mut noise = [[0.0; L]; BLOCK];
+    for block in steps.chunks(BLOCK) {
+        for (l, r) in rng.iter_mut().enumerate() {
+            let mut local = r.clone();
+            for row in noise.iter_mut().take(block.len()) {
+                row[l] = sigma_n * local.normal();
+            }
+            *r = local;
         }
-        record(k, &u, &v, tk);
+        for (st, row) in block.iter().zip(&noise) {
+            for l in 0..L {
+                let z = st.truth + amp[l] * st.shape + row[l];
+                let up = u[l] + v[l] * dt;
+                let innov = z - up;
+                u[l] = up + st.k1 * innov;
+                v[l] += st.k2 * innov;
+            }
+            record(st.slot, &u, &v, st.truth);
+        }
     }
 }

@@ -36,31 +36,20 @@ pub struct Sym2 {
 }
 
 impl Sym2 {
-    /// The upper-left 2 × 2 block of a 3 × 3 covariance.
+    /// The upper-left 2 × 2 block of a 3 × 3 covariance (symmetrised; a variance that
+    /// rounding pushed below zero is 0).
     pub fn from_uv_block(p: &Matrix3<f64>) -> Self {
-        Self {
-            p11: p[(0, 0)],
-            p12: 0.5 * (p[(0, 1)] + p[(1, 0)]),
-            p22: p[(1, 1)],
-        }
+        Self { p11: p[(0, 0)].max(0.0), p12: 0.5 * (p[(0, 1)] + p[(1, 0)]), p22: p[(1, 1)].max(0.0) }
     }
 
-    /// From a 2 × 2 matrix (symmetrised).
+    /// From a 2 × 2 covariance (symmetrised; a variance that rounding pushed below zero is 0).
     pub fn from_matrix(p: &Matrix2<f64>) -> Self {
-        Self {
-            p11: p[(0, 0)],
-            p12: 0.5 * (p[(0, 1)] + p[(1, 0)]),
-            p22: p[(1, 1)],
-        }
+        Self { p11: p[(0, 0)].max(0.0), p12: 0.5 * (p[(0, 1)] + p[(1, 0)]), p22: p[(1, 1)].max(0.0) }
     }
 
     /// `v·vᵀ`.
     pub fn outer(a: f64, b: f64) -> Self {
-        Self {
-            p11: a * a,
-            p12: a * b,
-            p22: b * b,
-        }
+        Self { p11: a * a, p12: a * b, p22: b * b }
     }
 
     /// As a 2 × 2 matrix.
@@ -70,27 +59,19 @@ impl Sym2 {
 
     /// Every entry times `k`.
     pub fn scaled(&self, k: f64) -> Self {
-        Self {
-            p11: self.p11 * k,
-            p12: self.p12 * k,
-            p22: self.p22 * k,
-        }
+        Self { p11: self.p11 * k, p12: self.p12 * k, p22: self.p22 * k }
     }
 
     /// Entry-wise sum.
     pub fn plus(&self, o: &Self) -> Self {
-        Self {
-            p11: self.p11 + o.p11,
-            p12: self.p12 + o.p12,
-            p22: self.p22 + o.p22,
-        }
+        Self { p11: self.p11 + o.p11, p12: self.p12 + o.p12, p22: self.p22 + o.p22 }
     }
 
     /// Moves the position entry from the current time `t_s` back to epoch 0:
-    /// `[U(0), U̇] = [U(t) − t·U̇, U̇]`.
+    /// `[U(0), U̇] = [U(t) − t·U̇, U̇]`. A variance that rounding pushes below zero is 0.
     pub fn to_epoch0(&self, t_s: f64) -> Self {
         Self {
-            p11: self.p11 - 2.0 * t_s * self.p12 + t_s * t_s * self.p22,
+            p11: (self.p11 - 2.0 * t_s * self.p12 + t_s * t_s * self.p22).max(0.0),
             p12: self.p12 - t_s * self.p22,
             p22: self.p22,
         }
@@ -177,36 +158,13 @@ fn model_of(kind: EstimatorKind, s: &Scenario) -> Option<Model> {
     let q = s.estimators.q;
     Some(match kind {
         EstimatorKind::FixedSample => return None,
-        EstimatorKind::Recursive => Model {
-            models_bias: false,
-            estimates_bias: false,
-            q: 0.0,
-            freeze_at: None,
-        },
-        EstimatorKind::MemoryLimited => Model {
-            models_bias: false,
-            estimates_bias: false,
-            q: 0.0,
-            freeze_at: Some(s.estimators.n_max.max(2) - 1),
-        },
-        EstimatorKind::Kalman => Model {
-            models_bias: false,
-            estimates_bias: false,
-            q,
-            freeze_at: None,
-        },
-        EstimatorKind::Augmented => Model {
-            models_bias: true,
-            estimates_bias: true,
-            q,
-            freeze_at: None,
-        },
-        EstimatorKind::Consider => Model {
-            models_bias: true,
-            estimates_bias: false,
-            q,
-            freeze_at: None,
-        },
+        EstimatorKind::Recursive => Model { models_bias: false, estimates_bias: false, q: 0.0, freeze_at: None },
+        EstimatorKind::MemoryLimited => {
+            Model { models_bias: false, estimates_bias: false, q: 0.0, freeze_at: Some(s.estimators.n_max.max(2) - 1) }
+        }
+        EstimatorKind::Kalman => Model { models_bias: false, estimates_bias: false, q, freeze_at: None },
+        EstimatorKind::Augmented => Model { models_bias: true, estimates_bias: true, q, freeze_at: None },
+        EstimatorKind::Consider => Model { models_bias: true, estimates_bias: false, q, freeze_at: None },
     })
 }
 
@@ -242,11 +200,7 @@ impl FilterDesign {
         let p1_filter = Sym2::from_uv_block(&p);
 
         // Merge the main samples (from the third) with the calibration measurements.
-        let cal_times = if m.estimates_bias {
-            s.calibration_times()
-        } else {
-            Vec::new()
-        };
+        let cal_times = if m.estimates_bias { s.calibration_times() } else { Vec::new() };
         let cal_r = s.estimators.calibration.map_or(1.0, |c| c.sigma * c.sigma);
         let mut events = Vec::with_capacity(n.saturating_sub(2) + cal_times.len());
         let mut next_cal = cal_times.iter().copied().peekable();
@@ -262,15 +216,7 @@ impl FilterDesign {
                 events.push(ev);
                 t_prev = tc;
             }
-            let h = Vector3::new(
-                1.0,
-                0.0,
-                if m.models_bias {
-                    h_bias(s.svme, t_k, s.tn_s)
-                } else {
-                    0.0
-                },
-            );
+            let h = Vector3::new(1.0, 0.0, if m.models_bias { h_bias(s.svme, t_k, s.tn_s) } else { 0.0 });
             let fixed = match m.freeze_at {
                 Some(1) => Some(freeze_gain_at_1),
                 Some(f) if k > f => frozen_gain,
@@ -286,15 +232,7 @@ impl FilterDesign {
             events.push(ev);
             t_prev = t_k;
         }
-        Some(Self {
-            kind,
-            n_samples: n,
-            dt_s: dt,
-            h01: [h0, h1],
-            rho01,
-            p1_filter,
-            events,
-        })
+        Some(Self { kind, n_samples: n, dt_s: dt, h01: [h0, h1], rho01, p1_filter, events })
     }
 
     /// Runs the filter on one measurement stream: `z[i]` at the main samples, `z_cal`
@@ -366,14 +304,5 @@ fn step(
     let mut post = a * pp * a.transpose() + gain * gain.transpose() * r_design;
     post = (post + post.transpose()) * 0.5;
     *p = post;
-    Event {
-        t_s,
-        dt_s,
-        sample,
-        h: h_filter,
-        r_true,
-        phi_bias,
-        gain,
-        p_filter: Sym2::from_uv_block(&post),
-    }
+    Event { t_s, dt_s, sample, h: h_filter, r_true, phi_bias, gain, p_filter: Sym2::from_uv_block(&post) }
 }

@@ -30,14 +30,8 @@ pub enum EstimatorKind {
 
 impl EstimatorKind {
     /// Every estimator, in display order.
-    pub const ALL: [Self; 6] = [
-        Self::FixedSample,
-        Self::Recursive,
-        Self::MemoryLimited,
-        Self::Kalman,
-        Self::Augmented,
-        Self::Consider,
-    ];
+    pub const ALL: [Self; 6] =
+        [Self::FixedSample, Self::Recursive, Self::MemoryLimited, Self::Kalman, Self::Augmented, Self::Consider];
 
     /// Machine name, as on the command line.
     pub fn name(self) -> &'static str {

@@ -1,5 +1,5 @@
-//! The Monte Carlo random stream: PCG-64 (MCG variant) per run, normal deviates by
-//! the Marsaglia–Tsang ziggurat.
+//! The Monte Carlo random stream: wyrand per run, seeded through SplitMix64, normal
+//! deviates by the Marsaglia–Tsang ziggurat (256 layers).
 //!
 //! The ziggurat is written here rather than taken from `rand_distr` because that one
 //! evaluates `exp` and `ln` with the platform's maths library, which is not promised to
@@ -8,8 +8,22 @@
 
 use std::sync::OnceLock;
 
-use rand_core::Rng as _;
-use rand_pcg::Pcg64Mcg;
+/// wyrand (Wang Yi, 2019): a Weyl sequence mixed by one 64 × 64 → 128-bit multiply.
+/// Period 2⁶⁴ per stream; passes BigCrush and PractRand. Chosen over PCG-64 for speed:
+/// its state advances by an addition, so the streams of several runs interleave freely.
+#[derive(Clone, Debug)]
+struct WyRand {
+    state: u64,
+}
+
+impl WyRand {
+    #[inline(always)]
+    fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0xa076_1d64_78bd_642f);
+        let t = u128::from(self.state) * u128::from(self.state ^ 0xe703_7ed1_a0b4_28db);
+        ((t >> 64) as u64) ^ (t as u64)
+    }
+}
 
 /// Right edge of the base layer of the 256-layer normal ziggurat.
 const ZIG_R: f64 = 3.654_152_885_361_009;
@@ -47,7 +61,7 @@ fn tables() -> &'static Tables {
 /// Seeded source of standard normal deviates (one per Monte Carlo run).
 #[derive(Clone, Debug)]
 pub struct NormalStream {
-    rng: Pcg64Mcg,
+    rng: WyRand,
     tables: &'static Tables,
 }
 
@@ -71,12 +85,12 @@ impl NormalStream {
     /// how runs are split between threads.
     pub fn new(seed: u64, run: u64) -> Self {
         let mut sm = seed ^ run.wrapping_mul(0xD1B5_4A32_D192_ED03);
-        let hi = splitmix64(&mut sm) as u128;
-        let lo = splitmix64(&mut sm) as u128;
-        Self {
-            rng: Pcg64Mcg::new((hi << 64) | lo),
-            tables: tables(),
-        }
+        Self { rng: WyRand { state: splitmix64(&mut sm) }, tables: tables() }
+    }
+
+    /// The next raw 64-bit output.
+    pub fn next_u64(&mut self) -> u64 {
+        self.rng.next_u64()
     }
 
     /// Uniform on the open interval (0, 1).
@@ -133,6 +147,21 @@ mod tests {
         assert!(x255 > 0.0 && x255 < 0.3, "x[255] = {x255}");
         let top_area = x255 * (1.0 - pdf(x255));
         assert!((top_area - ZIG_V).abs() < 1e-9, "top layer area {top_area}");
+    }
+
+    #[test]
+    fn raw_stream_matches_an_independent_implementation() {
+        // SplitMix64 seeding and wyrand, re-implemented in Python from their published definitions.
+        let mut a = NormalStream::new(1, 0);
+        assert_eq!(
+            [a.next_u64(), a.next_u64(), a.next_u64()],
+            [10_988_358_893_986_739_035, 9_408_502_731_514_849_100, 979_865_741_328_357_502]
+        );
+        let mut b = NormalStream::new(7, 3);
+        assert_eq!(
+            [b.next_u64(), b.next_u64(), b.next_u64()],
+            [13_365_943_266_779_788_548, 17_225_259_157_064_375_146, 18_013_595_006_479_055_897]
+        );
     }
 
     #[test]

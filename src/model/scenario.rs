@@ -29,11 +29,7 @@ pub struct EstimatorSettings {
 
 impl Default for EstimatorSettings {
     fn default() -> Self {
-        Self {
-            n_max: 100,
-            q: 0.0,
-            calibration: None,
-        }
+        Self { n_max: 100, q: 0.0, calibration: None }
     }
 }
 
@@ -50,10 +46,7 @@ pub struct Calibration {
 
 impl Default for Calibration {
     fn default() -> Self {
-        Self {
-            rate_hz: 0.1,
-            sigma: 0.2,
-        }
+        Self { rate_hz: 0.1, sigma: 0.2 }
     }
 }
 
@@ -114,62 +107,24 @@ pub struct ScenarioError {
 }
 
 fn check(field: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ScenarioError> {
-    if value.is_finite() && ok {
-        Ok(())
-    } else {
-        Err(ScenarioError {
-            field,
-            value: format!("{value}"),
-            range,
-        })
-    }
+    if value.is_finite() && ok { Ok(()) } else { Err(ScenarioError { field, value: format!("{value}"), range }) }
 }
 
 impl Scenario {
     /// Checks every parameter; the first bad one is reported with its valid range.
     pub fn validate(&self) -> Result<(), ScenarioError> {
-        check(
-            "tn_s",
-            self.tn_s,
-            self.tn_s >= 1e-3 && self.tn_s <= 1e7,
-            "must be between 0.001 s and 1e7 s",
-        )?;
-        check(
-            "sigma_am",
-            self.sigma_am,
-            (0.0..=1e9).contains(&self.sigma_am),
-            "must be between 0 and 1e9 u",
-        )?;
+        check("tn_s", self.tn_s, self.tn_s >= 1e-3 && self.tn_s <= 1e7, "must be between 0.001 s and 1e7 s")?;
+        check("sigma_am", self.sigma_am, (0.0..=1e9).contains(&self.sigma_am), "must be between 0 and 1e9 u")?;
         check(
             "rate_hz",
             self.rate_hz,
             self.rate_hz >= 1e-3 && self.rate_hz <= 1e5,
             "must be between 0.001 Hz and 1e5 Hz",
         )?;
-        check(
-            "sigma_n",
-            self.sigma_n,
-            (0.0..=1e9).contains(&self.sigma_n),
-            "must be between 0 and 1e9 u",
-        )?;
-        check(
-            "t_max_s",
-            self.t_max_s,
-            self.t_max_s > 0.0 && self.t_max_s <= 1e8,
-            "must be > 0 s and ≤ 1e8 s",
-        )?;
-        check(
-            "u0",
-            self.u0,
-            self.u0.abs() <= 1e12,
-            "must be a finite number with |u0| ≤ 1e12 u",
-        )?;
-        check(
-            "u_dot",
-            self.u_dot,
-            self.u_dot.abs() <= 1e9,
-            "must be a finite number with |u_dot| ≤ 1e9 u/s",
-        )?;
+        check("sigma_n", self.sigma_n, (0.0..=1e9).contains(&self.sigma_n), "must be between 0 and 1e9 u")?;
+        check("t_max_s", self.t_max_s, self.t_max_s > 0.0 && self.t_max_s <= 1e8, "must be > 0 s and ≤ 1e8 s")?;
+        check("u0", self.u0, self.u0.abs() <= 1e12, "must be a finite number with |u0| ≤ 1e12 u")?;
+        check("u_dot", self.u_dot, self.u_dot.abs() <= 1e9, "must be a finite number with |u_dot| ≤ 1e9 u/s")?;
         let samples = self.t_max_s * self.rate_hz;
         if samples < 1.0 - 1e-9 {
             return Err(ScenarioError {
@@ -193,12 +148,7 @@ impl Scenario {
                 range: "must be a whole number between 2 and 1e9 samples",
             });
         }
-        check(
-            "q",
-            e.q,
-            (0.0..=1e12).contains(&e.q),
-            "must be between 0 and 1e12 u²/s³",
-        )?;
+        check("q", e.q, (0.0..=1e12).contains(&e.q), "must be between 0 and 1e12 u²/s³")?;
         if let Some(cal) = &e.calibration {
             check(
                 "calibration.rate_hz",
@@ -242,11 +192,7 @@ impl Scenario {
     /// Design variance of a measurement for the filters: `σ_n²`, or 1 when `σ_n = 0`
     /// (the gains of a filter with process noise are undefined for noise-free data).
     pub fn design_r(&self) -> f64 {
-        if self.sigma_n > 0.0 {
-            self.sigma_n * self.sigma_n
-        } else {
-            1.0
-        }
+        if self.sigma_n > 0.0 { self.sigma_n * self.sigma_n } else { 1.0 }
     }
 
     /// Calibration measurement times, s: `j / rate` for `j ≥ 1`, after the second
@@ -258,9 +204,6 @@ impl Scenario {
         let t_start = self.t_s(1);
         let t_end = self.t_s(self.n_samples() - 1);
         let count = (t_end * cal.rate_hz + 1e-9).floor() as usize;
-        (1..=count)
-            .map(|j| j as f64 / cal.rate_hz)
-            .filter(|&t| t > t_start && t <= t_end)
-            .collect()
+        (1..=count).map(|j| j as f64 / cal.rate_hz).filter(|&t| t > t_start && t <= t_end).collect()
     }
 }

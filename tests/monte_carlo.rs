@@ -1,0 +1,179 @@
+//! Monte Carlo against the exact curves, NEES, determinism.
+#![allow(clippy::excessive_precision)] // reference values keep the digits they were computed with
+
+use svme_lab::analysis::monte_carlo::{McJob, monte_carlo};
+use svme_lab::estimate::EstimatorKind;
+use svme_lab::model::random::NormalStream;
+use svme_lab::model::{Calibration, Scenario, SvmeModel};
+
+fn base(svme: SvmeModel) -> Scenario {
+    Scenario { svme, rate_hz: 2.0, sigma_n: 0.5, seed: 7, ..Scenario::default() }
+}
+
+/// Share of output times at which the exact RMS lies inside the Monte Carlo 95 % limits.
+fn inside_share(s: &Scenario, kind: EstimatorKind, runs: usize) -> f64 {
+    let res = monte_carlo(s, kind, runs, 1).expect("valid");
+    let inside = res
+        .points
+        .iter()
+        .filter(|p| {
+            p.rms_pos_lo <= p.exact_rms_pos
+                && p.exact_rms_pos <= p.rms_pos_hi
+                && p.rms_vel_lo <= p.exact_rms_vel
+                && p.exact_rms_vel <= p.rms_vel_hi
+        })
+        .count();
+    inside as f64 / res.points.len() as f64
+}
+
+#[test]
+fn monte_carlo_rms_brackets_the_exact_curve() {
+    // Each case is an independent experiment; a 95 % interval may miss now and then, and
+    // misses come in runs (one SVME amplitude per run), so allow one case in ten to miss.
+    let mut cases = Vec::new();
+    for svme in [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov, SvmeModel::Constant] {
+        for kind in EstimatorKind::ALL {
+            let mut s = base(svme);
+            s.seed = 11 + cases.len() as u64;
+            s.estimators.q = if kind == EstimatorKind::Kalman { 0.01 } else { 0.0 };
+            s.estimators.n_max = 20;
+            if kind == EstimatorKind::Augmented && svme == SvmeModel::Sine {
+                s.estimators.calibration = Some(Calibration { rate_hz: 0.2, sigma: 0.3 });
+            }
+            cases.push((svme, kind, inside_share(&s, kind, 2000)));
+        }
+    }
+    let bad: Vec<_> = cases.iter().filter(|c| c.2 < 0.5).collect();
+    assert!(bad.len() <= cases.len() / 10, "exact RMS outside the MC limits: {bad:?}");
+}
+
+#[test]
+fn monte_carlo_mean_is_zero_within_its_limits() {
+    let s = base(SvmeModel::Sine);
+    let res = monte_carlo(&s, EstimatorKind::Recursive, 4000, 10).expect("valid");
+    let outside = res.points.iter().filter(|p| p.mean_pos.abs() > 1.5 * p.mean_pos_ci).count();
+    assert!(outside * 5 <= res.points.len(), "{outside} of {} means far from zero", res.points.len());
+}
+
+#[test]
+fn nees_shows_the_plain_filter_overconfident_and_the_consider_filter_honest() {
+    let mut s = base(SvmeModel::Sine);
+    s.sigma_am = 1.0;
+    s.sigma_n = 0.2;
+    let plain = monte_carlo(&s, EstimatorKind::Recursive, 1000, 1).expect("valid");
+    let consider = monte_carlo(&s, EstimatorKind::Consider, 1000, 1).expect("valid");
+    let late = |p: &&svme_lab::analysis::monte_carlo::McPoint| p.t_s > 10.0;
+    assert!(plain.points.iter().filter(late).all(|p| p.nees > p.nees_hi), "plain filter should be over-confident");
+    let inside = consider.points.iter().filter(|p| p.nees_lo <= p.nees && p.nees <= p.nees_hi).count();
+    assert!(
+        inside * 10 >= consider.points.len() * 8,
+        "consider NEES inside its χ² bounds at {inside} of {}",
+        consider.points.len()
+    );
+    // With no SVME at all the plain filter is consistent too.
+    s.sigma_am = 0.0;
+    let clean = monte_carlo(&s, EstimatorKind::Recursive, 1000, 1).expect("valid");
+    let inside = clean.points.iter().filter(|p| p.nees_lo <= p.nees && p.nees <= p.nees_hi).count();
+    assert!(inside * 10 >= clean.points.len() * 8);
+}
+
+#[test]
+fn parallel_and_serial_runs_give_the_same_bits() {
+    for (svme, kind) in [
+        (SvmeModel::Sine, EstimatorKind::Recursive),
+        (SvmeModel::GaussMarkov, EstimatorKind::Augmented),
+        (SvmeModel::Linear, EstimatorKind::FixedSample),
+    ] {
+        let s = base(svme);
+        let mut a = McJob::new(&s, kind, 300, 3).expect("valid");
+        a.run_all(true, |_| true);
+        let mut b = McJob::new(&s, kind, 300, 3).expect("valid");
+        b.run_all(false, |_| true);
+        let mut c = McJob::new(&s, kind, 300, 3).expect("valid");
+        while !c.is_done() {
+            c.step(1);
+        }
+        assert_eq!(a.result().points, b.result().points);
+        assert_eq!(a.result().points, c.result().points);
+    }
+}
+
+#[test]
+fn fast_kernel_matches_the_generic_simulation() {
+    // The plain-filter kernel must draw the same numbers as the track simulator: compare
+    // it with the memory-limited filter run through the generic path by way of a scenario
+    // the kernel does not take (a calibration that plain filters ignore).
+    let s = base(SvmeModel::Sine);
+    let fast = monte_carlo(&s, EstimatorKind::Kalman, 200, 1).expect("valid");
+    let mut s2 = s.clone();
+    s2.estimators.calibration = Some(Calibration { rate_hz: 1e-4 * 2.0, sigma: 1.0 });
+    let generic = monte_carlo(&s2, EstimatorKind::Kalman, 200, 1).expect("valid");
+    for (a, b) in fast.points.iter().zip(&generic.points) {
+        assert!((a.rms_pos - b.rms_pos).abs() <= 1e-12 * a.rms_pos, "{} vs {}", a.rms_pos, b.rms_pos);
+        assert!((a.mean_vel - b.mean_vel).abs() <= 1e-12 * a.rms_vel);
+    }
+}
+
+#[test]
+fn seeds_change_the_numbers_and_the_same_seed_repeats_them() {
+    let s = base(SvmeModel::Sine);
+    let a = monte_carlo(&s, EstimatorKind::Recursive, 100, 50).expect("valid");
+    let b = monte_carlo(&s, EstimatorKind::Recursive, 100, 50).expect("valid");
+    let c = monte_carlo(&Scenario { seed: 8, ..s }, EstimatorKind::Recursive, 100, 50).expect("valid");
+    assert_eq!(a.points, b.points);
+    assert_ne!(a.points, c.points);
+}
+
+#[test]
+fn normal_stream_is_standard_normal() {
+    // Kolmogorov–Smirnov against Φ(x) = erfc(−x/√2)/2, plus the first four moments.
+    let n = 200_000;
+    let mut rng = NormalStream::new(42, 0);
+    let mut xs: Vec<f64> = (0..n).map(|_| rng.normal()).collect();
+    let mean = xs.iter().sum::<f64>() / n as f64;
+    let m2 = xs.iter().map(|x| x * x).sum::<f64>() / n as f64;
+    let m4 = xs.iter().map(|x| x.powi(4)).sum::<f64>() / n as f64;
+    assert!(mean.abs() < 4.0 / (n as f64).sqrt());
+    assert!((m2 - 1.0).abs() < 4.0 * (2.0 / n as f64).sqrt());
+    assert!((m4 - 3.0).abs() < 4.0 * (96.0 / n as f64).sqrt());
+    xs.sort_by(f64::total_cmp);
+    let d = xs
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let f = 0.5 * libm::erfc(-x / std::f64::consts::SQRT_2);
+            (f - i as f64 / n as f64).abs().max(((i + 1) as f64 / n as f64 - f).abs())
+        })
+        .fold(0.0, f64::max);
+    // KS critical value at 0.1 %: 1.95 / √n.
+    assert!(d < 1.95 / (n as f64).sqrt(), "KS distance {d}");
+    // The tail beyond the ziggurat's base layer is reached and correct in size.
+    let tail = xs.iter().filter(|x| x.abs() > 3.654_152_885_361_009).count() as f64 / n as f64;
+    let want = libm::erfc(3.654_152_885_361_009 / std::f64::consts::SQRT_2);
+    assert!((tail - want).abs() < 5.0 * (want / n as f64).sqrt(), "tail share {tail} vs {want}");
+}
+
+#[test]
+fn normal_stream_matches_an_independent_implementation() {
+    // The same algorithms (SplitMix64 seeding, wyrand, 256-layer ziggurat) written afresh in
+    // Python with its own maths library: its tables differ from libm's in the last bits,
+    // so values agree to rounding, not bit for bit.
+    let mut rng = NormalStream::new(1, 0);
+    let want = [0.344_312_137_278_822_4, 0.038_529_182_357_925_754, -1.384_371_533_790_754_5, 1.629_101_858_047_655_5];
+    for w in want {
+        let got = rng.normal();
+        assert!((got - w).abs() <= 1e-14 * w.abs(), "{got} vs {w}");
+    }
+    let mut rng = NormalStream::new(5, 9);
+    let sum: f64 = (0..100_000).map(|_| rng.normal()).sum();
+    assert!((sum - 410.987_819_180_612_75).abs() < 1e-9, "sum {sum}");
+}
+
+#[test]
+fn work_too_large_is_refused_with_the_field_named() {
+    let s = Scenario { rate_hz: 1000.0, t_max_s: 1800.0, tn_s: 1800.0, ..Scenario::default() };
+    let err = McJob::new(&s, EstimatorKind::Recursive, 100_000, 1).expect_err("too large");
+    assert_eq!(err.field, "runs");
+    let err = McJob::new(&s, EstimatorKind::Recursive, 0, 1).expect_err("zero runs");
+    assert_eq!(err.field, "runs");
+}
