@@ -141,3 +141,25 @@ fn printed_and_corrected_differ_exactly_where_the_errata_say() {
     assert!((p.psin.p12 - 2.0 * 0.25 / tn).abs() < 1e-15);
     assert!((linear_corrected(tn, tn).psin.p12 - eq4(tn).p12).abs() < 1e-15);
 }
+
+#[test]
+fn conclusion_figures_from_the_closed_forms() {
+    use svme_lab::analysis::conclusions::{Conclusions, tn_for_rate_claim_s};
+    // Independent values: docs/derive_errata.py (scipy optimisation of the same closed forms).
+    let tn = 60.0;
+    let pts = (1..=200_000).map(|k| {
+        let t = tn * k as f64 / 200_000.0;
+        let cf = sine_corrected(t, tn);
+        (t, cf.en, cf.v)
+    });
+    let c = Conclusions::from_points(tn, pts).expect("points");
+    assert!((c.max_abs_en.0 - 1.200_791).abs() < 1e-6, "{:?}", c.max_abs_en);
+    assert!((c.max_abs_en.1 / tn - 0.301_436).abs() < 1e-5);
+    assert!((c.max_abs_v.0 * tn - std::f64::consts::TAU).abs() < 1e-3, "sup |v|·Tn → 2π as t → 0");
+    assert!((c.max_abs_v_late.expect("late") - 0.0421).abs() < 1e-4);
+    assert!(c.position_claim_holds());
+    assert!(!c.rate_claim_holds_per_tn(), "0.13·ΔUmax/Tn cannot hold as printed");
+    assert!(c.rate_claim_holds_per_second(), "Tn = 60 s ≥ 48.33 s");
+    assert_eq!(c.late_claim_holds_per_second(), Some(true));
+    assert!((tn_for_rate_claim_s() - 48.332).abs() < 1e-3);
+}

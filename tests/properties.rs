@@ -49,7 +49,8 @@ fn sane(p: &Sym2) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    // A fixed seed keeps CI repeatable; change it locally to explore further.
+    #![proptest_config(ProptestConfig { cases: 256, rng_seed: proptest::test_runner::RngSeed::Fixed(20_261_213), ..ProptestConfig::default() })]
 
     #[test]
     fn exact_curves_are_finite_with_non_negative_variances(s in scenario()) {

@@ -130,14 +130,17 @@ pub struct McJob {
     total: Sums,
 }
 
-/// `P⁻¹` as (i11, i12, i22), with the condition number capped at 1e12: a filter whose
-/// SVME direction is unobservable (the linear SVME in the augmented filter) reports a
-/// nearly singular covariance, whose exact inverse is rounding noise.
-fn inverse(p: &Sym2) -> [f64; 3] {
-    let p11 = p.p11.max(f64::MIN_POSITIVE);
-    let p22 = p.p22.max(f64::MIN_POSITIVE);
-    let det = (p11 * p22 - p.p12 * p.p12).max(1e-12 * p11 * p22);
-    [p22 / det, -p.p12 / det, p11 / det]
+/// `P⁻¹` as (i11, i12, i22) of the estimator's reported covariance, guarded so that it is
+/// always finite: a variance is floored at 1e-12 of the true one (`scale`) and the
+/// correlation at 1 − 1e-12. Below that a reported covariance is rounding noise: a filter
+/// whose SVME direction is unobservable (a linear or constant SVME in the augmented
+/// filter, with `σ_am ≫ σ_n`) loses its small entries to cancellation.
+fn inverse(p: &Sym2, scale: &Sym2) -> [f64; 3] {
+    let p11 = p.p11.max(1e-12 * scale.p11).max(1e-200);
+    let p22 = p.p22.max(1e-12 * scale.p22).max(1e-200);
+    let rho = (p.p12 / (p11 * p22).sqrt()).clamp(-1.0 + 1e-12, 1.0 - 1e-12);
+    let one_minus = 1.0 - rho * rho;
+    [1.0 / (p11 * one_minus), -rho / ((p11 * p22).sqrt() * one_minus), 1.0 / (p22 * one_minus)]
 }
 
 impl McJob {
@@ -174,7 +177,10 @@ impl McJob {
                 out_samples.push(k);
             }
         }
-        let p_inv = out_samples.iter().map(|&k| inverse(&exact.points[k - 1].reported_psin)).collect();
+        let p_inv = out_samples
+            .iter()
+            .map(|&k| inverse(&exact.points[k - 1].reported_psin, &exact.points[k - 1].total_psin()))
+            .collect();
         let kernel = s.svme != SvmeModel::GaussMarkov
             && s.estimators.calibration.is_none()
             && matches!(kind, EstimatorKind::Recursive | EstimatorKind::MemoryLimited | EstimatorKind::Kalman);
