@@ -8,6 +8,7 @@ use std::io::{IsTerminal as _, Write};
 use clap::{Args, Parser, Subcommand};
 
 use crate::analysis::closed_form::{self, ClosedForm};
+use crate::analysis::csv;
 use crate::analysis::exact::exact_curves;
 use crate::analysis::monte_carlo::McJob;
 use crate::estimate::EstimatorKind;
@@ -188,14 +189,6 @@ fn estimator_of(name: &str, flag: &str) -> Result<EstimatorKind, UsageError> {
     })
 }
 
-/// Header of `curves`.
-pub const CURVES_HEADER: &str = "t,e0,v,en,psi0_11,psi0_12,psi0_22,psin_11,psin_12,psin_22,\
-noise_psin_11,noise_psin_12,noise_psin_22,total_psin_11,total_psin_12,total_psin_22";
-
-/// Header of `mc`.
-pub const MC_HEADER: &str = "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,\
-exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi";
-
 /// Writes the `curves` CSV.
 pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let s = args.scenario.scenario()?;
@@ -212,66 +205,24 @@ pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> 
         }
         _ => None,
     };
-    if let Some(f) = closed {
+    let text = if let Some(f) = closed {
         if args.points == 0 || args.points > 1_000_000 {
             return Err(usage(format!("--points = {}: must be between 1 and 1,000,000", args.points)));
         }
-        let mut text = String::with_capacity(args.points * 200);
-        text.push_str(CURVES_HEADER);
-        text.push('\n');
-        let var = s.sigma_am * s.sigma_am;
-        for k in 1..=args.points {
-            let t = s.t_max_s * k as f64 / args.points as f64;
-            let cf = f(t, s.tn_s);
-            let (_, noise_n) = closed_form::noise_continuous(t, s.rate_hz, s.sigma_n);
-            let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
-            let total = pn.plus(&noise_n);
-            row(&mut text, &[t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22]);
-            text.pop();
-            text.push(',');
-            row(&mut text, &[noise_n.p11, noise_n.p12, noise_n.p22, total.p11, total.p12, total.p22]);
+        csv::closed_form_csv(&s, f, args.points)
+    } else {
+        let kind = EstimatorKind::from_name(&args.method).ok_or_else(|| {
+            usage(format!(
+                "--method '{}' is unknown: one of continuous, printed, ls, recursive, memory, kalman, augmented, consider",
+                args.method
+            ))
+        })?;
+        if args.every == 0 {
+            return Err(usage("--every = 0: must be a whole number ≥ 1"));
         }
-        return out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")));
-    }
-    if args.method == "continuous" || args.method == "printed" {
-        return Err(usage("--method: internal mismatch"));
-    }
-    let kind = EstimatorKind::from_name(&args.method).ok_or_else(|| {
-        usage(format!(
-            "--method '{}' is unknown: one of continuous, printed, ls, recursive, memory, kalman, augmented, consider",
-            args.method
-        ))
-    })?;
-    if args.every == 0 {
-        return Err(usage("--every = 0: must be a whole number ≥ 1"));
-    }
-    let curves = exact_curves(&s, kind);
-    let mut text = String::with_capacity(curves.points.len() / args.every * 250 + 256);
-    text.push_str(CURVES_HEADER);
-    text.push('\n');
-    let last = curves.points.len().saturating_sub(1);
-    for (j, p) in curves.points.iter().enumerate() {
-        if j % args.every != 0 && j != last {
-            continue;
-        }
-        let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
-        row(&mut text, &[p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22]);
-        text.pop();
-        text.push(',');
-        row(&mut text, &[nn.p11, nn.p12, nn.p22, tot.p11, tot.p12, tot.p22]);
-    }
+        csv::curves_csv(&exact_curves(&s, kind), args.every)
+    };
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
-}
-
-fn row(text: &mut String, values: &[f64]) {
-    use std::fmt::Write as _;
-    for (i, v) in values.iter().enumerate() {
-        if i > 0 {
-            text.push(',');
-        }
-        let _ = write!(text, "{v}");
-    }
-    text.push('\n');
 }
 
 /// Runs the Monte Carlo and writes its CSV.
@@ -293,31 +244,7 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     if show {
         eprintln!();
     }
-    let res = job.result();
-    let mut text = String::with_capacity(res.points.len() * 250 + 256);
-    text.push_str(MC_HEADER);
-    text.push('\n');
-    for p in &res.points {
-        row(
-            &mut text,
-            &[
-                p.t_s,
-                p.mean_pos,
-                p.rms_pos,
-                p.rms_pos_lo,
-                p.rms_pos_hi,
-                p.mean_vel,
-                p.rms_vel,
-                p.rms_vel_lo,
-                p.rms_vel_hi,
-                p.exact_rms_pos,
-                p.exact_rms_vel,
-                p.nees,
-                p.nees_lo,
-                p.nees_hi,
-            ],
-        );
-    }
+    let text = csv::mc_csv(&job.result());
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 

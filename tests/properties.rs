@@ -93,3 +93,24 @@ proptest! {
         prop_assert!(!err.range.is_empty());
     }
 }
+
+#[test]
+fn saved_scenarios_round_trip_and_bad_files_name_the_field() {
+    let mut s = Scenario::default();
+    s.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.1 });
+    s.svme = SvmeModel::GaussMarkov;
+    assert_eq!(Scenario::from_json(&s.to_json()).expect("round trip"), s);
+    let bad = [
+        (r#"{"tn_s": -3}"#, "tn_s"),
+        (r#"{"tn_s": "sixty"}"#, "tn_s"),
+        (r#"{"estimators": {"q": -1}}"#, "q"),
+        (r#"{"estimators": {"calibration": {"sigma": 0}}}"#, "calibration.sigma"),
+        (r#"{"svme": "square"}"#, "svme"),
+        (r#"{"rate_hz": 10, "bogus": 1}"#, "bogus"),
+        (r#"{"rate_hz": 10"#, "(file)"),
+    ];
+    for (text, field) in bad {
+        let err = Scenario::from_json(text).expect_err(text).to_string();
+        assert!(err.contains(field), "{text}: '{err}' should name {field}");
+    }
+}

@@ -2,6 +2,7 @@
 
 pub mod closed_form;
 pub mod conclusions;
+pub mod csv;
 pub mod exact;
 pub mod monte_carlo;
 pub mod stats;

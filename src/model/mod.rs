@@ -5,5 +5,5 @@ pub mod scenario;
 pub mod svme;
 pub mod track;
 
-pub use scenario::{Calibration, EstimatorSettings, Scenario, ScenarioError};
+pub use scenario::{Calibration, EstimatorSettings, LoadError, Scenario, ScenarioError};
 pub use svme::SvmeModel;

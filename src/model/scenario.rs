@@ -19,7 +19,7 @@ pub const MAX_RUN_SAMPLES: f64 = 2.0e10;
 
 /// Estimator settings shared by the whole scenario.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct EstimatorSettings {
     /// Memory limit of the memory-limited recursive filter: after this many samples its
     /// gains stay fixed at the values they had at the `n_max`-th sample.
@@ -39,7 +39,7 @@ impl Default for EstimatorSettings {
 /// A reference target of known position measured at its own rate: each calibration
 /// measurement sees the SVME plus its own white noise.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Calibration {
     /// Calibration measurement rate, Hz.
     pub rate_hz: f64,
@@ -55,7 +55,7 @@ impl Default for Calibration {
 
 /// One tracking experiment: a straight trajectory, its SVME and noise, the estimators' settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Scenario {
     /// SVME correlation interval `Tn`, s (the paper sets it equal to the tracking interval).
     pub tn_s: f64,
@@ -218,5 +218,40 @@ impl Scenario {
         let t_end = self.t_s(self.n_samples() - 1);
         let count = (t_end * cal.rate_hz + 1e-9).floor() as usize;
         (1..=count).map(|j| j as f64 / cal.rate_hz).filter(|&t| t > t_start && t <= t_end).collect()
+    }
+}
+
+/// Why a saved scenario could not be loaded.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// The text is not a scenario: malformed JSON, an unknown field or a wrong type.
+    #[error("{field}: {message}")]
+    Format {
+        /// Path of the offending field (`estimators.q`), or `(file)` for the file as a whole.
+        field: String,
+        /// What was wrong.
+        message: String,
+    },
+    /// A field is out of its valid range.
+    #[error(transparent)]
+    Range(#[from] ScenarioError),
+}
+
+impl Scenario {
+    /// Parses and validates a scenario saved as JSON. Missing fields take their defaults.
+    pub fn from_json(text: &str) -> Result<Self, LoadError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let s: Self = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let field = if path == "." || path == "?" || path.is_empty() { "(file)".to_owned() } else { path };
+            LoadError::Format { field, message: e.inner().to_string() }
+        })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// The scenario as pretty-printed JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
     }
 }
