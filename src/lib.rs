@@ -13,6 +13,7 @@
 //! * [`analysis`]: the paper's closed forms (printed and corrected), exact discrete error
 //!   curves for every estimator, Monte Carlo with confidence limits and NEES.
 //! * `cli` (native): the headless `curves` and `mc` commands.
+//! * `app` (feature `gui`): the interactive desktop and browser app.
 //!
 //! The numerical core never depends on egui; the app lives behind the `gui` feature.
 
@@ -20,6 +21,8 @@ pub mod analysis;
 pub mod estimate;
 pub mod model;
 
+#[cfg(feature = "gui")]
+pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 

@@ -1,0 +1,168 @@
+//! The error-components view: SVME, noise and total over tracking time, with the paper's
+//! continuous curve, the exact discrete curves, Monte Carlo and NEES.
+
+use egui::{Id, Ui};
+use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, Points};
+
+use super::series::{Components, ErrorSeries, Scale};
+use super::settings::Settings;
+use super::style;
+
+/// Which of the four quantities a plot shows.
+#[derive(Clone, Copy)]
+enum Quantity {
+    Pos0,
+    PosN,
+    Vel,
+    Cross,
+}
+
+fn titles(q: Quantity, sc: Scale) -> (&'static str, &'static str) {
+    match (q, sc.normalised) {
+        (Quantity::Pos0, false) => ("Position error at epoch 0, RMS", "u"),
+        (Quantity::PosN, false) => ("Position error now, RMS", "u"),
+        (Quantity::Vel, false) => ("Velocity error, RMS", "u/s"),
+        (Quantity::Cross, false) => ("Cross term ψ0₁₂ (position at 0 × velocity)", "u²/s"),
+        (Quantity::Pos0, true) => ("Position error at epoch 0 (SVME: ΔU0/ΔUmax; noise, total: RMS/σ_am)", "per unit"),
+        (Quantity::PosN, true) => ("Current position error (Fig. 3 curve 2: ΔÛn/ΔUmax)", "per unit"),
+        (Quantity::Vel, true) => ("Velocity error (Fig. 3 curve 1: ΔU̇0·Tn/ΔUmax)", "per unit"),
+        (Quantity::Cross, true) => ("Mixed moment (Fig. 3 curve 3: 10·ψ0₁₂·Tn/σ_am²)", "per unit"),
+    }
+}
+
+fn pick(es: &super::series::EstimatorSeries, q: Quantity) -> &Components {
+    match q {
+        Quantity::Pos0 => &es.pos0,
+        Quantity::PosN => &es.posn,
+        Quantity::Vel => &es.vel,
+        Quantity::Cross => &es.cross,
+    }
+}
+
+/// Draws the view.
+pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc: Scale, reset_view: bool) {
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut settings.show_svme, "SVME part").on_hover_text("Dashed: the error caused by the slowly varying error");
+        ui.checkbox(&mut settings.show_noise, "Noise part").on_hover_text("Dotted: the error caused by the white noise");
+        ui.checkbox(&mut settings.show_total, "Total").on_hover_text("Solid: SVME and noise together");
+        ui.checkbox(&mut settings.show_paper, "Paper (continuous)")
+            .on_hover_text("Black: the paper's continuous fixed-sample formula (corrected), SVME part");
+        ui.checkbox(&mut settings.normalised, "Normalised (Fig. 3)")
+            .on_hover_text("Divide by σ_am, σ_am/Tn; time as t/Tn; the SVME part signed per unit ΔUmax");
+    });
+    let x_label = if sc.normalised { "t / Tn" } else { "tracking time t (s)" };
+    let avail = ui.available_size();
+    let plot_h = ((avail.y - 40.0) / 3.0).max(120.0);
+    let plot_w = (avail.x / 2.0 - 8.0).max(200.0);
+    let link = Id::unique("error-time-axis");
+    let dark = ui.visuals().dark_mode;
+    let quantities = [[Quantity::PosN, Quantity::Vel], [Quantity::Pos0, Quantity::Cross]];
+    for row in quantities {
+        ui.horizontal(|ui| {
+            for q in row {
+                ui.vertical(|ui| {
+                    let (title, unit) = titles(q, sc);
+                    ui.label(egui::RichText::new(title).strong());
+                    let mut plot = Plot::new(("errors", q as u8))
+                        .width(plot_w)
+                        .height(plot_h)
+                        .legend(Legend::default())
+                        .link_axis(link, [true, false])
+                        .link_cursor(link, [true, false])
+                        .x_axis_label(x_label)
+                        .y_axis_label(unit)
+                        .label_formatter(move |h| hover(h, x_label, unit));
+                    if reset_view {
+                        plot = plot.reset();
+                    }
+                    plot.show(ui, |pu| {
+                        for es in &series.estimators {
+                            let Some(kind) = es.kind else { continue };
+                            let c = pick(es, q);
+                            let col = style::colour(kind);
+                            let name = style::short(kind);
+                            if settings.show_total {
+                                pu.line(Line::new(format!("{name}: total"), PlotPoints::Borrowed(&c.total)).color(col).width(2.0));
+                            }
+                            if settings.show_svme {
+                                pu.line(
+                                    Line::new(format!("{name}: SVME"), PlotPoints::Borrowed(&c.svme))
+                                        .color(col)
+                                        .style(LineStyle::dashed_loose()),
+                                );
+                            }
+                            if settings.show_noise {
+                                pu.line(
+                                    Line::new(format!("{name}: noise"), PlotPoints::Borrowed(&c.noise))
+                                        .color(col)
+                                        .style(LineStyle::dotted_dense()),
+                                );
+                            }
+                        }
+                        if settings.show_paper {
+                            let paper = match q {
+                                Quantity::Pos0 => &series.paper[0],
+                                Quantity::PosN => &series.paper[1],
+                                Quantity::Vel => &series.paper[2],
+                                Quantity::Cross => &series.paper[3],
+                            };
+                            if !paper.is_empty() {
+                                pu.line(
+                                    Line::new("paper, continuous (SVME)", PlotPoints::Borrowed(paper))
+                                        .color(style::ink(dark))
+                                        .width(1.5),
+                                );
+                            }
+                        }
+                        if matches!(q, Quantity::PosN | Quantity::Vel) {
+                            for m in &series.mc {
+                                let Some(kind) = m.kind else { continue };
+                                let col = style::colour(kind);
+                                let (pts, lo, hi) = match q {
+                                    Quantity::PosN => (&m.pos, &m.pos_lo, &m.pos_hi),
+                                    _ => (&m.vel, &m.vel_lo, &m.vel_hi),
+                                };
+                                let name = format!("{}: Monte Carlo RMS, 95 %", style::short(kind));
+                                pu.add(FilledArea::new(&name, &m.t, lo, hi).fill_color(col.gamma_multiply(0.18)));
+                                pu.add(Points::new(name, PlotPoints::Borrowed(pts)).color(col).radius(2.5));
+                            }
+                        }
+                    });
+                });
+            }
+        });
+    }
+    ui.label(egui::RichText::new("Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator").strong());
+    let mut plot = Plot::new("nees")
+        .height(plot_h - 10.0)
+        .legend(Legend::default())
+        .link_axis(link, [true, false])
+        .x_axis_label(x_label)
+        .y_axis_label("NEES (log₁₀)")
+        .label_formatter(move |h| hover(h, x_label, "log₁₀ NEES"));
+    if reset_view {
+        plot = plot.reset();
+    }
+    plot.show(ui, |pu| {
+        for m in &series.mc {
+            let Some(kind) = m.kind else { continue };
+            let col = style::colour(kind);
+            pu.add(
+                FilledArea::new("χ² 95 % band", &m.t, &m.nees_lo, &m.nees_hi)
+                    .fill_color(egui::Color32::from_gray(128).gamma_multiply(0.25)),
+            );
+            pu.line(Line::new(format!("{}: NEES", style::short(kind)), PlotPoints::Borrowed(&m.nees)).color(col).width(2.0));
+        }
+    });
+    if series.mc.is_empty() {
+        ui.weak("Set Monte Carlo runs above 0 for the Monte Carlo points and NEES.");
+    }
+}
+
+fn hover(h: &egui_plot::HoverPosition<'_>, x_label: &str, unit: &str) -> Option<String> {
+    let (name, p) = match h {
+        egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
+        egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
+    };
+    Some(format!("{name}\n{x_label} = {:.4}\n{:.5} {unit}", p.x, p.y))
+}

@@ -1,0 +1,352 @@
+//! The interactive app (feature `gui`): controls on the left, the views in the middle,
+//! a status bar below. It reads results from the numerical core and draws them.
+
+mod controls;
+mod errors_view;
+pub mod export;
+mod mc;
+mod presets;
+pub mod results;
+pub mod series;
+pub mod settings;
+mod style;
+mod tracks_view;
+
+use web_time::Instant;
+
+use self::results::{Results, SYNC_MC_STEPS, capped_runs, compute, live_scenario, mc_steps};
+use self::series::{ErrorSeries, Scale, TrackSeries};
+use self::settings::{Settings, View};
+use crate::analysis::monte_carlo::{McJob, McResult};
+
+pub use self::presets::PRESETS;
+
+/// Key of the settings in eframe's storage.
+const STORAGE_KEY: &str = "svme-lab-settings";
+
+/// The app.
+pub struct SvmeApp {
+    /// The persistent settings.
+    pub settings: Settings,
+    /// Results of the last computation.
+    pub results: Results,
+    /// Monte Carlo results for the current settings (same frame or background).
+    pub mc: Option<Vec<McResult>>,
+    /// Messages for the status bar (exports, loads, errors).
+    pub messages: Vec<String>,
+    computed_for: Option<Settings>,
+    series_for: Option<(Settings, u64)>,
+    error_series: ErrorSeries,
+    track_series: TrackSeries,
+    generation: u64,
+    runner: mc::McRunner,
+    playback: tracks_view::Playback,
+    last_frame: Option<Instant>,
+    frame_ms: f64,
+    reset_view: bool,
+    scenario_path: String,
+    invalid: Option<String>,
+    inbox: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
+}
+
+impl SvmeApp {
+    /// A new app with these settings.
+    pub fn new(settings: Settings) -> Self {
+        let results = compute(&settings);
+        let mut app = Self {
+            settings,
+            results,
+            mc: None,
+            messages: Vec::new(),
+            computed_for: None,
+            series_for: None,
+            error_series: ErrorSeries::default(),
+            track_series: TrackSeries::default(),
+            generation: 0,
+            runner: mc::McRunner::default(),
+            playback: tracks_view::Playback::default(),
+            last_frame: None,
+            frame_ms: 0.0,
+            reset_view: false,
+            scenario_path: "scenario.json".to_owned(),
+            invalid: None,
+            inbox: Default::default(),
+        };
+        app.recompute_if_needed();
+        app
+    }
+
+    /// Restores the settings from eframe's storage; a store that fails to load gives the
+    /// defaults and a notice.
+    pub fn from_storage(storage: Option<&dyn eframe::Storage>) -> Self {
+        let mut notice = None;
+        let settings = match storage.and_then(|s| s.get_string(STORAGE_KEY)) {
+            Some(text) => Settings::from_json(&text).unwrap_or_else(|e| {
+                notice = Some(format!("Saved settings could not be loaded ({e}); defaults restored"));
+                Settings::default()
+            }),
+            None => Settings::default(),
+        };
+        let mut app = Self::new(settings);
+        app.messages.extend(notice);
+        app
+    }
+
+    /// Recomputes when a setting that the results depend on changed.
+    fn recompute_if_needed(&mut self) {
+        let key = compute_key(&self.settings);
+        if self.computed_for.as_ref() != Some(&key) {
+            let (live, _) = live_scenario(&self.settings);
+            if let Err(e) = live.validate() {
+                // Keep the last good results; say what is wrong.
+                self.invalid = Some(e.to_string());
+                return;
+            }
+            self.invalid = None;
+            self.results = compute(&self.settings);
+            self.generation += 1;
+            self.mc = self.results.mc.clone();
+            self.runner.cancel();
+            if self.mc.is_none() && self.settings.mc_runs > 0 && mc_steps(&live, &self.settings) > SYNC_MC_STEPS {
+                let runs = capped_runs(&live, &self.settings);
+                let every = (live.n_samples() / 400).max(1);
+                let jobs: Vec<McJob> = self
+                    .settings
+                    .enabled_kinds()
+                    .into_iter()
+                    .filter_map(|k| McJob::new(&live, k, runs, every).ok())
+                    .collect();
+                self.runner.start(jobs, self.generation);
+            }
+            self.computed_for = Some(key);
+        }
+        let series_key = (series_key(&self.settings), self.generation);
+        if self.series_for.as_ref() != Some(&series_key) {
+            self.error_series = series::error_series(&self.settings, &self.results, self.mc.as_deref());
+            self.track_series = series::track_series(&self.results);
+            self.series_for = Some(series_key);
+        }
+    }
+
+    fn poll_monte_carlo(&mut self, ctx: &egui::Context) {
+        if let Some((generation, res)) = self.runner.poll(8.0) {
+            if generation == self.generation {
+                self.mc = Some(res);
+                self.series_for = None;
+            }
+        }
+        if self.runner.is_running() {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The whole UI, inside a root `Ui` (called by eframe, and by the UI tests).
+    pub fn ui_root(&mut self, ui: &mut egui::Ui) {
+        let now = Instant::now();
+        let dt_s = self.last_frame.map_or(0.0, |t| now.duration_since(t).as_secs_f64()).min(0.1);
+        self.last_frame = Some(now);
+        self.poll_monte_carlo(ui.ctx());
+        self.drain_inbox();
+        self.handle_dropped_files(ui.ctx());
+
+        egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
+        egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
+        egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                let actions = controls::controls_ui(ui, &mut self.settings);
+                if actions.reset || actions.preset.is_some() {
+                    self.reset_view = true;
+                }
+                ui.separator();
+                self.files_ui(ui);
+            });
+        });
+        self.recompute_if_needed();
+        let reset_view = std::mem::take(&mut self.reset_view);
+        egui::CentralPanel::default().show(ui, |ui| match self.settings.view {
+            View::Tracks => tracks_view::tracks_ui(
+                ui,
+                &mut self.settings,
+                &self.results,
+                &self.track_series,
+                &mut self.playback,
+                dt_s,
+                reset_view,
+            ),
+            View::Errors => {
+                let sc = Scale::of(&self.settings, &self.results);
+                errors_view::errors_ui(ui, &mut self.settings, &self.error_series, sc, reset_view);
+            }
+        });
+        // Display options changed in the view take effect next frame.
+        self.recompute_if_needed();
+        self.frame_ms = now.elapsed().as_secs_f64() * 1e3;
+    }
+
+    fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.heading("SVME Lab");
+            ui.separator();
+            ui.selectable_value(&mut self.settings.view, View::Tracks, "Tracks")
+                .on_hover_text("Truth, measurements and estimates over time");
+            ui.selectable_value(&mut self.settings.view, View::Errors, "Error components")
+                .on_hover_text("SVME, noise and total errors over tracking time");
+            ui.separator();
+            if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data").clicked() {
+                self.reset_view = true;
+            }
+            ui.separator();
+            ui.label("error = estimate − truth · u = unit of the coordinate");
+        });
+    }
+
+    fn status_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(format!("computed in {:.2} ms · frame {:.1} ms", self.results.compute_ms, self.frame_ms));
+            let s = &self.results.scenario;
+            ui.separator();
+            ui.label(format!("{} samples at {:.4} Hz", s.n_samples(), s.rate_hz));
+            if self.runner.is_running() {
+                let (done, total) = self.runner.progress();
+                ui.separator();
+                ui.label("Monte Carlo:");
+                ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(160.0).show_percentage());
+                if ui.button("Cancel").clicked() {
+                    self.runner.cancel();
+                    self.messages.push("Monte Carlo cancelled".into());
+                }
+            } else if let Some(mc) = &self.mc {
+                ui.separator();
+                ui.label(format!("Monte Carlo: {} runs", mc.first().map_or(0, |m| m.runs)));
+            }
+            if let Some(e) = &self.invalid {
+                ui.separator();
+                ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {e}"));
+            }
+            for n in &self.results.notices {
+                ui.separator();
+                ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {n}"));
+            }
+            if let Some(m) = self.messages.last() {
+                ui.separator();
+                ui.label(m);
+            }
+        });
+    }
+
+    fn files_ui(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Files");
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            ui.horizontal(|ui| {
+                ui.label("Export folder");
+                ui.text_edit_singleline(&mut self.settings.export_dir);
+            });
+            ui.horizontal_wrapped(|ui| {
+                if ui.button("Export curves CSV").on_hover_text("One file per estimator, the CLI's columns").clicked() {
+                    let dir = std::path::PathBuf::from(&self.settings.export_dir);
+                    let msg = match export::write_curves(&dir, &self.results, self.mc.as_deref()) {
+                        Ok(files) => format!("Wrote {} CSV files to {}", files.len(), dir.display()),
+                        Err(e) => format!("Export failed: {e}"),
+                    };
+                    self.messages.push(msg);
+                }
+                if ui.button("Save PNG").on_hover_text("A picture of the window").clicked() {
+                    let path = std::path::PathBuf::from(&self.settings.export_dir).join("svme-lab.png");
+                    let inbox = self.inbox.clone();
+                    let ctx = ui.ctx().clone();
+                    let callback = egui::ScreenshotCallback::new(move |image| {
+                        let msg = match export::write_png(&path, &image) {
+                            Ok(()) => format!("Saved {}", path.display()),
+                            Err(e) => format!("PNG failed: {e}"),
+                        };
+                        if let Ok(mut m) = inbox.lock() {
+                            m.push(msg);
+                        }
+                        ctx.request_repaint();
+                    });
+                    ui.ctx().send_viewport_cmd(egui::ViewportCommand::Screenshot(callback));
+                }
+            });
+            ui.horizontal(|ui| {
+                ui.label("Scenario file");
+                ui.text_edit_singleline(&mut self.scenario_path);
+            });
+            ui.horizontal(|ui| {
+                if ui.button("Save scenario").clicked() {
+                    let path = std::path::PathBuf::from(&self.scenario_path);
+                    let msg = match export::write_scenario(&path, &self.settings.scenario) {
+                        Ok(()) => format!("Saved {}", path.display()),
+                        Err(e) => format!("Save failed: {e}"),
+                    };
+                    self.messages.push(msg);
+                }
+                if ui.button("Open scenario").on_hover_text("Or drop a JSON file on the window").clicked() {
+                    let path = std::path::PathBuf::from(&self.scenario_path);
+                    self.open_scenario(&path);
+                }
+            });
+        }
+        #[cfg(target_arch = "wasm32")]
+        ui.weak("Files are available in the desktop app.");
+    }
+
+    /// Loads a scenario file; a bad one changes nothing and says which field is wrong.
+    pub fn open_scenario(&mut self, path: &std::path::Path) {
+        match export::read_scenario(path) {
+            Ok(s) => {
+                self.settings.scenario = s;
+                self.reset_view = true;
+                self.messages.push(format!("Opened {}", path.display()));
+            }
+            Err(e) => self.messages.push(format!("Not loaded: {e}")),
+        }
+    }
+
+    fn handle_dropped_files(&mut self, ctx: &egui::Context) {
+        let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path().to_path_buf())
+                .filter(|p| !p.as_os_str().is_empty())
+                .collect()
+        });
+        for path in dropped {
+            self.open_scenario(&path);
+        }
+    }
+
+    /// Messages from work finished elsewhere (the screenshot callback).
+    fn drain_inbox(&mut self) {
+        if let Ok(mut m) = self.inbox.lock() {
+            self.messages.append(&mut m);
+        }
+    }
+}
+
+/// The settings that the computed results depend on.
+fn compute_key(s: &Settings) -> Settings {
+    Settings {
+        scenario: s.scenario.clone(),
+        enabled: s.enabled,
+        mc_runs: s.mc_runs,
+        highlighted_run: s.highlighted_run,
+        ..Settings::default()
+    }
+}
+
+/// The settings that the plotted series depend on (besides the results).
+fn series_key(s: &Settings) -> Settings {
+    Settings { normalised: s.normalised, ..compute_key(s) }
+}
+
+impl eframe::App for SvmeApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.ui_root(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        storage.set_string(STORAGE_KEY, self.settings.to_json());
+    }
+}

@@ -1,0 +1,230 @@
+//! Plot-ready series, built from [`Results`] when the results or the display options
+//! change (not on every frame).
+
+use egui_plot::PlotPoint;
+
+use super::results::Results;
+use super::settings::Settings;
+use crate::analysis::exact::CurvePoint;
+use crate::analysis::monte_carlo::McResult;
+use crate::estimate::EstimatorKind;
+use crate::estimate::filter::Sym2;
+
+/// Most points of a plotted line.
+const MAX_LINE_POINTS: usize = 3000;
+
+/// The three components of one quantity of one estimator.
+#[derive(Clone, Debug, Default)]
+pub struct Components {
+    /// SVME-induced (RMS, or signed per unit ΔUmax in normalised mode).
+    pub svme: Vec<PlotPoint>,
+    /// White-noise-induced RMS.
+    pub noise: Vec<PlotPoint>,
+    /// Total RMS.
+    pub total: Vec<PlotPoint>,
+}
+
+/// The four error plots of one estimator.
+#[derive(Clone, Debug, Default)]
+pub struct EstimatorSeries {
+    /// The estimator.
+    pub kind: Option<EstimatorKind>,
+    /// Position at epoch 0.
+    pub pos0: Components,
+    /// Position at the current time.
+    pub posn: Components,
+    /// Velocity.
+    pub vel: Components,
+    /// Cross term (position at epoch 0 × velocity).
+    pub cross: Components,
+}
+
+/// Monte Carlo overlay of one estimator.
+#[derive(Clone, Debug, Default)]
+pub struct McSeries {
+    /// The estimator.
+    pub kind: Option<EstimatorKind>,
+    /// Time axis of the bands.
+    pub t: Vec<f64>,
+    /// RMS position error markers.
+    pub pos: Vec<PlotPoint>,
+    /// 95 % limits of the RMS position error.
+    pub pos_lo: Vec<f64>,
+    /// Upper limit.
+    pub pos_hi: Vec<f64>,
+    /// RMS velocity error markers.
+    pub vel: Vec<PlotPoint>,
+    /// 95 % limits of the RMS velocity error.
+    pub vel_lo: Vec<f64>,
+    /// Upper limit.
+    pub vel_hi: Vec<f64>,
+    /// log₁₀ of the mean NEES.
+    pub nees: Vec<PlotPoint>,
+    /// log₁₀ of the χ² limits of the mean NEES.
+    pub nees_lo: Vec<f64>,
+    /// Upper limit.
+    pub nees_hi: Vec<f64>,
+}
+
+/// Axis scaling of the error view.
+#[derive(Clone, Copy, Debug)]
+pub struct Scale {
+    /// Divides time.
+    pub t: f64,
+    /// Divides positions.
+    pub pos: f64,
+    /// Divides velocities.
+    pub vel: f64,
+    /// Multiplies the cross term.
+    pub cross: f64,
+    /// Normalised mode is on.
+    pub normalised: bool,
+}
+
+impl Scale {
+    /// The scaling for the settings (normalised mode needs `σ_am > 0`).
+    pub fn of(settings: &Settings, results: &Results) -> Self {
+        let s = &results.scenario;
+        if settings.normalised && s.sigma_am > 0.0 {
+            Self { t: s.tn_s, pos: s.sigma_am, vel: s.sigma_am / s.tn_s, cross: 10.0 * s.tn_s / (s.sigma_am * s.sigma_am), normalised: true }
+        } else {
+            Self { t: 1.0, pos: 1.0, vel: 1.0, cross: 1.0, normalised: false }
+        }
+    }
+}
+
+/// Every series of the error view.
+#[derive(Clone, Debug, Default)]
+pub struct ErrorSeries {
+    /// Per enabled estimator.
+    pub estimators: Vec<EstimatorSeries>,
+    /// The paper's continuous fixed-sample SVME curve: epoch-0 position, current position, velocity, cross.
+    pub paper: [Vec<PlotPoint>; 4],
+    /// Monte Carlo overlays.
+    pub mc: Vec<McSeries>,
+}
+
+fn stride(n: usize) -> usize {
+    n.div_ceil(MAX_LINE_POINTS).max(1)
+}
+
+fn rms(var: f64) -> f64 {
+    var.max(0.0).sqrt()
+}
+
+fn components(points: &[CurvePoint], sc: Scale, sigma_am: f64, pick: impl Fn(&CurvePoint) -> (f64, Sym2, Sym2, usize)) -> Components {
+    let step = stride(points.len());
+    let mut c = Components::default();
+    let tail = if points.len() % step == 1 || step == 1 { None } else { points.last() };
+    for p in points.iter().step_by(step).chain(tail) {
+        let x = p.t_s / sc.t;
+        let (signed, svme, noise, which) = pick(p);
+        let (svme_v, noise_v, total_v) = match which {
+            0 => (svme.p11, noise.p11, svme.p11 + noise.p11),
+            1 => (svme.p22, noise.p22, svme.p22 + noise.p22),
+            _ => (svme.p12, noise.p12, svme.p12 + noise.p12),
+        };
+        let div = match which {
+            0 => sc.pos,
+            1 => sc.vel,
+            _ => 1.0 / sc.cross,
+        };
+        let (a, b, t) = if which == 2 {
+            (svme_v / div, noise_v / div, total_v / div)
+        } else {
+            (rms(svme_v) / div, rms(noise_v) / div, rms(total_v) / div)
+        };
+        // Normalised mode shows the SVME part signed, per unit ΔUmax, as in Fig. 3.
+        let a = if sc.normalised && which != 2 { signed * sigma_am / div } else { a };
+        c.svme.push(PlotPoint::new(x, a));
+        c.noise.push(PlotPoint::new(x, b));
+        c.total.push(PlotPoint::new(x, t));
+    }
+    c
+}
+
+/// Builds the error view's series.
+pub fn error_series(settings: &Settings, results: &Results, mc: Option<&[McResult]>) -> ErrorSeries {
+    let sc = Scale::of(settings, results);
+    let s = &results.scenario;
+    let sig = s.sigma_am;
+    let estimators = results
+        .curves
+        .iter()
+        .map(|c| {
+            let pts = &c.points;
+            EstimatorSeries {
+                kind: Some(c.kind),
+                pos0: components(pts, sc, sig, |p| (p.e0, p.svme_psi0, p.noise_psi0(), 0)),
+                posn: components(pts, sc, sig, |p| (p.en, p.svme_psin, p.noise_psin, 0)),
+                vel: components(pts, sc, sig, |p| (p.v, p.svme_psin, p.noise_psin, 1)),
+                cross: components(pts, sc, sig, |p| (0.0, p.svme_psi0, p.noise_psi0(), 2)),
+            }
+        })
+        .collect();
+    let mut paper: [Vec<PlotPoint>; 4] = Default::default();
+    for &(t, cf) in &results.closed {
+        let x = t / sc.t;
+        let (e0, en, v) = if sc.normalised {
+            (cf.e0 * sig / sc.pos, cf.en * sig / sc.pos, cf.v * sig / sc.vel)
+        } else {
+            ((cf.e0 * sig).abs(), (cf.en * sig).abs(), (cf.v * sig).abs())
+        };
+        paper[0].push(PlotPoint::new(x, e0));
+        paper[1].push(PlotPoint::new(x, en));
+        paper[2].push(PlotPoint::new(x, v));
+        paper[3].push(PlotPoint::new(x, cf.psi0.p12 * sig * sig * sc.cross));
+    }
+    let mc = mc
+        .unwrap_or_default()
+        .iter()
+        .map(|r| {
+            let step = r.points.len().div_ceil(60).max(1);
+            let mut m = McSeries { kind: Some(r.kind), ..McSeries::default() };
+            for p in &r.points {
+                m.t.push(p.t_s / sc.t);
+                m.pos_lo.push(p.rms_pos_lo / sc.pos);
+                m.pos_hi.push(p.rms_pos_hi / sc.pos);
+                m.vel_lo.push(p.rms_vel_lo / sc.vel);
+                m.vel_hi.push(p.rms_vel_hi / sc.vel);
+                m.nees_lo.push(p.nees_lo.log10());
+                m.nees_hi.push(p.nees_hi.log10());
+                m.nees.push(PlotPoint::new(p.t_s / sc.t, p.nees.max(1e-12).log10()));
+            }
+            for p in r.points.iter().step_by(step) {
+                m.pos.push(PlotPoint::new(p.t_s / sc.t, p.rms_pos / sc.pos));
+                m.vel.push(PlotPoint::new(p.t_s / sc.t, p.rms_vel / sc.vel));
+            }
+            m
+        })
+        .collect();
+    ErrorSeries { estimators, paper, mc }
+}
+
+/// Series of the tracks view.
+#[derive(Clone, Debug, Default)]
+pub struct TrackSeries {
+    /// True coordinate.
+    pub truth: Vec<PlotPoint>,
+    /// Truth + SVME.
+    pub biased: Vec<PlotPoint>,
+    /// Measurements (decimated).
+    pub measurements: Vec<PlotPoint>,
+    /// SVME alone (for the error plot).
+    pub svme: Vec<PlotPoint>,
+}
+
+/// Builds the truth, the biased truth and the measurements of the highlighted run.
+pub fn track_series(results: &Results) -> TrackSeries {
+    let tr = &results.track;
+    let step = stride(tr.t_s.len());
+    let mut ts = TrackSeries::default();
+    for i in (0..tr.t_s.len()).step_by(step) {
+        let t = tr.t_s[i];
+        ts.truth.push(PlotPoint::new(t, tr.truth[i]));
+        ts.biased.push(PlotPoint::new(t, tr.truth[i] + tr.svme[i]));
+        ts.svme.push(PlotPoint::new(t, tr.svme[i]));
+        ts.measurements.push(PlotPoint::new(t, tr.z[i]));
+    }
+    ts
+}

@@ -1,0 +1,92 @@
+//! What the app remembers between sessions: the scenario and the view layout.
+
+use serde::{Deserialize, Serialize};
+
+use crate::estimate::EstimatorKind;
+use crate::model::{Calibration, Scenario};
+
+/// Which view fills the central area.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum View {
+    /// Tracks, measurements and estimates over time, with the errors of one run.
+    Tracks,
+    /// Error components over tracking time: closed forms, exact curves, Monte Carlo, NEES.
+    Errors,
+}
+
+/// The app's persistent settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Which estimators are shown, in [`EstimatorKind::ALL`] order.
+    pub enabled: [bool; 6],
+    /// Calibration settings, kept while calibration is off.
+    pub calibration: Calibration,
+    /// Monte Carlo runs (0 = none).
+    pub mc_runs: usize,
+    /// The run shown in the tracks view.
+    pub highlighted_run: u64,
+    /// The central view.
+    pub view: View,
+    /// Normalised axes (÷ σ_am, ÷ σ_am/Tn, time as t/Tn), as in the paper's Fig. 3.
+    pub normalised: bool,
+    /// Show the SVME-induced components.
+    pub show_svme: bool,
+    /// Show the white-noise-induced components.
+    pub show_noise: bool,
+    /// Show the totals.
+    pub show_total: bool,
+    /// Show the paper's continuous curve.
+    pub show_paper: bool,
+    /// Time cursor of the tracks view, s.
+    pub cursor_s: f64,
+    /// Folder that exports are written to (desktop).
+    pub export_dir: String,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            scenario: Scenario { u0: 0.0, u_dot: 0.2, sigma_n: 0.3, ..Scenario::default() },
+            enabled: [true, true, true, false, true, true],
+            calibration: Calibration::default(),
+            mc_runs: 200,
+            highlighted_run: 0,
+            view: View::Errors,
+            normalised: false,
+            show_svme: true,
+            show_noise: true,
+            show_total: true,
+            show_paper: true,
+            cursor_s: 30.0,
+            export_dir: ".".to_owned(),
+        }
+    }
+}
+
+impl Settings {
+    /// The enabled estimators, in display order.
+    pub fn enabled_kinds(&self) -> Vec<EstimatorKind> {
+        EstimatorKind::ALL.into_iter().zip(self.enabled).filter(|(_, on)| *on).map(|(k, _)| k).collect()
+    }
+
+    /// Is `kind` shown?
+    pub fn is_enabled(&self, kind: EstimatorKind) -> bool {
+        EstimatorKind::ALL.iter().position(|&k| k == kind).and_then(|i| self.enabled.get(i).copied()).unwrap_or(false)
+    }
+
+    /// Parses saved settings and checks the scenario in them.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let s: Self = serde_path_to_error::deserialize(de).map_err(|e| format!("{}: {}", e.path(), e.inner()))?;
+        s.scenario.validate().map_err(|e| e.to_string())?;
+        Ok(s)
+    }
+
+    /// As JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
+}

@@ -1,0 +1,39 @@
+//! Colours and labels shared by the views.
+
+use egui::Color32;
+
+use crate::estimate::EstimatorKind;
+
+/// The colour of an estimator, the same in every view.
+pub fn colour(kind: EstimatorKind) -> Color32 {
+    match kind {
+        EstimatorKind::FixedSample => Color32::from_rgb(0x1f, 0x77, 0xb4),
+        EstimatorKind::Recursive => Color32::from_rgb(0xff, 0x7f, 0x0e),
+        EstimatorKind::MemoryLimited => Color32::from_rgb(0x2c, 0xa0, 0x2c),
+        EstimatorKind::Kalman => Color32::from_rgb(0xd6, 0x27, 0x28),
+        EstimatorKind::Augmented => Color32::from_rgb(0x94, 0x67, 0xbd),
+        EstimatorKind::Consider => Color32::from_rgb(0x8c, 0x56, 0x4b),
+    }
+}
+
+/// Short legend name of an estimator.
+pub fn short(kind: EstimatorKind) -> &'static str {
+    match kind {
+        EstimatorKind::FixedSample => "fixed sample",
+        EstimatorKind::Recursive => "recursive",
+        EstimatorKind::MemoryLimited => "memory-limited",
+        EstimatorKind::Kalman => "Kalman q",
+        EstimatorKind::Augmented => "augmented",
+        EstimatorKind::Consider => "consider",
+    }
+}
+
+/// Colour of the truth and of the paper's curves.
+pub fn ink(dark: bool) -> Color32 {
+    if dark { Color32::from_gray(230) } else { Color32::from_gray(20) }
+}
+
+/// Colour of the SVME itself.
+pub const SVME: Color32 = Color32::from_rgb(0xe3, 0x77, 0xc2);
+/// Colour of measurement points.
+pub const MEASUREMENT: Color32 = Color32::from_rgb(0x7f, 0x7f, 0x7f);

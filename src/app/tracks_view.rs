@@ -1,0 +1,177 @@
+//! The tracks view: truth, measurements, the SVME, the estimates as they evolve, faded
+//! Monte Carlo tracks, a time cursor; under it the errors of the highlighted run with
+//! ±1σ and ±2σ bands from the exact covariance.
+
+use egui::{Id, Ui};
+use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoint, PlotPoints, Points, VLine};
+
+use super::results::Results;
+use super::series::TrackSeries;
+use super::settings::Settings;
+use super::style;
+use crate::estimate::EstimatorKind;
+
+/// Cursor state that is not saved.
+#[derive(Default)]
+pub struct Playback {
+    /// Playing the cursor forward.
+    pub playing: bool,
+}
+
+/// Draws the view. `dt_s` is the time since the last frame (for playback).
+pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSeries, play: &mut Playback, dt_s: f64, reset_view: bool) {
+    let s = &res.scenario;
+    let n = res.track.t_s.len();
+    let t_end = res.track.t_s.last().copied().unwrap_or(0.0);
+    ui.horizontal(|ui| {
+        let label = if play.playing { "⏸ Pause" } else { "▶ Play" };
+        if ui.button(label).on_hover_text("Watch the filters track, sample by sample (whole track in 12 s)").clicked() {
+            if !play.playing && st.cursor_s >= t_end {
+                st.cursor_s = 0.0;
+            }
+            play.playing = !play.playing;
+        }
+        ui.add(egui::Slider::new(&mut st.cursor_s, 0.0..=t_end.max(1e-9)).text("Time cursor (s)"))
+            .on_hover_text("Drag to move through the track");
+    });
+    if play.playing {
+        st.cursor_s += dt_s * t_end / 12.0;
+        if st.cursor_s >= t_end {
+            st.cursor_s = t_end;
+            play.playing = false;
+        }
+        ui.ctx().request_repaint();
+    }
+    st.cursor_s = st.cursor_s.clamp(0.0, t_end);
+    // Sample at or before the cursor (estimates exist from sample 1).
+    let k = ((st.cursor_s * s.rate_hz + 1e-9).floor() as usize).clamp(1, n.saturating_sub(1).max(1));
+    let t_k = s.t_s(k);
+
+    readout_ui(ui, res, k);
+
+    let avail = ui.available_size();
+    let h_top = (avail.y * 0.55).max(150.0);
+    let link = Id::unique("track-time-axis");
+    let mut top = Plot::new("tracks")
+        .height(h_top)
+        .legend(Legend::default())
+        .link_axis(link, [true, false])
+        .x_axis_label("time t (s)")
+        .y_axis_label("coordinate U (u)")
+        .label_formatter(|h| hover(h, "u"));
+    if reset_view {
+        top = top.reset();
+    }
+    let dark = ui.visuals().dark_mode;
+    top.show(ui, |pu| {
+        for faded in &res.faded {
+            for est in faded {
+                let col = style::colour(est.kind).gamma_multiply(0.25);
+                let pts = positions(&res.track.t_s, &est.values, n);
+                pu.line(Line::new("Monte Carlo tracks (faded)", PlotPoints::from(pts)).color(col).width(1.0).allow_hover(false));
+            }
+        }
+        pu.add(Points::new("measurements z", PlotPoints::Borrowed(&ser.measurements)).color(style::MEASUREMENT).radius(1.5));
+        pu.line(Line::new("truth U(t)", PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
+        pu.line(Line::new("truth + SVME", PlotPoints::Borrowed(&ser.biased)).color(style::SVME).style(LineStyle::dashed_loose()));
+        for est in &res.estimates {
+            let col = style::colour(est.kind);
+            if est.kind == EstimatorKind::FixedSample {
+                // The line fitted over [0, t_k].
+                if let Some(&[u, v]) = est.values.get(k - 1) {
+                    let line = vec![[0.0, u - v * t_k], [t_k, u]];
+                    pu.line(Line::new("fixed-sample line over [0, t]", PlotPoints::from(line)).color(col).width(2.0));
+                }
+            } else {
+                let pts = positions(&res.track.t_s, &est.values, k + 1);
+                pu.line(Line::new(style::short(est.kind), PlotPoints::from(pts)).color(col).width(2.0));
+            }
+        }
+        pu.add(VLine::new("cursor", t_k).color(style::ink(dark).gamma_multiply(0.5)));
+    });
+
+    ui.label(egui::RichText::new("Position error of this run (estimate − truth), with ±1σ and ±2σ bands of the exact total covariance").strong());
+    let mut bottom = Plot::new("track-errors")
+        .legend(Legend::default())
+        .link_axis(link, [true, false])
+        .x_axis_label("time t (s)")
+        .y_axis_label("position error (u)")
+        .label_formatter(|h| hover(h, "u"));
+    if reset_view {
+        bottom = bottom.reset();
+    }
+    bottom.show(ui, |pu| {
+        pu.line(Line::new("SVME ΔU(t)", PlotPoints::Borrowed(&ser.svme)).color(style::SVME).style(LineStyle::dashed_loose()));
+        for (est, curves) in res.estimates.iter().zip(&res.curves) {
+            let col = style::colour(est.kind);
+            let step = (curves.points.len() / 1500).max(1);
+            let (mut t, mut s1, mut s1n, mut s2, mut s2n) = (vec![], vec![], vec![], vec![], vec![]);
+            for p in curves.points.iter().step_by(step) {
+                let sd = p.total_psin().p11.max(0.0).sqrt();
+                t.push(p.t_s);
+                s1.push(sd);
+                s1n.push(-sd);
+                s2.push(2.0 * sd);
+                s2n.push(-2.0 * sd);
+            }
+            let name = style::short(est.kind);
+            pu.add(FilledArea::new(format!("{name}: ±2σ"), &t, &s2n, &s2).fill_color(col.gamma_multiply(0.08)));
+            pu.add(FilledArea::new(format!("{name}: ±1σ"), &t, &s1n, &s1).fill_color(col.gamma_multiply(0.16)));
+            let errs: Vec<[f64; 2]> = est
+                .values
+                .iter()
+                .enumerate()
+                .step_by(step)
+                .filter_map(|(j, v)| Some([*res.track.t_s.get(j + 1)?, v[0] - res.track.truth.get(j + 1)?]))
+                .collect();
+            pu.line(Line::new(format!("{name}: error"), PlotPoints::from(errs)).color(col).width(1.5));
+        }
+        pu.add(VLine::new("cursor", t_k).color(style::ink(dark).gamma_multiply(0.5)));
+    });
+}
+
+/// `[t, Û]` of the estimates up to sample `upto` (exclusive), decimated.
+fn positions(t_s: &[f64], values: &[[f64; 2]], upto: usize) -> Vec<[f64; 2]> {
+    let m = upto.saturating_sub(1).min(values.len());
+    let step = (m / 1500).max(1);
+    values[..m].iter().enumerate().step_by(step).filter_map(|(j, v)| Some([*t_s.get(j + 1)?, v[0]])).collect()
+}
+
+fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
+    let s = &res.scenario;
+    let truth = res.track.truth.get(k).copied().unwrap_or(0.0);
+    egui::Grid::new("readout").striped(true).show(ui, |ui| {
+        ui.strong(format!("at t = {:.3} s", s.t_s(k)));
+        ui.strong("Û (u)");
+        ui.strong("error (u)");
+        ui.strong("±1σ exact (u)");
+        ui.strong("U̇̂ (u/s)");
+        ui.strong("error (u/s)");
+        ui.end_row();
+        ui.label("truth");
+        ui.label(format!("{truth:.4}"));
+        ui.label("");
+        ui.label("");
+        ui.label(format!("{:.4}", s.u_dot));
+        ui.end_row();
+        for (est, curves) in res.estimates.iter().zip(&res.curves) {
+            let Some(&[u, v]) = est.values.get(k - 1) else { continue };
+            let sd = curves.points.get(k - 1).map_or(0.0, |p| p.total_psin().p11.max(0.0).sqrt());
+            ui.colored_label(style::colour(est.kind), style::short(est.kind));
+            ui.label(format!("{u:.4}"));
+            ui.label(format!("{:+.4}", u - truth));
+            ui.label(format!("{sd:.4}"));
+            ui.label(format!("{v:.5}"));
+            ui.label(format!("{:+.5}", v - s.u_dot));
+            ui.end_row();
+        }
+    });
+}
+
+fn hover(h: &egui_plot::HoverPosition<'_>, unit: &str) -> Option<String> {
+    let (name, p): (&str, PlotPoint) = match h {
+        egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (plot_name, *position),
+        egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
+    };
+    Some(format!("{name}\nt = {:.3} s\n{:.4} {unit}", p.x, p.y))
+}
