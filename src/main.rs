@@ -17,7 +17,10 @@ fn open_app() {
     let result = eframe::run_native(
         "SVME Lab",
         options,
-        Box::new(|cc| Ok(Box::new(svme_lab::app::SvmeApp::from_storage(cc.storage)))),
+        Box::new(|cc| {
+            svme_lab::app::fonts::install(&cc.egui_ctx);
+            Ok(Box::new(svme_lab::app::SvmeApp::from_storage(cc.storage)))
+        }),
     );
     if let Err(e) = result {
         eprintln!("error: cannot open the app window: {e}");

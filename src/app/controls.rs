@@ -71,13 +71,15 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
         }
     });
     ui.horizontal(|ui| {
-        ui.label("True start U0 (u)");
+        let label = ui.label("True start U0 (u)");
         ui.add(egui::DragValue::new(&mut sc.u0).speed(0.1).range(-1e6..=1e6))
+            .labelled_by(label.id)
             .on_hover_text("True coordinate at t = 0, −1e6 … 1e6 u");
     });
     ui.horizontal(|ui| {
-        ui.label("True rate U̇ (u/s)");
+        let label = ui.label("True rate U̇ (u/s)");
         ui.add(egui::DragValue::new(&mut sc.u_dot).speed(0.01).range(-1e4..=1e4))
+            .labelled_by(label.id)
             .on_hover_text("True rate of the coordinate, −1e4 … 1e4 u/s");
     });
 
@@ -118,15 +120,16 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
     ui.add(Slider::new(&mut st.mc_runs, 0..=10_000).logarithmic(true).text("Runs"))
         .on_hover_text("Simulated tracks for the statistics, 0 … 10 000 (large runs go to the background)");
     ui.horizontal(|ui| {
-        ui.label("Seed");
-        ui.add(egui::DragValue::new(&mut st.scenario.seed)).on_hover_text("Seed of the random stream");
-        if ui.button("🎲 Re-roll").on_hover_text("A new seed").clicked() {
+        let label = ui.label("Seed");
+        ui.add(egui::DragValue::new(&mut st.scenario.seed)).labelled_by(label.id).on_hover_text("Seed of the random stream");
+        if ui.button("Re-roll").on_hover_text("A new seed").clicked() {
             st.scenario.seed = st.scenario.seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407) >> 16;
         }
     });
     ui.horizontal(|ui| {
-        ui.label("Highlighted run");
+        let label = ui.label("Highlighted run");
         ui.add(egui::DragValue::new(&mut st.highlighted_run).range(0..=1_000_000))
+            .labelled_by(label.id)
             .on_hover_text("Which simulated track the tracks view shows");
     });
     actions

@@ -2,7 +2,7 @@
 //! continuous curve, the exact discrete curves, Monte Carlo and NEES.
 
 use egui::{Id, Ui};
-use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, Points};
+use egui_plot::{Corner, FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, Points};
 
 use super::series::{Components, ErrorSeries, Scale};
 use super::settings::Settings;
@@ -50,6 +50,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
         ui.checkbox(&mut settings.normalised, "Normalised (Fig. 3)")
             .on_hover_text("Divide by σ_am, σ_am/Tn; time as t/Tn; the SVME part signed per unit ΔUmax");
     });
+    ui.weak("Solid: total · dashed: SVME part · dotted: noise part · dots and band: Monte Carlo RMS with 95 % limits · white/black: the paper's continuous formula. Click a legend entry to hide an estimator.");
     let x_label = if sc.normalised { "t / Tn" } else { "tracking time t (s)" };
     let avail = ui.available_size();
     let plot_h = ((avail.y - 40.0) / 3.0).max(120.0);
@@ -63,10 +64,12 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                 ui.vertical(|ui| {
                     let (title, unit) = titles(q, sc);
                     ui.label(egui::RichText::new(title).strong());
+                    let [lo, hi] = y_range(series, settings, q);
                     let mut plot = Plot::new(("errors", q as u8))
                         .width(plot_w)
                         .height(plot_h)
-                        .legend(Legend::default())
+                        .legend(legend())
+                        .default_y_bounds(lo, hi)
                         .link_axis(link, [true, false])
                         .link_cursor(link, [true, false])
                         .x_axis_label(x_label)
@@ -80,21 +83,24 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                             let Some(kind) = es.kind else { continue };
                             let c = pick(es, q);
                             let col = style::colour(kind);
+                            // One legend entry per estimator: the line style tells the component.
                             let name = style::short(kind);
                             if settings.show_total {
-                                pu.line(Line::new(format!("{name}: total"), PlotPoints::Borrowed(&c.total)).color(col).width(2.0));
+                                pu.line(Line::new(name, PlotPoints::Borrowed(&c.total)).color(col).width(2.0));
                             }
                             if settings.show_svme {
                                 pu.line(
-                                    Line::new(format!("{name}: SVME"), PlotPoints::Borrowed(&c.svme))
+                                    Line::new(name, PlotPoints::Borrowed(&c.svme))
                                         .color(col)
+                                        .width(1.5)
                                         .style(LineStyle::dashed_loose()),
                                 );
                             }
                             if settings.show_noise {
                                 pu.line(
-                                    Line::new(format!("{name}: noise"), PlotPoints::Borrowed(&c.noise))
+                                    Line::new(name, PlotPoints::Borrowed(&c.noise))
                                         .color(col)
+                                        .width(1.5)
                                         .style(LineStyle::dotted_dense()),
                                 );
                             }
@@ -108,7 +114,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                             };
                             if !paper.is_empty() {
                                 pu.line(
-                                    Line::new("paper, continuous (SVME)", PlotPoints::Borrowed(paper))
+                                    Line::new("paper (continuous, SVME)", PlotPoints::Borrowed(paper))
                                         .color(style::ink(dark))
                                         .width(1.5),
                                 );
@@ -122,8 +128,8 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                                     Quantity::PosN => (&m.pos, &m.pos_lo, &m.pos_hi),
                                     _ => (&m.vel, &m.vel_lo, &m.vel_hi),
                                 };
-                                let name = format!("{}: Monte Carlo RMS, 95 %", style::short(kind));
-                                pu.add(FilledArea::new(&name, &m.t, lo, hi).fill_color(col.gamma_multiply(0.18)));
+                                let name = style::short(kind);
+                                pu.add(FilledArea::new("", &m.t, lo, hi).fill_color(col.gamma_multiply(0.18)));
                                 pu.add(Points::new(name, PlotPoints::Borrowed(pts)).color(col).radius(2.5));
                             }
                         }
@@ -135,11 +141,12 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
     ui.label(egui::RichText::new("Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator").strong());
     let mut plot = Plot::new("nees")
         .height(plot_h - 10.0)
-        .legend(Legend::default())
+        .legend(legend())
+        .y_axis_formatter(|mark, _| format_pow10(mark.value))
         .link_axis(link, [true, false])
         .x_axis_label(x_label)
-        .y_axis_label("NEES (log₁₀)")
-        .label_formatter(move |h| hover(h, x_label, "log₁₀ NEES"));
+        .y_axis_label("mean NEES (log scale)")
+        .label_formatter(move |h| nees_hover(h, x_label));
     if reset_view {
         plot = plot.reset();
     }
@@ -151,7 +158,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                 FilledArea::new("χ² 95 % band", &m.t, &m.nees_lo, &m.nees_hi)
                     .fill_color(egui::Color32::from_gray(128).gamma_multiply(0.25)),
             );
-            pu.line(Line::new(format!("{}: NEES", style::short(kind)), PlotPoints::Borrowed(&m.nees)).color(col).width(2.0));
+            pu.line(Line::new(style::short(kind), PlotPoints::Borrowed(&m.nees)).color(col).width(2.0));
         }
     });
     if series.mc.is_empty() {
@@ -165,4 +172,53 @@ fn hover(h: &egui_plot::HoverPosition<'_>, x_label: &str, unit: &str) -> Option<
         egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
     };
     Some(format!("{name}\n{x_label} = {:.4}\n{:.5} {unit}", p.x, p.y))
+}
+
+fn legend() -> Legend {
+    Legend::default().position(Corner::RightTop).background_alpha(0.75).text_style(egui::TextStyle::Small)
+}
+
+/// The y range of a plot from the visible curves, with a margin.
+fn y_range(series: &ErrorSeries, settings: &Settings, q: Quantity) -> [f64; 2] {
+    let mut r = [f64::INFINITY, f64::NEG_INFINITY];
+    let mut take = |x: [f64; 2]| {
+        r = [r[0].min(x[0]), r[1].max(x[1])];
+    };
+    for es in &series.estimators {
+        let c = pick(es, q);
+        for (on, range) in [settings.show_svme, settings.show_noise, settings.show_total].into_iter().zip(c.range) {
+            if on {
+                take(range);
+            }
+        }
+    }
+    if settings.show_paper {
+        let i = match q {
+            Quantity::Pos0 => 0,
+            Quantity::PosN => 1,
+            Quantity::Vel => 2,
+            Quantity::Cross => 3,
+        };
+        let t_end = series.paper[i].last().map_or(0.0, |p| p.x);
+        take(super::series::range_after(&series.paper[i], 0.04 * t_end));
+    }
+    if !(r[0].is_finite() && r[1].is_finite()) {
+        return [0.0, 1.0];
+    }
+    let lo = r[0].min(0.0);
+    let span = (r[1] - lo).max(1e-12);
+    [lo - 0.05 * span, r[1] + 0.08 * span]
+}
+
+fn format_pow10(log_value: f64) -> String {
+    let v = 10f64.powf(log_value);
+    if (0.01..1e4).contains(&v) { format!("{v:.3}").trim_end_matches('0').trim_end_matches('.').to_owned() } else { format!("{v:.1e}") }
+}
+
+fn nees_hover(h: &egui_plot::HoverPosition<'_>, x_label: &str) -> Option<String> {
+    let (name, p) = match h {
+        egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
+        egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
+    };
+    Some(format!("{name}\n{x_label} = {:.4}\nmean NEES = {}", p.x, format_pow10(p.y)))
 }

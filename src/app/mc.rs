@@ -12,6 +12,7 @@ use std::sync::{
 };
 
 /// A Monte Carlo in progress.
+#[derive(Default)]
 pub struct McRunner {
     generation: u64,
     total_runs: usize,
@@ -26,19 +27,6 @@ struct Worker {
     cancel: Arc<AtomicBool>,
     done: Arc<AtomicUsize>,
     result: mpsc::Receiver<Vec<McResult>>,
-}
-
-impl Default for McRunner {
-    fn default() -> Self {
-        Self {
-            generation: 0,
-            total_runs: 0,
-            #[cfg(not(target_arch = "wasm32"))]
-            worker: None,
-            #[cfg(target_arch = "wasm32")]
-            jobs: None,
-        }
-    }
 }
 
 impl McRunner {

@@ -4,6 +4,7 @@
 mod controls;
 mod errors_view;
 pub mod export;
+pub mod fonts;
 mod mc;
 mod presets;
 pub mod results;
@@ -192,7 +193,7 @@ impl SvmeApp {
             ui.selectable_value(&mut self.settings.view, View::Errors, "Error components")
                 .on_hover_text("SVME, noise and total errors over tracking time");
             ui.separator();
-            if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data").clicked() {
+            if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data (or double-click a plot)").clicked() {
                 self.reset_view = true;
             }
             ui.separator();
@@ -239,8 +240,8 @@ impl SvmeApp {
         #[cfg(not(target_arch = "wasm32"))]
         {
             ui.horizontal(|ui| {
-                ui.label("Export folder");
-                ui.text_edit_singleline(&mut self.settings.export_dir);
+                let label = ui.label("Export folder");
+                ui.text_edit_singleline(&mut self.settings.export_dir).labelled_by(label.id);
             });
             ui.horizontal_wrapped(|ui| {
                 if ui.button("Export curves CSV").on_hover_text("One file per estimator, the CLI's columns").clicked() {
@@ -269,8 +270,8 @@ impl SvmeApp {
                 }
             });
             ui.horizontal(|ui| {
-                ui.label("Scenario file");
-                ui.text_edit_singleline(&mut self.scenario_path);
+                let label = ui.label("Scenario file");
+                ui.text_edit_singleline(&mut self.scenario_path).labelled_by(label.id);
             });
             ui.horizontal(|ui| {
                 if ui.button("Save scenario").clicked() {

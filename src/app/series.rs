@@ -16,6 +16,9 @@ const MAX_LINE_POINTS: usize = 3000;
 /// The three components of one quantity of one estimator.
 #[derive(Clone, Debug, Default)]
 pub struct Components {
+    /// y range of each component `[svme, noise, total]` over the later 96 % of the time
+    /// axis (the noise part grows without bound as t → 0 and would flatten the rest).
+    pub range: [[f64; 2]; 3],
     /// SVME-induced (RMS, or signed per unit ΔUmax in normalised mode).
     pub svme: Vec<PlotPoint>,
     /// White-noise-induced RMS.
@@ -140,7 +143,17 @@ fn components(points: &[CurvePoint], sc: Scale, sigma_am: f64, pick: impl Fn(&Cu
         c.noise.push(PlotPoint::new(x, b));
         c.total.push(PlotPoint::new(x, t));
     }
+    let t_end = points.last().map_or(0.0, |p| p.t_s / sc.t);
+    c.range = [range_after(&c.svme, 0.04 * t_end), range_after(&c.noise, 0.04 * t_end), range_after(&c.total, 0.04 * t_end)];
     c
+}
+
+/// `[min, max]` of the finite y values at x ≥ `x_from` (empty: `[+∞, −∞]`).
+pub fn range_after(points: &[PlotPoint], x_from: f64) -> [f64; 2] {
+    points
+        .iter()
+        .filter(|p| p.x >= x_from && p.y.is_finite())
+        .fold([f64::INFINITY, f64::NEG_INFINITY], |[lo, hi], p| [lo.min(p.y), hi.max(p.y)])
 }
 
 /// Builds the error view's series.

@@ -24,7 +24,7 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
     let n = res.track.t_s.len();
     let t_end = res.track.t_s.last().copied().unwrap_or(0.0);
     ui.horizontal(|ui| {
-        let label = if play.playing { "⏸ Pause" } else { "▶ Play" };
+        let label = if play.playing { "■ Pause" } else { "▶ Play" };
         if ui.button(label).on_hover_text("Watch the filters track, sample by sample (whole track in 12 s)").clicked() {
             if !play.playing && st.cursor_s >= t_end {
                 st.cursor_s = 0.0;
@@ -54,7 +54,7 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
     let link = Id::unique("track-time-axis");
     let mut top = Plot::new("tracks")
         .height(h_top)
-        .legend(Legend::default())
+        .legend(Legend::default().position(egui_plot::Corner::LeftTop).background_alpha(0.75).text_style(egui::TextStyle::Small))
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
         .y_axis_label("coordinate U (u)")
@@ -66,33 +66,34 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
     top.show(ui, |pu| {
         for faded in &res.faded {
             for est in faded {
-                let col = style::colour(est.kind).gamma_multiply(0.25);
+                let col = style::colour(est.kind).gamma_multiply(0.15);
                 let pts = positions(&res.track.t_s, &est.values, n);
-                pu.line(Line::new("Monte Carlo tracks (faded)", PlotPoints::from(pts)).color(col).width(1.0).allow_hover(false));
+                pu.line(Line::new("other Monte Carlo runs", PlotPoints::from(pts)).color(col).width(1.0).allow_hover(false));
             }
         }
-        pu.add(Points::new("measurements z", PlotPoints::Borrowed(&ser.measurements)).color(style::MEASUREMENT).radius(1.5));
+        pu.add(Points::new("measurements z", PlotPoints::Borrowed(&ser.measurements)).color(style::MEASUREMENT).radius(1.2));
         pu.line(Line::new("truth U(t)", PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
-        pu.line(Line::new("truth + SVME", PlotPoints::Borrowed(&ser.biased)).color(style::SVME).style(LineStyle::dashed_loose()));
+        pu.line(Line::new("truth + SVME", PlotPoints::Borrowed(&ser.biased)).color(style::SVME).width(2.0).style(LineStyle::dashed_loose()));
         for est in &res.estimates {
             let col = style::colour(est.kind);
             if est.kind == EstimatorKind::FixedSample {
                 // The line fitted over [0, t_k].
                 if let Some(&[u, v]) = est.values.get(k - 1) {
                     let line = vec![[0.0, u - v * t_k], [t_k, u]];
-                    pu.line(Line::new("fixed-sample line over [0, t]", PlotPoints::from(line)).color(col).width(2.0));
+                    pu.line(Line::new(style::short(est.kind), PlotPoints::from(line)).color(col).width(2.5));
                 }
             } else {
                 let pts = positions(&res.track.t_s, &est.values, k + 1);
                 pu.line(Line::new(style::short(est.kind), PlotPoints::from(pts)).color(col).width(2.0));
             }
         }
-        pu.add(VLine::new("cursor", t_k).color(style::ink(dark).gamma_multiply(0.5)));
+        pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
 
     ui.label(egui::RichText::new("Position error of this run (estimate − truth), with ±1σ and ±2σ bands of the exact total covariance").strong());
+    ui.weak("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator.");
     let mut bottom = Plot::new("track-errors")
-        .legend(Legend::default())
+        .legend(Legend::default().position(egui_plot::Corner::LeftTop).background_alpha(0.75).text_style(egui::TextStyle::Small))
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
         .y_axis_label("position error (u)")
@@ -115,8 +116,6 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
                 s2n.push(-2.0 * sd);
             }
             let name = style::short(est.kind);
-            pu.add(FilledArea::new(format!("{name}: ±2σ"), &t, &s2n, &s2).fill_color(col.gamma_multiply(0.08)));
-            pu.add(FilledArea::new(format!("{name}: ±1σ"), &t, &s1n, &s1).fill_color(col.gamma_multiply(0.16)));
             let errs: Vec<[f64; 2]> = est
                 .values
                 .iter()
@@ -124,9 +123,13 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
                 .step_by(step)
                 .filter_map(|(j, v)| Some([*res.track.t_s.get(j + 1)?, v[0] - res.track.truth.get(j + 1)?]))
                 .collect();
-            pu.line(Line::new(format!("{name}: error"), PlotPoints::from(errs)).color(col).width(1.5));
+            pu.line(Line::new(name, PlotPoints::from(errs)).color(col).width(1.5));
+            // Every item of an estimator shares its name, so one legend entry toggles them all
+            // (the line first: the legend takes its colour from the first item).
+            pu.add(FilledArea::new(name, &t, &s2n, &s2).fill_color(col.gamma_multiply(0.06)));
+            pu.add(FilledArea::new(name, &t, &s1n, &s1).fill_color(col.gamma_multiply(0.12)));
         }
-        pu.add(VLine::new("cursor", t_k).color(style::ink(dark).gamma_multiply(0.5)));
+        pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
 }
 

@@ -1,0 +1,167 @@
+//! The app driven through AccessKit, as a user would: find controls by label, change them, look at the results.
+#![cfg(feature = "gui")]
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use svme_lab::app::settings::{Settings, View};
+use svme_lab::app::{PRESETS, SvmeApp};
+use svme_lab::estimate::EstimatorKind;
+
+fn harness(settings: Settings) -> Harness<'static, SvmeApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1000.0))
+        .with_context_setup(svme_lab::app::fonts::install)
+        .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
+    h.run_steps(3);
+    h
+}
+
+#[test]
+fn starts_with_every_control_labelled() {
+    let h = harness(Settings::default());
+    for label in [
+        "Tn (s)",
+        "σ_am (u)",
+        "Sample rate (Hz)",
+        "White noise σ_n (u)",
+        "Tracking time (s)",
+        "Memory n_max (samples)",
+        "Process noise q (u²/s³)",
+        "Runs",
+        "Calibration measurements",
+        "Reset to defaults",
+        "Tracks",
+        "Error components",
+    ] {
+        assert!(h.query_all_by_label(label).next().is_some(), "no control labelled {label}");
+    }
+    for kind in EstimatorKind::ALL {
+        let _ = h.get_by_label(kind.label());
+    }
+    assert!(!h.state().results.curves.is_empty());
+}
+
+#[test]
+fn changing_tn_changes_the_plotted_data() {
+    let mut h = harness(Settings::default());
+    let before: Vec<f64> = h.state().results.curves[0].points.iter().map(|p| p.en).collect();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "Tn (s)").set_value_accesskit(120.0);
+    h.run_steps(3);
+    assert_eq!(h.state().settings.scenario.tn_s, 120.0);
+    let after: Vec<f64> = h.state().results.curves[0].points.iter().map(|p| p.en).collect();
+    assert_ne!(before, after, "the curves must follow Tn");
+    // The paper's curve moved too: at t = 60 s it is now sin-based at t/Tn = 0.5.
+    let closed = &h.state().results.closed;
+    let last = closed.last().expect("closed form");
+    assert!((last.1.e0 - svme_lab::analysis::closed_form::sine_corrected(60.0, 120.0).e0).abs() < 1e-12);
+}
+
+#[test]
+fn each_preset_applies() {
+    for p in &PRESETS {
+        let mut h = harness(Settings::default());
+        h.get_by_label(p.name).click();
+        h.run_steps(3);
+        let mut want = Settings::default();
+        (p.apply)(&mut want);
+        assert_eq!(h.state().settings.scenario, want.scenario, "{}", p.name);
+        assert_eq!(h.state().settings.enabled, want.enabled, "{}", p.name);
+        assert_eq!(h.state().results.scenario.rate_hz, want.scenario.rate_hz.min(1e9));
+    }
+}
+
+#[test]
+fn switching_views_and_normalised_mode_does_not_panic() {
+    let mut h = harness(Settings::default());
+    h.get_by_label("Tracks").click();
+    h.run_steps(3);
+    assert_eq!(h.state().settings.view, View::Tracks);
+    h.get_by_label("▶ Play").click();
+    h.run_steps(5);
+    h.get_by_label("Error components").click();
+    h.run_steps(2);
+    h.get_by_label("Normalised (Fig. 3)").click();
+    h.run_steps(3);
+    assert!(h.state().settings.normalised);
+}
+
+#[test]
+fn export_writes_csv_that_parses_back_to_the_same_numbers() {
+    let dir = std::env::temp_dir().join(format!("svme-ui-export-{}", std::process::id()));
+    let s = Settings { export_dir: dir.display().to_string(), ..Settings::default() };
+    let mut h = harness(s);
+    h.get_by_label("Export curves CSV").click();
+    h.run_steps(2);
+    let app = h.state();
+    for c in &app.results.curves {
+        let path = dir.join(format!("svme-curves-{}.csv", c.kind.name()));
+        let text = std::fs::read_to_string(&path).expect("written");
+        let mut lines = text.lines();
+        assert!(lines.next().expect("header").starts_with("t,e0,v,en,psi0_11"));
+        let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().expect("number")).collect()).collect();
+        assert_eq!(rows.len(), c.points.len());
+        for (r, p) in rows.iter().zip(&c.points) {
+            assert_eq!(r[0], p.t_s);
+            assert_eq!(r[3], p.en);
+            assert_eq!(r[9], p.svme_psin.p22);
+            assert_eq!(r[13], p.total_psin().p11);
+        }
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn extreme_settings_are_capped_with_a_notice() {
+    let mut s = Settings::default();
+    s.scenario.rate_hz = 1000.0;
+    s.scenario.t_max_s = 3600.0;
+    s.scenario.tn_s = 3600.0;
+    s.mc_runs = 10_000;
+    let mut h = harness(s);
+    h.run_steps(3);
+    let app = h.state();
+    assert!(app.results.scenario.n_samples() <= svme_lab::app::results::LIVE_MAX_SAMPLES);
+    assert!(app.results.notices.iter().any(|n| n.contains("live views")), "{:?}", app.results.notices);
+    assert!(app.results.notices.iter().any(|n| n.contains("Monte Carlo capped")), "{:?}", app.results.notices);
+    // The UI keeps drawing while the Monte Carlo runs in the background, and cancels cleanly.
+    let _ = h.get_by_label("Cancel");
+    h.get_by_label("Cancel").click();
+    h.run_steps(2);
+}
+
+#[test]
+fn a_bad_scenario_file_names_the_field_and_changes_nothing() {
+    let dir = std::env::temp_dir().join(format!("svme-ui-open-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("bad.json");
+    std::fs::write(&path, r#"{"tn_s": 60, "rate_hz": -4}"#).expect("write");
+    let mut app = SvmeApp::new(Settings::default());
+    let before = app.settings.scenario.clone();
+    app.open_scenario(&path);
+    assert_eq!(app.settings.scenario, before);
+    assert!(app.messages.last().expect("message").contains("rate_hz"));
+    let good = dir.join("good.json");
+    let mut s = before.clone();
+    s.tn_s = 90.0;
+    std::fs::write(&good, s.to_json()).expect("write");
+    app.open_scenario(&good);
+    assert_eq!(app.settings.scenario.tn_s, 90.0);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+struct BadStore;
+impl eframe::Storage for BadStore {
+    fn get_string(&self, _key: &str) -> Option<String> {
+        Some("{\"scenario\": {\"tn_s\": -1}}".into())
+    }
+    fn set_string(&mut self, _key: &str, _value: String) {}
+    fn remove_string(&mut self, _key: &str) {}
+    fn flush(&mut self) {}
+}
+
+#[test]
+fn a_store_that_fails_to_load_gives_defaults_and_a_notice() {
+    let app = SvmeApp::from_storage(Some(&BadStore));
+    assert_eq!(app.settings, Settings::default());
+    assert!(app.messages.iter().any(|m| m.contains("defaults restored") && m.contains("tn_s")), "{:?}", app.messages);
+}
