@@ -1,0 +1,30 @@
+//! App benchmarks: `cargo bench --bench app`.
+//!
+//! * a full recompute at the default settings (what every control change costs);
+//! * one whole egui frame of the app at 1440 × 900 (layout and plot building, no GPU).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use egui_kittest::Harness;
+use svme_lab::app::SvmeApp;
+use svme_lab::app::results::compute;
+use svme_lab::app::settings::{Settings, View};
+
+fn recompute(c: &mut Criterion) {
+    let settings = Settings::default();
+    c.bench_function("app: full recompute at defaults", |b| b.iter(|| std::hint::black_box(compute(&settings))));
+}
+
+fn frame(c: &mut Criterion) {
+    for view in [View::Errors, View::Tracks] {
+        let settings = Settings { view, ..Settings::default() };
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(1440.0, 900.0))
+            .with_context_setup(svme_lab::app::fonts::install)
+            .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
+        h.run_steps(3);
+        c.bench_function(&format!("app: one frame, {view:?} view"), |b| b.iter(|| h.step()));
+    }
+}
+
+criterion_group!(benches, recompute, frame);
+criterion_main!(benches);
