@@ -61,8 +61,10 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
         .on_hover_text("RMS of the SVME amplitude ΔUmax, 0 to 100 u (u: the unit of the coordinate, e.g. m)");
     ui.add(Slider::new(&mut sc.rate_hz, 0.1..=1000.0).logarithmic(true).text("Sample rate (Hz)"))
         .on_hover_text("Measurement (revisit) rate, 0.1 Hz to 1 kHz");
-    ui.add(Slider::new(&mut sc.sigma_n, 0.0..=100.0).logarithmic(true).smallest_positive(1e-3).text("White noise σ_n (u)"))
-        .on_hover_text("RMS of the fast white measurement noise, 0 to 100 u");
+    ui.add(
+        Slider::new(&mut sc.sigma_n, 0.0..=100.0).logarithmic(true).smallest_positive(1e-3).text("White noise σ_n (u)"),
+    )
+    .on_hover_text("RMS of the fast white measurement noise, 0 to 100 u");
     ui.horizontal(|ui| {
         ui.add(Slider::new(&mut sc.t_max_s, 0.1..=36_000.0).logarithmic(true).text("Tracking time (s)"))
             .on_hover_text("Time of the last sample, 0.1 s to 10 h");
@@ -97,8 +99,10 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
     let e = &mut st.scenario.estimators;
     ui.add(Slider::new(&mut e.n_max, 2..=10_000).logarithmic(true).text("Memory n_max (samples)"))
         .on_hover_text("Memory-limited filter: gains freeze after this many samples, 2 … 10 000");
-    ui.add(Slider::new(&mut e.q, 0.0..=100.0).logarithmic(true).smallest_positive(1e-6).text("Process noise q (u²/s³)"))
-        .on_hover_text("White-acceleration density of the Kalman, augmented and consider filters, 0 … 100 u²/s³");
+    ui.add(
+        Slider::new(&mut e.q, 0.0..=100.0).logarithmic(true).smallest_positive(1e-6).text("Process noise q (u²/s³)"),
+    )
+    .on_hover_text("White-acceleration density of the Kalman, augmented and consider filters, 0 … 100 u²/s³");
     let mut cal_on = e.calibration.is_some();
     if ui
         .checkbox(&mut cal_on, "Calibration measurements")
@@ -121,9 +125,12 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
         .on_hover_text("Simulated tracks for the statistics, 0 … 10 000 (large runs go to the background)");
     ui.horizontal(|ui| {
         let label = ui.label("Seed");
-        ui.add(egui::DragValue::new(&mut st.scenario.seed)).labelled_by(label.id).on_hover_text("Seed of the random stream");
+        ui.add(egui::DragValue::new(&mut st.scenario.seed))
+            .labelled_by(label.id)
+            .on_hover_text("Seed of the random stream");
         if ui.button("Re-roll").on_hover_text("A new seed").clicked() {
-            st.scenario.seed = st.scenario.seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407) >> 16;
+            st.scenario.seed =
+                st.scenario.seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407) >> 16;
         }
     });
     ui.horizontal(|ui| {
@@ -141,7 +148,11 @@ fn estimator_hint(kind: EstimatorKind) -> &'static str {
         EstimatorKind::Recursive => "Growing-memory α-β filter: Kalman with no process noise; equals the fixed sample",
         EstimatorKind::MemoryLimited => "The growing-memory filter with its gains frozen after n_max samples",
         EstimatorKind::Kalman => "Kalman filter with white-acceleration process noise q",
-        EstimatorKind::Augmented => "Kalman filter that estimates the SVME amplitude too: the SVME processed in the filter",
-        EstimatorKind::Consider => "Schmidt (consider) filter: carries the SVME in its covariance without estimating it",
+        EstimatorKind::Augmented => {
+            "Kalman filter that estimates the SVME amplitude too: the SVME processed in the filter"
+        }
+        EstimatorKind::Consider => {
+            "Schmidt (consider) filter: carries the SVME in its covariance without estimating it"
+        }
     }
 }

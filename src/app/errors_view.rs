@@ -42,8 +42,10 @@ fn pick(es: &super::series::EstimatorSeries, q: Quantity) -> &Components {
 /// Draws the view.
 pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc: Scale, reset_view: bool) {
     ui.horizontal(|ui| {
-        ui.checkbox(&mut settings.show_svme, "SVME part").on_hover_text("Dashed: the error caused by the slowly varying error");
-        ui.checkbox(&mut settings.show_noise, "Noise part").on_hover_text("Dotted: the error caused by the white noise");
+        ui.checkbox(&mut settings.show_svme, "SVME part")
+            .on_hover_text("Dashed: the error caused by the slowly varying error");
+        ui.checkbox(&mut settings.show_noise, "Noise part")
+            .on_hover_text("Dotted: the error caused by the white noise");
         ui.checkbox(&mut settings.show_total, "Total").on_hover_text("Solid: SVME and noise together");
         ui.checkbox(&mut settings.show_paper, "Paper (continuous)")
             .on_hover_text("Black: the paper's continuous fixed-sample formula (corrected), SVME part");
@@ -212,7 +214,11 @@ fn y_range(series: &ErrorSeries, settings: &Settings, q: Quantity) -> [f64; 2] {
 
 fn format_pow10(log_value: f64) -> String {
     let v = 10f64.powf(log_value);
-    if (0.01..1e4).contains(&v) { format!("{v:.3}").trim_end_matches('0').trim_end_matches('.').to_owned() } else { format!("{v:.1e}") }
+    if (0.01..1e4).contains(&v) {
+        format!("{v:.3}").trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        format!("{v:.1e}")
+    }
 }
 
 fn nees_hover(h: &egui_plot::HoverPosition<'_>, x_label: &str) -> Option<String> {

@@ -93,10 +93,7 @@ impl McRunner {
         #[cfg(not(target_arch = "wasm32"))]
         let done = self.worker.as_ref().map_or(0, |w| w.done.load(Ordering::Relaxed));
         #[cfg(target_arch = "wasm32")]
-        let done = self
-            .jobs
-            .as_ref()
-            .map_or(0, |(jobs, _)| jobs.iter().map(McJob::runs_done).sum());
+        let done = self.jobs.as_ref().map_or(0, |(jobs, _)| jobs.iter().map(McJob::runs_done).sum());
         (done, self.total_runs)
     }
 

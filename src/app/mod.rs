@@ -193,7 +193,8 @@ impl SvmeApp {
             ui.selectable_value(&mut self.settings.view, View::Errors, "Error components")
                 .on_hover_text("SVME, noise and total errors over tracking time");
             ui.separator();
-            if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data (or double-click a plot)").clicked() {
+            if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data (or double-click a plot)").clicked()
+            {
                 self.reset_view = true;
             }
             ui.separator();
@@ -211,7 +212,9 @@ impl SvmeApp {
                 let (done, total) = self.runner.progress();
                 ui.separator();
                 ui.label("Monte Carlo:");
-                ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(160.0).show_percentage());
+                ui.add(
+                    egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(160.0).show_percentage(),
+                );
                 if ui.button("Cancel").clicked() {
                     self.runner.cancel();
                     self.messages.push("Monte Carlo cancelled".into());
@@ -306,12 +309,7 @@ impl SvmeApp {
 
     fn handle_dropped_files(&mut self, ctx: &egui::Context) {
         let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
-            i.raw
-                .dropped_files
-                .iter()
-                .map(|f| f.path().to_path_buf())
-                .filter(|p| !p.as_os_str().is_empty())
-                .collect()
+            i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).filter(|p| !p.as_os_str().is_empty()).collect()
         });
         for path in dropped {
             self.open_scenario(&path);

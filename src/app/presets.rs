@@ -39,7 +39,13 @@ pub const PRESETS: [Preset; 4] = [
         hint: "A linear SVME is itself a straight line: every line tracker returns it exactly, whatever its gains.",
         apply: |s| {
             *s = Settings {
-                scenario: Scenario { svme: SvmeModel::Linear, u0: 0.0, u_dot: 0.2, sigma_n: 0.3, ..Scenario::default() },
+                scenario: Scenario {
+                    svme: SvmeModel::Linear,
+                    u0: 0.0,
+                    u_dot: 0.2,
+                    sigma_n: 0.3,
+                    ..Scenario::default()
+                },
                 enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::MemoryLimited, EstimatorKind::Kalman]),
                 view: View::Tracks,
                 ..Settings::default()

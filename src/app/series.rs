@@ -89,7 +89,13 @@ impl Scale {
     pub fn of(settings: &Settings, results: &Results) -> Self {
         let s = &results.scenario;
         if settings.normalised && s.sigma_am > 0.0 {
-            Self { t: s.tn_s, pos: s.sigma_am, vel: s.sigma_am / s.tn_s, cross: 10.0 * s.tn_s / (s.sigma_am * s.sigma_am), normalised: true }
+            Self {
+                t: s.tn_s,
+                pos: s.sigma_am,
+                vel: s.sigma_am / s.tn_s,
+                cross: 10.0 * s.tn_s / (s.sigma_am * s.sigma_am),
+                normalised: true,
+            }
         } else {
             Self { t: 1.0, pos: 1.0, vel: 1.0, cross: 1.0, normalised: false }
         }
@@ -115,7 +121,12 @@ fn rms(var: f64) -> f64 {
     var.max(0.0).sqrt()
 }
 
-fn components(points: &[CurvePoint], sc: Scale, sigma_am: f64, pick: impl Fn(&CurvePoint) -> (f64, Sym2, Sym2, usize)) -> Components {
+fn components(
+    points: &[CurvePoint],
+    sc: Scale,
+    sigma_am: f64,
+    pick: impl Fn(&CurvePoint) -> (f64, Sym2, Sym2, usize),
+) -> Components {
     let step = stride(points.len());
     let mut c = Components::default();
     let tail = if points.len() % step == 1 || step == 1 { None } else { points.last() };
@@ -144,7 +155,8 @@ fn components(points: &[CurvePoint], sc: Scale, sigma_am: f64, pick: impl Fn(&Cu
         c.total.push(PlotPoint::new(x, t));
     }
     let t_end = points.last().map_or(0.0, |p| p.t_s / sc.t);
-    c.range = [range_after(&c.svme, 0.04 * t_end), range_after(&c.noise, 0.04 * t_end), range_after(&c.total, 0.04 * t_end)];
+    c.range =
+        [range_after(&c.svme, 0.04 * t_end), range_after(&c.noise, 0.04 * t_end), range_after(&c.total, 0.04 * t_end)];
     c
 }
 

@@ -19,7 +19,15 @@ pub struct Playback {
 }
 
 /// Draws the view. `dt_s` is the time since the last frame (for playback).
-pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSeries, play: &mut Playback, dt_s: f64, reset_view: bool) {
+pub fn tracks_ui(
+    ui: &mut Ui,
+    st: &mut Settings,
+    res: &Results,
+    ser: &TrackSeries,
+    play: &mut Playback,
+    dt_s: f64,
+    reset_view: bool,
+) {
     let s = &res.scenario;
     let n = res.track.t_s.len();
     let t_end = res.track.t_s.last().copied().unwrap_or(0.0);
@@ -54,7 +62,12 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
     let link = Id::unique("track-time-axis");
     let mut top = Plot::new("tracks")
         .height(h_top)
-        .legend(Legend::default().position(egui_plot::Corner::LeftTop).background_alpha(0.75).text_style(egui::TextStyle::Small))
+        .legend(
+            Legend::default()
+                .position(egui_plot::Corner::LeftTop)
+                .background_alpha(0.75)
+                .text_style(egui::TextStyle::Small),
+        )
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
         .y_axis_label("coordinate U (u)")
@@ -68,12 +81,23 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
             for est in faded {
                 let col = style::colour(est.kind).gamma_multiply(0.15);
                 let pts = positions(&res.track.t_s, &est.values, n);
-                pu.line(Line::new("other Monte Carlo runs", PlotPoints::from(pts)).color(col).width(1.0).allow_hover(false));
+                pu.line(
+                    Line::new("other Monte Carlo runs", PlotPoints::from(pts)).color(col).width(1.0).allow_hover(false),
+                );
             }
         }
-        pu.add(Points::new("measurements z", PlotPoints::Borrowed(&ser.measurements)).color(style::MEASUREMENT).radius(1.2));
+        pu.add(
+            Points::new("measurements z", PlotPoints::Borrowed(&ser.measurements))
+                .color(style::MEASUREMENT)
+                .radius(1.2),
+        );
         pu.line(Line::new("truth U(t)", PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
-        pu.line(Line::new("truth + SVME", PlotPoints::Borrowed(&ser.biased)).color(style::SVME).width(2.0).style(LineStyle::dashed_loose()));
+        pu.line(
+            Line::new("truth + SVME", PlotPoints::Borrowed(&ser.biased))
+                .color(style::SVME)
+                .width(2.0)
+                .style(LineStyle::dashed_loose()),
+        );
         for est in &res.estimates {
             let col = style::colour(est.kind);
             if est.kind == EstimatorKind::FixedSample {
@@ -90,10 +114,20 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
         pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
 
-    ui.label(egui::RichText::new("Position error of this run (estimate − truth), with ±1σ and ±2σ bands of the exact total covariance").strong());
+    ui.label(
+        egui::RichText::new(
+            "Position error of this run (estimate − truth), with ±1σ and ±2σ bands of the exact total covariance",
+        )
+        .strong(),
+    );
     ui.weak("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator.");
     let mut bottom = Plot::new("track-errors")
-        .legend(Legend::default().position(egui_plot::Corner::LeftTop).background_alpha(0.75).text_style(egui::TextStyle::Small))
+        .legend(
+            Legend::default()
+                .position(egui_plot::Corner::LeftTop)
+                .background_alpha(0.75)
+                .text_style(egui::TextStyle::Small),
+        )
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
         .y_axis_label("position error (u)")
@@ -102,7 +136,11 @@ pub fn tracks_ui(ui: &mut Ui, st: &mut Settings, res: &Results, ser: &TrackSerie
         bottom = bottom.reset();
     }
     bottom.show(ui, |pu| {
-        pu.line(Line::new("SVME ΔU(t)", PlotPoints::Borrowed(&ser.svme)).color(style::SVME).style(LineStyle::dashed_loose()));
+        pu.line(
+            Line::new("SVME ΔU(t)", PlotPoints::Borrowed(&ser.svme))
+                .color(style::SVME)
+                .style(LineStyle::dashed_loose()),
+        );
         for (est, curves) in res.estimates.iter().zip(&res.curves) {
             let col = style::colour(est.kind);
             let step = (curves.points.len() / 1500).max(1);
