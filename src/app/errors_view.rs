@@ -131,7 +131,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                                     _ => (&m.vel, &m.vel_lo, &m.vel_hi),
                                 };
                                 let name = style::short(kind);
-                                pu.add(FilledArea::new("", &m.t, lo, hi).fill_color(col.gamma_multiply(0.18)));
+                                pu.add(FilledArea::new(name, &m.t, lo, hi).fill_color(col.gamma_multiply(0.18)));
                                 pu.add(Points::new(name, PlotPoints::Borrowed(pts)).color(col).radius(2.5));
                             }
                         }
@@ -177,7 +177,11 @@ fn hover(h: &egui_plot::HoverPosition<'_>, x_label: &str, unit: &str) -> Option<
 }
 
 fn legend() -> Legend {
-    Legend::default().position(Corner::RightTop).background_alpha(0.75).text_style(egui::TextStyle::Small)
+    Legend::default()
+        .position(Corner::RightTop)
+        .background_alpha(0.75)
+        .text_style(egui::TextStyle::Small)
+        .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst)
 }
 
 /// The y range of a plot from the visible curves, with a margin.

@@ -66,7 +66,8 @@ pub fn tracks_ui(
             Legend::default()
                 .position(egui_plot::Corner::LeftTop)
                 .background_alpha(0.75)
-                .text_style(egui::TextStyle::Small),
+                .text_style(egui::TextStyle::Small)
+                .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst),
         )
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
@@ -126,7 +127,8 @@ pub fn tracks_ui(
             Legend::default()
                 .position(egui_plot::Corner::LeftTop)
                 .background_alpha(0.75)
-                .text_style(egui::TextStyle::Small),
+                .text_style(egui::TextStyle::Small)
+                .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst),
         )
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
