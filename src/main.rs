@@ -1,4 +1,5 @@
-//! `svme-lab`: with no arguments the app, otherwise a headless subcommand.
+//! `svme-lab`: with no arguments the app, otherwise a headless subcommand; in the
+//! browser, the app in the page's canvas.
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
@@ -33,5 +34,62 @@ fn open_app() {
     svme_lab::cli::print_help();
 }
 
+/// Shows a message in the page in place of the canvas (start failure or panic).
 #[cfg(target_arch = "wasm32")]
-fn main() {}
+fn show_page_error(text: &str) {
+    let Some(doc) = web_sys::window().and_then(|w| w.document()) else { return };
+    if let Some(el) = doc.get_element_by_id("loading_text") {
+        el.remove();
+    }
+    if let Some(el) = doc.get_element_by_id("error_text") {
+        el.set_text_content(Some(text));
+        let _ = el.set_attribute("style", "display: block");
+    }
+    if let Some(el) = doc.get_element_by_id("svme_canvas") {
+        let _ = el.set_attribute("style", "display: none");
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    use wasm_bindgen::JsCast as _;
+
+    // Our hook runs first; eframe's, installed by WebRunner::new, chains to it.
+    std::panic::set_hook(Box::new(|info| {
+        let text = format!("SVME Lab stopped: {info}");
+        web_sys::console::error_1(&text.clone().into());
+        show_page_error(&format!("{text}\n\nReload the page to start again; the console has the details."));
+    }));
+    let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+    wasm_bindgen_futures::spawn_local(async {
+        let Some(doc) = web_sys::window().and_then(|w| w.document()) else { return };
+        let Some(canvas) =
+            doc.get_element_by_id("svme_canvas").and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            show_page_error("SVME Lab could not start: the page has no canvas 'svme_canvas'.");
+            return;
+        };
+        let started = eframe::WebRunner::new()
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| {
+                    svme_lab::app::fonts::install(&cc.egui_ctx);
+                    Ok(Box::new(svme_lab::app::SvmeApp::from_web(cc.storage)))
+                }),
+            )
+            .await;
+        match started {
+            Ok(()) => {
+                if let Some(el) = doc.get_element_by_id("loading_text") {
+                    el.remove();
+                }
+            }
+            Err(e) => {
+                let text = format!("SVME Lab could not start: {e:?}");
+                web_sys::console::error_1(&text.clone().into());
+                show_page_error(&text);
+            }
+        }
+    });
+}

@@ -5,6 +5,7 @@ mod controls;
 mod errors_view;
 pub mod export;
 pub mod fonts;
+pub mod link;
 mod mc;
 mod presets;
 pub mod results;
@@ -12,6 +13,8 @@ pub mod series;
 pub mod settings;
 mod style;
 mod tracks_view;
+#[cfg(target_arch = "wasm32")]
+mod web;
 
 use web_time::Instant;
 
@@ -48,6 +51,10 @@ pub struct SvmeApp {
     scenario_path: String,
     invalid: Option<String>,
     inbox: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
+    /// Settings last written to the page's URL and title (browser).
+    published: Option<Settings>,
+    /// The page was opened with `#bench`: keep the benchmark title.
+    bench_mode: bool,
 }
 
 impl SvmeApp {
@@ -72,6 +79,8 @@ impl SvmeApp {
             scenario_path: "scenario.json".to_owned(),
             invalid: None,
             inbox: Default::default(),
+            published: None,
+            bench_mode: false,
         };
         app.recompute_if_needed();
         app
@@ -181,7 +190,18 @@ impl SvmeApp {
         });
         // Display options changed in the view take effect next frame.
         self.recompute_if_needed();
+        self.publish();
         self.frame_ms = now.elapsed().as_secs_f64() * 1e3;
+    }
+
+    /// Keeps the page's URL fragment and title in step with the settings (browser only).
+    fn publish(&mut self) {
+        if self.bench_mode || self.published.as_ref() == Some(&self.settings) {
+            return;
+        }
+        #[cfg(target_arch = "wasm32")]
+        web::publish(&self.settings);
+        self.published = Some(self.settings.clone());
     }
 
     fn top_bar_ui(&mut self, ui: &mut egui::Ui) {

@@ -1,0 +1,166 @@
+//! Shareable links: the scenario and the view in the URL fragment, and the page title.
+//!
+//! Fragment: `#v1&shape=sine&tn=60&sam=1&rate=10&noise=0.3&tmax=60&u0=0&udot=0.2&q=0&nmax=100
+//! &cal=0.2,0.2&seed=1&runs=200&run=0&est=ls,recursive,memory,augmented,consider&view=errors&norm=0`.
+//! Every key is optional (missing ones take the defaults); a bad one is reported by name.
+
+use super::settings::{Settings, View};
+use crate::estimate::EstimatorKind;
+use crate::model::{Calibration, SvmeModel};
+
+/// The fragment (without `#`) that reproduces these settings.
+pub fn to_fragment(st: &Settings) -> String {
+    let s = &st.scenario;
+    let e = &s.estimators;
+    let est: Vec<&str> = st.enabled_kinds().into_iter().map(EstimatorKind::name).collect();
+    let mut f = format!(
+        "v1&shape={}&tn={}&sam={}&rate={}&noise={}&tmax={}&u0={}&udot={}&q={}&nmax={}&seed={}&runs={}&run={}&est={}&view={}&norm={}",
+        s.svme.name(),
+        s.tn_s,
+        s.sigma_am,
+        s.rate_hz,
+        s.sigma_n,
+        s.t_max_s,
+        s.u0,
+        s.u_dot,
+        e.q,
+        e.n_max,
+        s.seed,
+        st.mc_runs,
+        st.highlighted_run,
+        est.join(","),
+        match st.view {
+            View::Tracks => "tracks",
+            View::Errors => "errors",
+        },
+        u8::from(st.normalised),
+    );
+    if let Some(c) = e.calibration {
+        f.push_str(&format!("&cal={},{}", c.rate_hz, c.sigma));
+    }
+    f
+}
+
+fn num(key: &str, v: &str) -> Result<f64, String> {
+    v.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{key} = '{v}' is not a finite number"))
+}
+
+fn whole(key: &str, v: &str) -> Result<u64, String> {
+    v.parse::<u64>().map_err(|_| format!("{key} = '{v}' is not a whole number ≥ 0"))
+}
+
+/// Settings from a fragment (with or without `#`), checked like a saved scenario.
+pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
+    let mut st = Settings::default();
+    let body = fragment.trim_start_matches('#');
+    for pair in body.split('&').filter(|p| !p.is_empty()) {
+        let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+        let sc = &mut st.scenario;
+        match key {
+            "v1" | "bench" => {}
+            "shape" => {
+                sc.svme = SvmeModel::from_name(value)
+                    .ok_or_else(|| format!("shape = '{value}': one of sine, linear, constant, gauss-markov"))?
+            }
+            "tn" => sc.tn_s = num(key, value)?,
+            "sam" => sc.sigma_am = num(key, value)?,
+            "rate" => sc.rate_hz = num(key, value)?,
+            "noise" => sc.sigma_n = num(key, value)?,
+            "tmax" => sc.t_max_s = num(key, value)?,
+            "u0" => sc.u0 = num(key, value)?,
+            "udot" => sc.u_dot = num(key, value)?,
+            "q" => sc.estimators.q = num(key, value)?,
+            "nmax" => sc.estimators.n_max = whole(key, value)? as usize,
+            "seed" => sc.seed = whole(key, value)?,
+            "cal" => {
+                let (r, s) = value.split_once(',').ok_or_else(|| format!("cal = '{value}': rate,noise (Hz,u)"))?;
+                sc.estimators.calibration =
+                    Some(Calibration { rate_hz: num("cal rate", r)?, sigma: num("cal noise", s)? });
+            }
+            "runs" => {
+                let runs = whole(key, value)?;
+                if runs > 10_000 {
+                    return Err(format!("runs = {runs}: must be between 0 and 10,000"));
+                }
+                st.mc_runs = runs as usize;
+            }
+            "run" => st.highlighted_run = whole(key, value)?,
+            "est" => {
+                let mut enabled = [false; 6];
+                for name in value.split(',').filter(|n| !n.is_empty()) {
+                    let kind = EstimatorKind::from_name(name).ok_or_else(|| {
+                        format!("est: unknown estimator '{name}' (ls, recursive, memory, kalman, augmented, consider)")
+                    })?;
+                    if let Some(i) = EstimatorKind::ALL.iter().position(|&k| k == kind) {
+                        enabled[i] = true;
+                    }
+                }
+                st.enabled = enabled;
+            }
+            "view" => {
+                st.view = match value {
+                    "tracks" => View::Tracks,
+                    "errors" => View::Errors,
+                    _ => return Err(format!("view = '{value}': tracks or errors")),
+                }
+            }
+            "norm" => st.normalised = value == "1",
+            _ => return Err(format!("unknown key '{key}'")),
+        }
+    }
+    if let Some(c) = st.scenario.estimators.calibration {
+        st.calibration = c;
+    }
+    st.scenario.validate().map_err(|e| e.to_string())?;
+    Ok(st)
+}
+
+/// The page title for these settings, e.g. `SVME Lab — sine, Tn 60 s, σ_am 1, 10 Hz`.
+pub fn title(st: &Settings) -> String {
+    let s = &st.scenario;
+    format!("SVME Lab — {}, Tn {} s, σ_am {}, {} Hz", s.svme.name(), s.tn_s, s.sigma_am, s.rate_hz)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fragments_round_trip() {
+        let mut st = Settings::default();
+        st.scenario.tn_s = 123.5;
+        st.scenario.svme = SvmeModel::GaussMarkov;
+        st.scenario.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.25 });
+        st.calibration = Calibration { rate_hz: 0.5, sigma: 0.25 };
+        st.view = View::Tracks;
+        st.normalised = true;
+        st.enabled = [false, true, false, true, true, false];
+        let back = from_fragment(&to_fragment(&st)).expect("round trip");
+        assert_eq!(back.scenario, st.scenario);
+        assert_eq!(back.enabled, st.enabled);
+        assert_eq!(back.view, st.view);
+        assert!(back.normalised);
+    }
+
+    #[test]
+    fn bad_fragments_name_the_field() {
+        for (frag, field) in [
+            ("#v1&tn=-5", "tn_s"),
+            ("#v1&rate=abc", "rate"),
+            ("#v1&shape=square", "shape"),
+            ("#v1&est=ls,oracle", "oracle"),
+            ("#v1&runs=99999", "runs"),
+            ("#v1&colour=red", "colour"),
+            ("#v1&tn=inf", "tn"),
+        ] {
+            let err = from_fragment(frag).expect_err(frag);
+            assert!(err.contains(field), "{frag}: '{err}' should name {field}");
+        }
+        assert_eq!(from_fragment("").expect("empty is the defaults"), Settings::default());
+    }
+
+    #[test]
+    fn title_names_the_scenario() {
+        assert_eq!(title(&Settings::default()), "SVME Lab — sine, Tn 60 s, σ_am 1, 10 Hz");
+    }
+}

@@ -1,0 +1,78 @@
+//! Browser glue: the URL fragment and the page title follow the settings; `#bench` times
+//! the default full recompute.
+
+use super::results::compute;
+use super::settings::Settings;
+use super::{SvmeApp, link};
+
+fn window() -> Option<web_sys::Window> {
+    web_sys::window()
+}
+
+/// The fragment of the page's URL, without `#`.
+pub fn fragment() -> String {
+    window().and_then(|w| w.location().hash().ok()).unwrap_or_default().trim_start_matches('#').to_owned()
+}
+
+/// The page's full URL.
+pub fn href() -> String {
+    window().and_then(|w| w.location().href().ok()).unwrap_or_default()
+}
+
+/// Writes the settings into the URL (without adding history entries) and the title.
+pub fn publish(settings: &Settings) {
+    let Some(w) = window() else { return };
+    if let Some(doc) = w.document() {
+        doc.set_title(&link::title(settings));
+    }
+    if let Ok(history) = w.history() {
+        let url = format!("#{}", link::to_fragment(settings));
+        let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+    }
+}
+
+/// Times the default full recompute: the median of 31 runs, to the title and the console.
+pub fn bench() -> f64 {
+    let settings = Settings::default();
+    let mut times: Vec<f64> = (0..31)
+        .map(|_| {
+            let start = web_time::Instant::now();
+            std::hint::black_box(compute(&settings));
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
+    let msg = format!("SVME Lab bench: full recompute at defaults, median {median:.3} ms (31 runs)");
+    web_sys::console::log_1(&msg.clone().into());
+    if let Some(doc) = window().and_then(|w| w.document()) {
+        doc.set_title(&msg);
+    }
+    median
+}
+
+impl SvmeApp {
+    /// The app for a web page: settings from the URL fragment when there is one (a bad
+    /// one gives the defaults and a notice naming the field), else from storage.
+    pub fn from_web(storage: Option<&dyn eframe::Storage>) -> Self {
+        let frag = fragment();
+        if frag.starts_with("bench") {
+            let mut app = Self::new(Settings::default());
+            let median = bench();
+            app.messages.push(format!("Benchmark: full recompute median {median:.3} ms"));
+            app.bench_mode = true;
+            return app;
+        }
+        if frag.is_empty() {
+            return Self::from_storage(storage);
+        }
+        match link::from_fragment(&frag) {
+            Ok(settings) => Self::new(settings),
+            Err(e) => {
+                let mut app = Self::new(Settings::default());
+                app.messages.push(format!("Link not loaded ({e}): defaults shown"));
+                app
+            }
+        }
+    }
+}
