@@ -29,6 +29,12 @@ struct Worker {
     result: mpsc::Receiver<Vec<McResult>>,
 }
 
+impl Drop for McRunner {
+    fn drop(&mut self) {
+        self.cancel();
+    }
+}
+
 impl McRunner {
     /// Starts `jobs` for settings generation `generation`, cancelling any running work.
     pub fn start(&mut self, jobs: Vec<McJob>, generation: u64) {

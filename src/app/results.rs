@@ -74,9 +74,9 @@ pub fn live_scenario(settings: &Settings) -> (Scenario, Option<String>) {
     (s, None)
 }
 
-/// Runs an estimator on one track.
-pub fn estimate_track(s: &Scenario, kind: EstimatorKind, tr: &Track) -> TrackEstimates {
-    let values = match FilterDesign::new(s, kind) {
+/// Runs an estimator (its gains computed once: `design`, `None` for the fixed sample) on one track.
+pub fn estimate_track(kind: EstimatorKind, design: Option<&FilterDesign>, tr: &Track) -> TrackEstimates {
+    let values = match design {
         Some(d) => d.run(&tr.z, &tr.z_cal),
         None => fixed_sample::run(&tr.t_s, &tr.z),
     };
@@ -115,12 +115,14 @@ pub fn compute(settings: &Settings) -> Results {
                 .collect()
         })
         .unwrap_or_default();
+    let designs: Vec<(EstimatorKind, Option<FilterDesign>)> =
+        kinds.iter().map(|&k| (k, FilterDesign::new(&s, k))).collect();
     let track = simulate(&s, settings.highlighted_run);
-    let estimates = kinds.iter().map(|&k| estimate_track(&s, k, &track)).collect();
+    let estimates = designs.iter().map(|(k, d)| estimate_track(*k, d.as_ref(), &track)).collect();
     let faded = (1..=FADED_TRACKS as u64)
         .map(|r| {
             let tr = simulate(&s, settings.highlighted_run.wrapping_add(r));
-            kinds.iter().map(|&k| estimate_track(&s, k, &tr)).collect()
+            designs.iter().map(|(k, d)| estimate_track(*k, d.as_ref(), &tr)).collect()
         })
         .collect();
     let steps = mc_steps(&s, settings);
