@@ -48,6 +48,7 @@ pub struct SvmeApp {
     last_frame: Option<Instant>,
     frame_ms: f64,
     reset_view: bool,
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))] // files are desktop-only
     scenario_path: String,
     invalid: Option<String>,
     inbox: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
@@ -216,6 +217,11 @@ impl SvmeApp {
             if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data (or double-click a plot)").clicked()
             {
                 self.reset_view = true;
+            }
+            #[cfg(target_arch = "wasm32")]
+            if ui.button("Copy link").on_hover_text("A link that opens exactly this scenario").clicked() {
+                ui.ctx().copy_text(web::href());
+                self.messages.push("Link copied".into());
             }
             ui.separator();
             ui.label("error = estimate − truth · u = unit of the coordinate");

@@ -1,0 +1,167 @@
+#!/usr/bin/env bash
+# Browser test for CI: builds web/dist, serves it on a free 127.0.0.1 port and
+# checks the app in headless Debian Chromium (software WebGL):
+#   default page renders (screenshot not blank) and starts (DOM), a link loads its
+#   scenario, a bad link falls back to defaults, no panic in the console, #bench,
+#   and the service worker serves the app with the server stopped.
+# Screenshots and logs go to $SVME_CHECK_OUT (default /tmp/svme-lab-check).
+# SVME_CHECK_DIST=DIR tests an already built folder instead of building.
+# Tools: web/setup.sh.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+t0=$(date +%s)
+out=${SVME_CHECK_OUT:-/tmp/svme-lab-check}
+rm -rf "$out"
+mkdir -p "$out"
+
+passed=0
+failed=0
+pass() { echo "PASS $1"; passed=$((passed + 1)); }
+fail() { echo "FAIL $1"; failed=$((failed + 1)); }
+finish() {
+    echo "check: artifacts in $out; took $(($(date +%s) - t0)) s"
+    echo "$passed passed, $failed failed"
+    [[ $failed -eq 0 ]]
+}
+
+dist=${SVME_CHECK_DIST:-web/dist}
+if [[ -n "${SVME_CHECK_DIST:-}" ]]; then
+    echo "check: testing $dist as it is (no build)"
+elif ! web/build.sh; then
+    fail "build (web/build.sh)"
+    finish
+    exit 1
+fi
+if ! command -v chromium >/dev/null; then
+    fail "chromium not found (run web/setup.sh)"
+    finish
+    exit 1
+fi
+
+# Static server on a free port, stopped on exit.
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+python3 -m http.server --bind 127.0.0.1 --directory "$dist" "$port" >"$out/server.log" 2>&1 &
+server=$!
+trap 'kill "$server" 2>/dev/null || true' EXIT
+base="http://127.0.0.1:$port/"
+python3 - "$base" <<'EOF'
+import sys, time, urllib.request
+for _ in range(100):
+    try:
+        urllib.request.urlopen(sys.argv[1], timeout=1).close()
+        sys.exit(0)
+    except OSError:
+        time.sleep(0.1)
+sys.exit("check: the static server did not come up")
+EOF
+echo "check: serving $dist at $base"
+
+# Headless Chromium with a throwaway profile. Virtual time runs the page until it
+# is idle or the budget is spent; it also makes performance.now() virtual (0 ms
+# for synchronous work), hence the real-time bench below.
+budget=${SVME_CHECK_BUDGET:-20000}
+chrome() {
+    local profile rc=0
+    profile=$(mktemp -d "$out/profile.XXXXXX")
+    timeout 180 chromium --headless=new --no-sandbox --enable-unsafe-swiftshader --use-angle=swiftshader \
+        --disable-background-networking --disable-component-update --disable-sync --no-first-run \
+        --user-data-dir="$profile" --window-size=1440,900 "$@" || rc=$?
+    rm -rf "$profile"
+    return $rc
+}
+# Title of a page after it ran; retried once with double the budget if the app had
+# not started yet and shows no error (slow machine).
+title_of() {
+    local name=$1 url=$2 b=$budget t
+    for _ in 1 2; do
+        chrome --virtual-time-budget="$b" --dump-dom "$url" >"$out/$name.html" 2>"$out/$name.log" || true
+        t=$(sed -n 's:.*<title>\(.*\)</title>.*:\1:p' "$out/$name.html" | head -1)
+        [[ "$t" == "SVME Lab" || -z "$t" ]] || break
+        grep -q 'id="error_text"[^>]*display: block' "$out/$name.html" && break
+        b=$((b * 2))
+    done
+    printf '%s' "$t"
+}
+
+# (a) + (d): the default page, screenshot and console log from one load.
+chrome --virtual-time-budget="$budget" --enable-logging=stderr --v=0 \
+    --screenshot="$out/default.png" "$base" >"$out/default-shot.out" 2>"$out/default-console.log" || true
+if [[ -s "$out/default.png" ]] && python3 web/pngcheck.py "$out/default.png" 1000 0.85; then
+    pass "(a) default page screenshot is not blank ($out/default.png)"
+else
+    fail "(a) default page screenshot is blank or missing ($out/default.png)"
+fi
+if grep -E 'CONSOLE.*(panicked|SVME Lab stopped|Uncaught)' "$out/default-console.log"; then
+    fail "(d) console of the default load shows a panic or an uncaught error ($out/default-console.log)"
+elif [[ ! -s "$out/default-console.log" ]]; then
+    fail "(d) no browser log captured ($out/default-console.log)"
+else
+    pass "(d) console of the default load: no panic"
+fi
+
+# Default page DOM: the app started (title set, loading text gone, no error box).
+t=$(title_of default "$base")
+if [[ "$t" == *"sine, Tn 60 s"* ]] && ! grep -q 'id="loading_text"' "$out/default.html" &&
+    ! grep -q 'id="error_text"[^>]*display: block' "$out/default.html"; then
+    pass "default page started: '$t'"
+else
+    fail "default page did not start: title '$t' ($out/default.html)"
+fi
+
+# (b) a shared link loads its scenario.
+t=$(title_of link "${base}#v1&shape=linear&tn=120&rate=5")
+if [[ "$t" == *"linear, Tn 120 s"* && "$t" == *"5 Hz"* ]]; then
+    pass "(b) link #v1&shape=linear&tn=120&rate=5: '$t'"
+else
+    fail "(b) link #v1&shape=linear&tn=120&rate=5: title '$t', want 'linear, Tn 120 s' and '5 Hz'"
+fi
+
+# (c) an invalid link gives the defaults.
+t=$(title_of invalid "${base}#v1&tn=-5")
+if [[ "$t" == *"sine, Tn 60 s"* ]]; then
+    pass "(c) invalid link #v1&tn=-5 gives defaults: '$t'"
+else
+    fail "(c) invalid link #v1&tn=-5: title '$t', want 'sine, Tn 60 s'"
+fi
+
+# (e), (f): playwright-core (in web/node_modules) drives the same Chromium in real time.
+node_ok=1
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+    node_ok=0
+    fail "(e) bench: node/npm not found (run web/setup.sh)"
+    fail "(f) offline: node/npm not found (run web/setup.sh)"
+elif [[ ! -d web/node_modules/playwright-core ]]; then
+    if ! (cd web && npm ci --no-audit --no-fund --loglevel=error); then
+        node_ok=0
+        fail "(e) bench: npm ci in web/ failed (playwright-core)"
+        fail "(f) offline: npm ci in web/ failed (playwright-core)"
+    fi
+fi
+
+# (e) #bench: the median of 31 default full recomputes, from the title.
+if ((node_ok)); then
+    if t=$(node web/bench.mjs "$base" 2>"$out/bench-console.log") && [[ "$t" =~ median\ ([0-9.]+)\ ms ]]; then
+        if grep -E 'panicked|SVME Lab stopped' "$out/bench-console.log"; then
+            fail "(e) bench panicked ($out/bench-console.log)"
+        else
+            pass "(e) bench: full recompute at defaults, median ${BASH_REMATCH[1]} ms in Chromium"
+        fi
+    else
+        fail "(e) bench: no result ('$t'; $out/bench-console.log)"
+    fi
+
+    # (f) after one visit the app starts with the server gone (service worker cache).
+    if t=$(node web/offline.mjs "$dist" 2>"$out/offline-console.log"); then
+        pass "(f) $t"
+    else
+        fail "(f) offline reload failed ($out/offline-console.log)"
+    fi
+    # (d) again, for the real-time loads above (many more frames than virtual time).
+    if grep -E 'panicked|SVME Lab stopped|pageerror' "$out/bench-console.log" "$out/offline-console.log"; then
+        fail "(d) real-time console shows a panic or a page error"
+    else
+        pass "(d) real-time console (bench, offline loads): no panic"
+    fi
+fi
+
+finish
