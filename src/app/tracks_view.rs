@@ -62,13 +62,7 @@ pub fn tracks_ui(
     let link = Id::unique("track-time-axis");
     let mut top = Plot::new("tracks")
         .height(h_top)
-        .legend(
-            Legend::default()
-                .position(egui_plot::Corner::LeftTop)
-                .background_alpha(0.75)
-                .text_style(egui::TextStyle::Small)
-                .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst),
-        )
+        .legend(legend())
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
         .y_axis_label("coordinate U (u)")
@@ -123,13 +117,7 @@ pub fn tracks_ui(
     );
     ui.weak("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator.");
     let mut bottom = Plot::new("track-errors")
-        .legend(
-            Legend::default()
-                .position(egui_plot::Corner::LeftTop)
-                .background_alpha(0.75)
-                .text_style(egui::TextStyle::Small)
-                .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst),
-        )
+        .legend(legend())
         .link_axis(link, [true, false])
         .x_axis_label("time t (s)")
         .y_axis_label("position error (u)")
@@ -217,4 +205,13 @@ fn hover(h: &egui_plot::HoverPosition<'_>, unit: &str) -> Option<String> {
         egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
     };
     Some(format!("{name}\nt = {:.3} s\n{:.4} {unit}", p.x, p.y))
+}
+
+/// The legend of both plots: small, top left, one entry per name with its first item's colour.
+fn legend() -> Legend {
+    Legend::default()
+        .position(egui_plot::Corner::LeftTop)
+        .background_alpha(0.75)
+        .text_style(egui::TextStyle::Small)
+        .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst)
 }
