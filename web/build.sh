@@ -8,7 +8,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$PWD
 dist=web/dist
 target_dir=target/web
-wasm=$target_dir/wasm32-unknown-unknown/release/svme-lab.wasm
+wasm=$target_dir/wasm32-unknown-unknown/web/svme-lab.wasm
 
 die() { echo "build: error: $*" >&2; echo "build: run web/setup.sh to install the tools" >&2; exit 1; }
 need() { command -v "$1" >/dev/null 2>&1 || die "'$1' not found ($2)"; }
@@ -21,7 +21,7 @@ have=$(wasm-bindgen --version | awk '{print $2}')
 
 if command -v rustup >/dev/null 2>&1 && rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
     echo "build: path: rustup target wasm32-unknown-unknown (cargo build --target wasm32-unknown-unknown)"
-    cargo build --release --target wasm32-unknown-unknown --lib --bin svme-lab --target-dir "$target_dir"
+    cargo build --profile web --target wasm32-unknown-unknown --lib --bin svme-lab --target-dir "$target_dir"
 else
     echo "build: path: no rustup wasm32 target; Debian rustc-web with -Z build-std (WASM.md recipe)"
     [[ -x /usr/bin/cargo && -x /usr/bin/rustc ]] || die "Debian cargo/rustc (/usr/bin) not found (apt packages rustc-web, cargo-web)"
@@ -30,7 +30,7 @@ else
     need wasm-ld "apt package lld"
     # Debian's cargo must see Debian's rustc first; wasm-ld links.
     PATH=/usr/bin:/bin RUSTC_BOOTSTRAP=1 CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_LINKER=wasm-ld \
-        /usr/bin/cargo build --release --target wasm32-unknown-unknown --lib --bin svme-lab \
+        /usr/bin/cargo build --profile web --target wasm32-unknown-unknown --lib --bin svme-lab \
         -Z build-std=std,panic_abort --target-dir "$target_dir"
 fi
 [[ -f "$wasm" ]] || die "cargo did not produce $wasm"
