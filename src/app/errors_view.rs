@@ -169,19 +169,12 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
 }
 
 fn hover(h: &egui_plot::HoverPosition<'_>, x_label: &str, unit: &str) -> Option<String> {
-    let (name, p) = match h {
-        egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
-        egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
-    };
+    let (name, p) = style::hovered(h);
     Some(format!("{name}\n{x_label} = {:.4}\n{:.5} {unit}", p.x, p.y))
 }
 
 fn legend() -> Legend {
-    Legend::default()
-        .position(Corner::RightTop)
-        .background_alpha(0.75)
-        .text_style(egui::TextStyle::Small)
-        .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst)
+    style::legend(Corner::RightTop)
 }
 
 /// The y range of a plot from the visible curves, with a margin.
@@ -226,9 +219,6 @@ fn format_pow10(log_value: f64) -> String {
 }
 
 fn nees_hover(h: &egui_plot::HoverPosition<'_>, x_label: &str) -> Option<String> {
-    let (name, p) = match h {
-        egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (*plot_name, *position),
-        egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
-    };
+    let (name, p) = style::hovered(h);
     Some(format!("{name}\n{x_label} = {:.4}\nmean NEES = {}", p.x, format_pow10(p.y)))
 }

@@ -37,3 +37,20 @@ pub fn ink(dark: bool) -> Color32 {
 pub const SVME: Color32 = Color32::from_rgb(0xe3, 0x77, 0xc2);
 /// Colour of measurement points.
 pub const MEASUREMENT: Color32 = Color32::from_rgb(0x7f, 0x7f, 0x7f);
+
+/// The legend of every plot: small, one entry per name, with its first item's colour.
+pub fn legend(corner: egui_plot::Corner) -> egui_plot::Legend {
+    egui_plot::Legend::default()
+        .position(corner)
+        .background_alpha(0.75)
+        .text_style(egui::TextStyle::Small)
+        .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst)
+}
+
+/// The hovered item's name (empty off the data) and position.
+pub fn hovered(h: &egui_plot::HoverPosition<'_>) -> (String, egui_plot::PlotPoint) {
+    match h {
+        egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => ((*plot_name).to_owned(), *position),
+        egui_plot::HoverPosition::Elsewhere { position } => (String::new(), *position),
+    }
+}

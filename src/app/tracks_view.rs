@@ -3,7 +3,7 @@
 //! ±1σ and ±2σ bands from the exact covariance.
 
 use egui::{Id, Ui};
-use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoint, PlotPoints, Points, VLine};
+use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, Points, VLine};
 
 use super::results::Results;
 use super::series::TrackSeries;
@@ -200,18 +200,11 @@ fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
 }
 
 fn hover(h: &egui_plot::HoverPosition<'_>, unit: &str) -> Option<String> {
-    let (name, p): (&str, PlotPoint) = match h {
-        egui_plot::HoverPosition::NearDataPoint { plot_name, position, .. } => (plot_name, *position),
-        egui_plot::HoverPosition::Elsewhere { position } => ("", *position),
-    };
+    let (name, p) = style::hovered(h);
     Some(format!("{name}\nt = {:.3} s\n{:.4} {unit}", p.x, p.y))
 }
 
-/// The legend of both plots: small, top left, one entry per name with its first item's colour.
+/// The legend of both plots.
 fn legend() -> Legend {
-    Legend::default()
-        .position(egui_plot::Corner::LeftTop)
-        .background_alpha(0.75)
-        .text_style(egui::TextStyle::Small)
-        .color_conflict_handling(egui_plot::ColorConflictHandling::PickFirst)
+    style::legend(egui_plot::Corner::LeftTop)
 }

@@ -142,11 +142,6 @@ fn transition(dt_s: f64, phi_bias: f64) -> Matrix3<f64> {
     Matrix3::new(1.0, dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, phi_bias)
 }
 
-/// Coefficient of the SVME state in a measurement at `t_s`.
-pub fn h_bias(svme: SvmeModel, t_s: f64, tn_s: f64) -> f64 {
-    svme.shape(t_s, tn_s)
-}
-
 struct Model {
     models_bias: bool,
     estimates_bias: bool,
@@ -178,8 +173,8 @@ impl FilterDesign {
         let dt = s.dt_s();
         let r = s.design_r();
         let var_am = s.sigma_am * s.sigma_am;
-        let h0 = h_bias(s.svme, 0.0, s.tn_s);
-        let h1 = h_bias(s.svme, dt, s.tn_s);
+        let h0 = s.svme.shape(0.0, s.tn_s);
+        let h1 = s.svme.shape(dt, s.tn_s);
         let rho01 = s.svme.correlation(dt, s.tn_s);
         let g = two_point_gain(dt);
 
@@ -211,12 +206,12 @@ impl FilterDesign {
             let t_k = s.t_s(k);
             // Calibrations strictly before this sample.
             while let Some(tc) = next_cal.next_if(|&tc| tc < t_k) {
-                let h = Vector3::new(0.0, 0.0, h_bias(s.svme, tc, s.tn_s));
+                let h = Vector3::new(0.0, 0.0, s.svme.shape(tc, s.tn_s));
                 let ev = step(&mut p, &m, s, tc - t_prev, tc, None, h, cal_r, cal_r, None);
                 events.push(ev);
                 t_prev = tc;
             }
-            let h = Vector3::new(1.0, 0.0, if m.models_bias { h_bias(s.svme, t_k, s.tn_s) } else { 0.0 });
+            let h = Vector3::new(1.0, 0.0, if m.models_bias { s.svme.shape(t_k, s.tn_s) } else { 0.0 });
             let fixed = match m.freeze_at {
                 Some(1) => Some(freeze_gain_at_1),
                 Some(f) if k > f => frozen_gain,
@@ -228,7 +223,7 @@ impl FilterDesign {
                 frozen_gain = Some(ev.gain);
             }
             // The true measurement row always carries the SVME.
-            ev.h[2] = h_bias(s.svme, t_k, s.tn_s);
+            ev.h[2] = s.svme.shape(t_k, s.tn_s);
             events.push(ev);
             t_prev = t_k;
         }
