@@ -3,6 +3,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use svme_lab::analysis::exact::exact_curves;
 use svme_lab::analysis::monte_carlo::McJob;
+use svme_lab::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepSpec};
 use svme_lab::estimate::EstimatorKind;
 use svme_lab::model::{Scenario, SvmeModel};
 
@@ -38,7 +39,40 @@ fn monte_carlo(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, exact_default, monte_carlo);
+/// The sweep: 100 × 100 grid, Tn 10…600 s (log, tracking time = Tn) × σ_n 0.01…10 u (log),
+/// 10 Hz, end-of-tracking total RMS velocity error.
+fn sweep_workload(estimator: EstimatorKind) -> SweepSpec {
+    let tn = SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 100 };
+    let noise = SweepAxis { param: SweepParam::Noise, lo: 0.01, hi: 10.0, scale: AxisScale::Log, n: 100 };
+    SweepSpec {
+        base: Scenario::default(),
+        x: tn,
+        y: noise,
+        metric: Metric::TotalRmsVel,
+        estimator,
+        t_max_follows_tn: true,
+    }
+}
+
+fn sweeps(c: &mut Criterion) {
+    let mut g = c.benchmark_group("sweep 100x100, Tn 10..600 s x noise, 10 Hz");
+    g.sample_size(10);
+    for kind in [EstimatorKind::FixedSample, EstimatorKind::Recursive, EstimatorKind::Augmented] {
+        for (mode, parallel) in [("one core", false), ("all cores", true)] {
+            let spec = sweep_workload(kind);
+            g.bench_function(format!("{}, {mode}", kind.name()), |b| {
+                b.iter(|| {
+                    let mut job = SweepJob::new(spec.clone()).expect("valid");
+                    job.run_all(parallel, |_| true);
+                    std::hint::black_box(job.result())
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, exact_default, monte_carlo, sweeps);
 
 fn normals(c: &mut Criterion) {
     c.bench_function("6,001,000 normal deviates", |b| {

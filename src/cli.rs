@@ -1,4 +1,4 @@
-//! The headless command line: `svme-lab curves` and `svme-lab mc` write CSV to stdout.
+//! The headless command line: `svme-lab curves`, `svme-lab mc` and `svme-lab sweep` write CSV to stdout.
 //!
 //! Bad arguments give one line on stderr naming the argument and its valid range,
 //! exit code 2, and nothing on stdout.
@@ -11,6 +11,7 @@ use crate::analysis::closed_form::{self, ClosedForm};
 use crate::analysis::csv;
 use crate::analysis::exact::exact_curves;
 use crate::analysis::monte_carlo::McJob;
+use crate::analysis::sweep::{Metric, SweepAxis, SweepError, SweepJob, SweepSpec};
 use crate::estimate::EstimatorKind;
 use crate::model::{Calibration, Scenario, SvmeModel};
 
@@ -35,6 +36,11 @@ pub enum Command {
     Curves(CurvesArgs),
     /// Monte Carlo statistics as CSV, with the exact curves beside them.
     Mc(McArgs),
+    /// A metric at the end of tracking over a grid of two parameters, as long-format CSV `x,y,value`.
+    Sweep(SweepArgs),
+    /// Prints a hash of a fixed set of computations, to check that another build (the
+    /// browser's `#selftest`) computes the same bits.
+    Digest,
 }
 
 /// Scenario options shared by the subcommands.
@@ -111,6 +117,29 @@ pub struct McArgs {
     /// Write every K-th sample (and the last) (≥ 1).
     #[arg(long, default_value_t = 1, value_parser = parse_count, allow_negative_numbers = true)]
     every: usize,
+    /// Run on one thread (the numbers are the same either way).
+    #[arg(long)]
+    serial: bool,
+}
+
+/// Options of `sweep`.
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Horizontal axis, name:lo..hi:lin|log:n (name: tn, sigma-am, rate, noise, t-max, q, n-max, cal-rate, cal-noise).
+    #[arg(long = "x", allow_hyphen_values = true)]
+    x: String,
+    /// Vertical axis, same form as --x.
+    #[arg(long = "y", allow_hyphen_values = true)]
+    y: String,
+    /// total_rms_vel | svme_rms_vel | noise_rms_vel | total_rms_pos | svme_rms_pos | noise_rms_pos |
+    /// augmented_gain_vel | augmented_gain_pos | mean_nees (at the last sample).
+    #[arg(long, default_value = "total_rms_vel")]
+    metric: String,
+    /// The estimator the metric is of: ls | recursive | memory | kalman | augmented | consider.
+    #[arg(long, default_value = "recursive")]
+    estimator: String,
     /// Run on one thread (the numbers are the same either way).
     #[arg(long)]
     serial: bool,
@@ -248,6 +277,59 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 
+/// The sweep these options describe, validated at every grid point.
+pub fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec, UsageError> {
+    let base = args.scenario.scenario()?;
+    let axis = |flag: &str, text: &str| {
+        SweepAxis::parse(text).map_err(|e| match e {
+            SweepError::Axis { message, .. } => usage(format!("{flag} '{text}': {message}")),
+            other => usage(format!("{flag}: {other}")),
+        })
+    };
+    let (x, y) = (axis("--x", &args.x)?, axis("--y", &args.y)?);
+    let metric = Metric::from_name(&args.metric).ok_or_else(|| {
+        let names = Metric::ALL.map(Metric::name).join(", ");
+        usage(format!("--metric '{}' is unknown: one of {names}", args.metric))
+    })?;
+    let estimator = estimator_of(&args.estimator, "--estimator")?;
+    let spec = SweepSpec { base, x, y, metric, estimator, t_max_follows_tn: args.scenario.t_max.is_none() };
+    spec.validate().map_err(|e| match e {
+        SweepError::Axis { axis, message } => {
+            let flag = match axis.as_str() {
+                "x" => "--x",
+                "y" => "--y",
+                _ => "--x × --y",
+            };
+            usage(format!("{flag}: {message}"))
+        }
+        SweepError::Cell { at, error } => {
+            usage(format!("sweep point {at}: {} = {}: {}", flag_of(error.field), error.value, error.range))
+        }
+    })?;
+    Ok(spec)
+}
+
+/// Runs a sweep and writes its CSV.
+pub fn sweep(args: &SweepArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    let spec = sweep_spec(args)?;
+    let mut job = SweepJob::new(spec).map_err(|e| usage(e.to_string()))?;
+    let show = std::io::stderr().is_terminal();
+    let total = job.cells();
+    job.run_all(!args.serial, |done| {
+        if show {
+            let width = 40;
+            let filled = done * width / total.max(1);
+            eprint!("\r[{}{}] {done}/{total} grid points", "#".repeat(filled), " ".repeat(width - filled));
+        }
+        true
+    });
+    if show {
+        eprintln!();
+    }
+    let text = csv::sweep_csv(&job.result());
+    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+}
+
 /// Parses the arguments and runs a subcommand; returns the process exit code.
 /// `None` means no subcommand was given (the caller opens the app or prints help).
 pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Option<i32> {
@@ -262,7 +344,10 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
                 }
                 _ => {
                     let rendered = e.render().to_string();
-                    let line = rendered.lines().next().unwrap_or("error: bad arguments").trim().to_owned();
+                    // One line: clap's first paragraph (a missing argument is named on its second line).
+                    let para: Vec<&str> =
+                        rendered.lines().take_while(|l| !l.trim().is_empty()).map(str::trim).collect();
+                    let line = if para.is_empty() { "error: bad arguments".to_owned() } else { para.join(" ") };
                     eprintln!("{line}");
                     EXIT_USAGE
                 }
@@ -275,6 +360,9 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
     let result = match &command {
         Command::Curves(a) => curves(a, &mut lock),
         Command::Mc(a) => mc(a, &mut lock),
+        Command::Sweep(a) => sweep(a, &mut lock),
+        Command::Digest => writeln!(lock, "{}", crate::analysis::digest::reference_digest())
+            .map_err(|e| usage(format!("cannot write output: {e}"))),
     };
     Some(match result {
         Ok(()) => 0,

@@ -101,6 +101,15 @@ fn bad_arguments_give_one_line_exit_2_and_no_stdout() {
         (&["curves", "--tn", "abc"], "--tn"),
         (&["curves", "--frobnicate"], "--frobnicate"),
         (&["mc", "--seed", "-3"], "--seed"),
+        (&["sweep", "--x", "tn:600..10:log:4", "--y", "rate:1..2:lin:3"], "--x"),
+        (&["sweep", "--x", "tn:10..600:log:4", "--y", "speed:1..2:lin:3"], "--y"),
+        (&["sweep", "--x", "tn:10..600:log:4", "--y", "rate:1..2:lin:3", "--metric", "foo"], "--metric"),
+        (&["sweep", "--x", "tn:10..600:log:4", "--y", "rate:1..2:lin:3", "--estimator", "oracle"], "--estimator"),
+        (&["sweep", "--x", "tn:0.00001..1:log:3", "--y", "rate:1..2:lin:3"], "--tn"),
+        (&["sweep", "--x", "rate:1..2:lin:3", "--y", "rate:3..4:lin:3"], "--y"),
+        (&["sweep", "--x", "tn:10..600:log:1000", "--y", "rate:1..2:lin:1000"], "--x × --y"),
+        (&["sweep", "--y", "rate:1..2:lin:3"], "--x"),
+        (&["sweep", "--x", "noise:-1..1:lin:3", "--y", "rate:1..2:lin:3"], "--noise"),
     ];
     for (args, name) in cases {
         let (code, out, err) = run(args);
@@ -116,4 +125,40 @@ fn help_without_arguments_or_with_help() {
     let (code, out, _) = run(&["--help"]);
     assert_eq!(code, 0);
     assert!(out.contains("curves") && out.contains("mc"));
+}
+
+#[test]
+fn sweep_long_format_rows_match_single_curves() {
+    let (code, out, err) = run(&["sweep", "--x", "tn:10..600:log:4", "--y", "rate:1..10:lin:3", "--noise", "0.3"]);
+    assert_eq!(code, 0, "{err}");
+    let (header, rows) = parse(&out);
+    assert_eq!(header, ["x", "y", "value"]);
+    assert_eq!(rows.len(), 12);
+    // x varies fastest; the log axis hits both ends.
+    assert_eq!((rows[0][0], rows[0][1]), (10.0, 1.0));
+    assert_eq!((rows[3][0], rows[3][1]), (600.0, 1.0));
+    assert_eq!(rows[4][1], 5.5);
+    // Each value is the recursive filter's total RMS velocity error at the end of its own
+    // scenario (tracking time = Tn), as `curves` writes it.
+    for row in [&rows[1], &rows[6], &rows[11]] {
+        let (tn, rate) = (format!("{}", row[0]), format!("{}", row[1]));
+        let (c, text, e) = run(&[
+            "curves",
+            "--method",
+            "recursive",
+            "--tn",
+            &tn,
+            "--rate",
+            &rate,
+            "--noise",
+            "0.3",
+            "--every",
+            "1000000",
+        ]);
+        assert_eq!(c, 0, "{e}");
+        let (h, r) = parse(&text);
+        let col = h.iter().position(|x| x == "total_psin_22").expect("column");
+        let want = r.last().expect("rows")[col].sqrt();
+        assert!((row[2] - want).abs() <= 1e-12 * want, "({tn}, {rate}): {} vs {want}", row[2]);
+    }
 }

@@ -165,3 +165,71 @@ fn a_store_that_fails_to_load_gives_defaults_and_a_notice() {
     assert_eq!(app.settings, Settings::default());
     assert!(app.messages.iter().any(|m| m.contains("defaults restored") && m.contains("tn_s")), "{:?}", app.messages);
 }
+
+#[test]
+fn sweep_view_computes_and_a_click_loads_the_grid_point() {
+    use svme_lab::analysis::sweep::SweepParam;
+    let mut st = Settings { view: View::Sweep, ..Settings::default() };
+    st.sweep.x.n = 12;
+    st.sweep.y.n = 10;
+    let mut h = harness(st);
+    for label in ["x:", "y:", "Metric", "Contour levels (u/s)", "Log colour scale", "Sweep"] {
+        assert!(h.query_all_by_label(label).next().is_some(), "no control labelled {label}");
+    }
+    // The sweep runs on a worker thread: wait for it (a bound on the wait, not a timing check).
+    for _ in 0..3000 {
+        if h.state().sweep.result().is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        h.step();
+    }
+    let r = h.state().sweep.result().expect("the sweep finished").clone();
+    assert_eq!((r.xs.len(), r.ys.len()), (12, 10));
+    assert_eq!((r.spec.x.param, r.spec.y.param), (SweepParam::Tn, SweepParam::Rate));
+    // A cell equals the metric of its own scenario.
+    let s = r.spec.scenario_at(r.xs[3], r.ys[7]);
+    assert_eq!(r.get(3, 7), r.spec.metric.evaluate(&s, r.spec.estimator));
+    h.run_steps(2);
+
+    // Click in the middle of the map.
+    let before = h.state().settings.scenario.clone();
+    let pos = egui::pos2(900.0, 620.0);
+    h.hover_at(pos);
+    h.run_steps(1);
+    h.drag_at(pos);
+    h.run_steps(1);
+    h.drop_at(pos);
+    h.run_steps(3);
+    let after = h.state().settings.scenario.clone();
+    assert_ne!(before, after, "the click loaded a scenario");
+    assert!(r.xs.contains(&after.tn_s) && r.ys.contains(&after.rate_hz), "a grid point: {after:?}");
+    assert_eq!(after.t_max_s, after.tn_s, "tracking time follows Tn as in the base scenario");
+    assert!(h.state().messages.last().is_some_and(|m| m.starts_with("Loaded from the sweep")));
+    // Loading a grid point does not recompute the sweep.
+    h.run_steps(2);
+    assert!(!h.state().sweep.is_running());
+    assert_eq!(h.state().sweep.result().map(|x| &x.values), Some(&r.values));
+}
+
+#[test]
+fn sweep_view_bad_input_is_named_and_keeps_the_map() {
+    let mut st = Settings { view: View::Sweep, ..Settings::default() };
+    st.sweep.x.n = 6;
+    st.sweep.y.n = 5;
+    let mut h = harness(st);
+    for _ in 0..3000 {
+        if h.state().sweep.result().is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        h.step();
+    }
+    let values = h.state().sweep.result().expect("the sweep finished").values.clone();
+    h.state_mut().settings.sweep.x.lo = 700.0; // above hi
+    h.state_mut().settings.sweep.levels = "0.02, abc".to_owned();
+    h.run_steps(3);
+    assert!(h.query_by_label_contains("lo must be below hi").is_some());
+    assert!(h.query_by_label_contains("'abc' is not a number").is_some());
+    assert_eq!(h.state().sweep.result().map(|x| &x.values), Some(&values), "the last map stays");
+}

@@ -38,7 +38,11 @@ fi
 # JS glue + processed wasm.
 rm -rf "$dist"
 mkdir -p "$dist"
-wasm-bindgen --target web --no-typescript --out-dir "$dist" --out-name svme-lab "$wasm"
+# No name section (~1 MB of function names): panic messages still reach the page and
+# the console. (Stripping in cargo instead would also drop the target_features section
+# that wasm-bindgen reads.)
+wasm-bindgen --target web --no-typescript --remove-name-section --remove-producers-section \
+    --out-dir "$dist" --out-name svme-lab "$wasm"
 
 # Optional size/speed pass, only when binaryen's wasm-opt >= 116 is installed
 # (tried: 116 and 132 work; Debian bookworm's 108 breaks the externref table).

@@ -3,7 +3,8 @@
 # checks the app in headless Debian Chromium (software WebGL):
 #   default page renders (screenshot not blank) and starts (DOM), a link loads its
 #   scenario, a bad link falls back to defaults, no panic in the console, #bench,
-#   and the service worker serves the app with the server stopped.
+#   the wasm32 build computes the same bits as the native one (#selftest against
+#   `svme-lab digest`), and the service worker serves the app with the server stopped.
 # Screenshots and logs go to $SVME_CHECK_OUT (default /tmp/svme-lab-check).
 # SVME_CHECK_DIST=DIR tests an already built folder instead of building.
 # Tools: web/setup.sh.
@@ -122,6 +123,29 @@ if [[ "$t" == *"sine, Tn 60 s"* ]]; then
     pass "(c) invalid link #v1&tn=-5 gives defaults: '$t'"
 else
     fail "(c) invalid link #v1&tn=-5: title '$t', want 'sine, Tn 60 s'"
+fi
+
+# (h) size budget of the shipped .wasm: 4 MB raw, 1.5 MB gzip -9 (decimal megabytes).
+wasm_file="$dist/svme-lab_bg.wasm"
+raw=$(stat -c %s "$wasm_file")
+gz=$(gzip -9 -c "$wasm_file" | wc -c)
+if ((raw <= 4000000 && gz <= 1500000)); then
+    pass "(h) wasm size: $raw bytes raw (≤ 4,000,000), $gz bytes gzip -9 (≤ 1,500,000)"
+else
+    fail "(h) wasm size: $raw bytes raw, $gz bytes gzip -9 (budget 4,000,000 / 1,500,000)"
+fi
+
+# (g) cross-target bits: Monte Carlo streams, statistics, exact curves, closed forms and
+# a sweep hashed in the browser (#selftest) and natively (svme-lab digest).
+if native=$(cargo run --quiet -- digest 2>"$out/digest.log"); then
+    t=$(title_of selftest "${base}#selftest")
+    if [[ "$t" == "SVME Lab selftest $native" ]]; then
+        pass "(g) wasm32 and native compute the same bits: $native"
+    else
+        fail "(g) wasm32 selftest '$t' differs from native '$native'"
+    fi
+else
+    fail "(g) native 'cargo run -- digest' failed ($out/digest.log)"
 fi
 
 # (e), (f): playwright-core (in web/node_modules) drives the same Chromium in real time.

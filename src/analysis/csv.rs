@@ -104,3 +104,19 @@ pub fn mc_csv(res: &McResult) -> String {
     }
     text
 }
+
+/// Header of a sweep file (long format, one row per grid point, x varying fastest).
+pub const SWEEP_HEADER: &str = "x,y,value";
+
+/// A sweep as long-format CSV; `NaN` where the metric is undefined.
+pub fn sweep_csv(r: &super::sweep::SweepResult) -> String {
+    let mut text = String::with_capacity(r.values.len() * 40 + 16);
+    text.push_str(SWEEP_HEADER);
+    text.push('\n');
+    for (iy, &y) in r.ys.iter().enumerate() {
+        for (ix, &x) in r.xs.iter().enumerate() {
+            row(&mut text, &[x, y, r.get(ix, iy)]);
+        }
+    }
+    text
+}

@@ -67,11 +67,21 @@ pub struct ErrorCurves {
 
 /// Computes the exact curves of `kind` for a valid scenario.
 pub fn exact_curves(s: &Scenario, kind: EstimatorKind) -> ErrorCurves {
-    let points = match FilterDesign::new(s, kind) {
-        Some(design) => recursive_curves(s, &design),
-        None => fixed_sample_curves(s),
-    };
-    ErrorCurves { kind, points }
+    ErrorCurves { kind, points: points_of(s, kind, false) }
+}
+
+/// The exact error components of `kind` at the end of tracking (the last sample) only,
+/// for a valid scenario: the same numbers as the last point of [`exact_curves`], without
+/// building the whole curve.
+pub fn exact_end_point(s: &Scenario, kind: EstimatorKind) -> Option<CurvePoint> {
+    points_of(s, kind, true).pop()
+}
+
+fn points_of(s: &Scenario, kind: EstimatorKind, last_only: bool) -> Vec<CurvePoint> {
+    match FilterDesign::new(s, kind) {
+        Some(design) => recursive_curves(s, &design, last_only),
+        None => fixed_sample_curves(s, last_only),
+    }
 }
 
 fn finish(
@@ -107,7 +117,7 @@ fn finish(
     }
 }
 
-fn recursive_curves(s: &Scenario, d: &FilterDesign) -> Vec<CurvePoint> {
+fn recursive_curves(s: &Scenario, d: &FilterDesign, last_only: bool) -> Vec<CurvePoint> {
     let g = two_point_gain(d.dt_s);
     let [h0, h1] = d.h01;
     let var_n = s.sigma_n * s.sigma_n;
@@ -137,9 +147,12 @@ fn recursive_curves(s: &Scenario, d: &FilterDesign) -> Vec<CurvePoint> {
     let mut noise = Matrix3::zeros();
     noise.fixed_view_mut::<2, 2>(0, 0).copy_from(&nuv);
 
-    let mut out = Vec::with_capacity(d.n_samples.saturating_sub(1));
+    let last = d.n_samples.saturating_sub(1);
+    let mut out = Vec::with_capacity(if last_only { 1 } else { last });
     let shape_of = |e: &Vector3<f64>| if gm { None } else { Some((e[0], e[1])) };
-    out.push(finish(s, s.t_s(1), shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), d.p1_filter));
+    if !last_only || last == 1 {
+        out.push(finish(s, s.t_s(1), shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), d.p1_filter));
+    }
     for ev in &d.events {
         let f = Matrix3::new(1.0, ev.dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, ev.phi_bias);
         let a = Matrix3::identity() - ev.gain * ev.h.transpose();
@@ -153,7 +166,7 @@ fn recursive_curves(s: &Scenario, d: &FilterDesign) -> Vec<CurvePoint> {
             e = af * e;
         }
         noise = af * noise * af.transpose() + kkt * ev.r_true;
-        if ev.sample.is_some() {
+        if ev.sample.is_some_and(|k| !last_only || k == last) {
             let pt = finish(s, ev.t_s, shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), ev.p_filter);
             out.push(pt);
         }
@@ -161,7 +174,7 @@ fn recursive_curves(s: &Scenario, d: &FilterDesign) -> Vec<CurvePoint> {
     out
 }
 
-fn fixed_sample_curves(s: &Scenario) -> Vec<CurvePoint> {
+fn fixed_sample_curves(s: &Scenario, last_only: bool) -> Vec<CurvePoint> {
     let n = s.n_samples();
     let var_n = s.sigma_n * s.sigma_n;
     let r_design = s.design_r();
@@ -173,7 +186,7 @@ fn fixed_sample_curves(s: &Scenario) -> Vec<CurvePoint> {
     let mut big_s = Matrix2::zeros();
     let mut w = Vector2::zeros();
     let mut h_prev = Vector2::zeros();
-    let mut out = Vec::with_capacity(n.saturating_sub(1));
+    let mut out = Vec::with_capacity(if last_only { 1 } else { n.saturating_sub(1) });
     for i in 0..n {
         let t = s.t_s(i);
         let h = Vector2::new(1.0, t);
@@ -187,7 +200,7 @@ fn fixed_sample_curves(s: &Scenario) -> Vec<CurvePoint> {
         } else {
             rhs += h * s.svme.shape(t, s.tn_s);
         }
-        if i == 0 {
+        if i == 0 || (last_only && i + 1 < n) {
             continue;
         }
         let Some(inv) = gram.matrix().try_inverse() else {

@@ -2,7 +2,10 @@
 
 pub mod closed_form;
 pub mod conclusions;
+pub mod contour;
 pub mod csv;
+pub mod digest;
 pub mod exact;
 pub mod monte_carlo;
 pub mod stats;
+pub mod sweep;

@@ -16,7 +16,7 @@ fn ln_gamma(x: f64) -> f64 {
     if x < 0.5 {
         // Reflection.
         let pi = std::f64::consts::PI;
-        return (pi / libm::sin(pi * x)).ln() - ln_gamma(1.0 - x);
+        return libm::log(pi / libm::sin(pi * x)) - ln_gamma(1.0 - x);
     }
     let x = x - 1.0;
     let mut a = C[0];
@@ -24,7 +24,7 @@ fn ln_gamma(x: f64) -> f64 {
     for (i, &c) in C.iter().enumerate().skip(1) {
         a += c / (x + i as f64);
     }
-    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
+    0.5 * libm::log(2.0 * std::f64::consts::PI) + (x + 0.5) * libm::log(t) - t + libm::log(a)
 }
 
 /// Regularised lower incomplete gamma `P(a, x)`.
@@ -32,7 +32,7 @@ fn gamma_p(a: f64, x: f64) -> f64 {
     if x <= 0.0 {
         return 0.0;
     }
-    let ln_front = a * x.ln() - x - ln_gamma(a);
+    let ln_front = a * libm::log(x) - x - ln_gamma(a);
     if x < a + 1.0 {
         // Series.
         let mut term = 1.0 / a;
@@ -46,7 +46,7 @@ fn gamma_p(a: f64, x: f64) -> f64 {
                 break;
             }
         }
-        (sum.ln() + ln_front).exp().min(1.0)
+        libm::exp(libm::log(sum) + ln_front).min(1.0)
     } else {
         // Continued fraction (modified Lentz) for Q = 1 − P.
         let tiny = 1e-300;
@@ -72,7 +72,7 @@ fn gamma_p(a: f64, x: f64) -> f64 {
                 break;
             }
         }
-        1.0 - (ln_front + h.ln()).exp()
+        1.0 - libm::exp(ln_front + libm::log(h))
     }
 }
 
@@ -140,7 +140,7 @@ pub fn normal_quantile(p: f64) -> f64 {
     let p = p.clamp(1e-300, 1.0 - 1e-16);
     let plow = 0.024_25;
     let x = if p < plow {
-        let q = (-2.0 * p.ln()).sqrt();
+        let q = (-2.0 * libm::log(p)).sqrt();
         (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
             / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
     } else if p <= 1.0 - plow {
@@ -149,13 +149,13 @@ pub fn normal_quantile(p: f64) -> f64 {
         (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
             / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
     } else {
-        let q = (-2.0 * (1.0 - p).ln()).sqrt();
+        let q = (-2.0 * libm::log(1.0 - p)).sqrt();
         -(((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
             / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
     };
     // One Newton step on Φ(x) = p.
     let e = 0.5 * libm::erfc(-x / std::f64::consts::SQRT_2) - p;
-    let u = e * (2.0 * std::f64::consts::PI).sqrt() * (0.5 * x * x).exp();
+    let u = e * (2.0 * std::f64::consts::PI).sqrt() * libm::exp(0.5 * x * x);
     x - u / (1.0 + 0.5 * x * u)
 }
 

@@ -144,7 +144,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
     let mut plot = Plot::new("nees")
         .height(plot_h - 10.0)
         .legend(legend())
-        .y_axis_formatter(|mark, _| format_pow10(mark.value))
+        .y_axis_formatter(|mark, _| style::format_pow10(mark.value))
         .link_axis(link, [true, false])
         .x_axis_label(x_label)
         .y_axis_label("mean NEES (log scale)")
@@ -209,16 +209,7 @@ fn y_range(series: &ErrorSeries, settings: &Settings, q: Quantity) -> [f64; 2] {
     [lo - 0.05 * span, r[1] + 0.08 * span]
 }
 
-fn format_pow10(log_value: f64) -> String {
-    let v = 10f64.powf(log_value);
-    if (0.01..1e4).contains(&v) {
-        format!("{v:.3}").trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        format!("{v:.1e}")
-    }
-}
-
 fn nees_hover(h: &egui_plot::HoverPosition<'_>, x_label: &str) -> Option<String> {
     let (name, p) = style::hovered(h);
-    Some(format!("{name}\n{x_label} = {:.4}\nmean NEES = {}", p.x, format_pow10(p.y)))
+    Some(format!("{name}\n{x_label} = {:.4}\nmean NEES = {}", p.x, style::format_pow10(p.y)))
 }

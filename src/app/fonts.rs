@@ -1,19 +1,23 @@
-//! The app's font: DejaVu Sans (subset: Latin, Greek, Cyrillic, combining marks, sub- and
-//! superscripts, arrows, mathematical operators), ahead of egui's own fonts, so that
-//! `σ_am`, `ψ0₁₂`, `U̇`, `≤` and the Ukrainian interface render on every platform.
-//! Licence: `assets/fonts/DejaVu-LICENSE.txt`.
+//! The app's fonts, the only ones it carries (egui's bundled fonts are turned off, which
+//! keeps ~0.6 MB out of the browser build):
+//! * DejaVu Sans (subset: Latin, Greek, Cyrillic, combining marks, sub- and superscripts,
+//!   arrows, mathematical operators, shapes), so that `σ_am`, `ψ0₁₂`, `U̇`, `≤`, `⚠` and
+//!   the Ukrainian interface render on every platform;
+//! * Hack (subset of the same ranges) for monospace text, with DejaVu Sans behind it.
+//!
+//! Licences: `assets/fonts/DejaVu-LICENSE.txt`, `assets/fonts/Hack-LICENSE.txt`.
+
+use std::sync::Arc;
 
 const DEJAVU: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans-subset.ttf");
+const HACK: &[u8] = include_bytes!("../../assets/fonts/Hack-subset.ttf");
 
 /// Installs the fonts; call once, before the first frame.
 pub fn install(ctx: &egui::Context) {
-    let mut fonts = egui::FontDefinitions::default();
-    fonts.font_data.insert("dejavu".to_owned(), std::sync::Arc::new(egui::FontData::from_static(DEJAVU)));
-    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
-        family.insert(0, "dejavu".to_owned());
-    }
-    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Monospace) {
-        family.push("dejavu".to_owned());
-    }
+    let mut fonts = egui::FontDefinitions::empty();
+    fonts.font_data.insert("dejavu".to_owned(), Arc::new(egui::FontData::from_static(DEJAVU)));
+    fonts.font_data.insert("hack".to_owned(), Arc::new(egui::FontData::from_static(HACK)));
+    fonts.families.insert(egui::FontFamily::Proportional, vec!["dejavu".to_owned()]);
+    fonts.families.insert(egui::FontFamily::Monospace, vec!["hack".to_owned(), "dejavu".to_owned()]);
     ctx.set_fonts(fonts);
 }

@@ -32,6 +32,7 @@ pub fn to_fragment(st: &Settings) -> String {
         match st.view {
             View::Tracks => "tracks",
             View::Errors => "errors",
+            View::Sweep => "sweep",
         },
         u8::from(st.normalised),
     );
@@ -101,7 +102,8 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                 st.view = match value {
                     "tracks" => View::Tracks,
                     "errors" => View::Errors,
-                    _ => return Err(format!("view = '{value}': tracks or errors")),
+                    "sweep" => View::Sweep,
+                    _ => return Err(format!("view = '{value}': tracks, errors or sweep")),
                 }
             }
             "norm" => st.normalised = value == "1",

@@ -12,6 +12,8 @@ pub mod results;
 pub mod series;
 pub mod settings;
 mod style;
+mod sweep_runner;
+pub mod sweep_view;
 mod tracks_view;
 #[cfg(target_arch = "wasm32")]
 mod web;
@@ -56,6 +58,8 @@ pub struct SvmeApp {
     published: Option<Settings>,
     /// The page was opened with `#bench`: keep the benchmark title.
     bench_mode: bool,
+    /// The sweep view's computation and result.
+    pub sweep: sweep_view::SweepState,
 }
 
 impl SvmeApp {
@@ -82,6 +86,7 @@ impl SvmeApp {
             inbox: Default::default(),
             published: None,
             bench_mode: false,
+            sweep: sweep_view::SweepState::default(),
         };
         app.recompute_if_needed();
         app
@@ -173,6 +178,9 @@ impl SvmeApp {
             });
         });
         self.recompute_if_needed();
+        if self.settings.view == View::Sweep {
+            self.sweep.update(&self.settings, ui.ctx());
+        }
         let reset_view = std::mem::take(&mut self.reset_view);
         egui::CentralPanel::default().show(ui, |ui| match self.settings.view {
             View::Tracks => tracks_view::tracks_ui(
@@ -187,6 +195,19 @@ impl SvmeApp {
             View::Errors => {
                 let sc = Scale::of(&self.settings, &self.results);
                 errors_view::errors_ui(ui, &mut self.settings, &self.error_series, sc, reset_view);
+            }
+            View::Sweep => {
+                if let Some(s) = sweep_view::sweep_ui(ui, &mut self.settings, &mut self.sweep, reset_view) {
+                    let sw = &self.settings.sweep;
+                    self.messages.push(format!(
+                        "Loaded from the sweep: {} = {}, {} = {}",
+                        sw.x.param.name(),
+                        style::format_value(sw.x.param.get(&s)),
+                        sw.y.param.name(),
+                        style::format_value(sw.y.param.get(&s)),
+                    ));
+                    self.settings.scenario = s;
+                }
             }
         });
         // Display options changed in the view take effect next frame.
@@ -213,6 +234,8 @@ impl SvmeApp {
                 .on_hover_text("Truth, measurements and estimates over time");
             ui.selectable_value(&mut self.settings.view, View::Errors, "Error components")
                 .on_hover_text("SVME, noise and total errors over tracking time");
+            ui.selectable_value(&mut self.settings.view, View::Sweep, "Sweep")
+                .on_hover_text("A metric at the end of tracking over two parameters: heatmap and contours");
             ui.separator();
             if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data (or double-click a plot)").clicked()
             {

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam};
 use crate::estimate::EstimatorKind;
 use crate::model::{Calibration, Scenario};
 
@@ -12,6 +13,41 @@ pub enum View {
     Tracks,
     /// Error components over tracking time: closed forms, exact curves, Monte Carlo, NEES.
     Errors,
+    /// A metric over a grid of two parameters: heatmap and contour lines.
+    Sweep,
+}
+
+/// What the sweep view computes and how it draws it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SweepSettings {
+    /// Horizontal axis.
+    pub x: SweepAxis,
+    /// Vertical axis.
+    pub y: SweepAxis,
+    /// The metric.
+    pub metric: Metric,
+    /// The estimator the metric is of.
+    pub estimator: EstimatorKind,
+    /// Contour levels, as typed (numbers separated by commas), in the metric's unit.
+    pub levels: String,
+    /// Colour by the logarithm of the value.
+    pub log_colour: bool,
+}
+
+impl Default for SweepSettings {
+    /// The engineer's question: which tracking time (= Tn) and revisit rate keep the
+    /// velocity error small.
+    fn default() -> Self {
+        Self {
+            x: SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 40 },
+            y: SweepAxis { param: SweepParam::Rate, lo: 0.5, hi: 50.0, scale: AxisScale::Log, n: 30 },
+            metric: Metric::TotalRmsVel,
+            estimator: EstimatorKind::Recursive,
+            levels: "0.01, 0.03".to_owned(),
+            log_colour: true,
+        }
+    }
 }
 
 /// The app's persistent settings.
@@ -44,6 +80,8 @@ pub struct Settings {
     pub cursor_s: f64,
     /// Folder that exports are written to (desktop).
     pub export_dir: String,
+    /// The sweep view.
+    pub sweep: SweepSettings,
 }
 
 impl Default for Settings {
@@ -62,6 +100,7 @@ impl Default for Settings {
             show_paper: true,
             cursor_s: 30.0,
             export_dir: ".".to_owned(),
+            sweep: SweepSettings::default(),
         }
     }
 }

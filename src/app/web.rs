@@ -63,6 +63,18 @@ impl SvmeApp {
             app.bench_mode = true;
             return app;
         }
+        if frag.starts_with("selftest") {
+            // The same fingerprint as `svme-lab digest`, for web/check.sh to compare.
+            let msg = format!("SVME Lab selftest {}", crate::analysis::digest::reference_digest());
+            web_sys::console::log_1(&msg.clone().into());
+            if let Some(doc) = window().and_then(|w| w.document()) {
+                doc.set_title(&msg);
+            }
+            let mut app = Self::new(Settings::default());
+            app.messages.push(msg);
+            app.bench_mode = true;
+            return app;
+        }
         if frag.is_empty() {
             return Self::from_storage(storage);
         }

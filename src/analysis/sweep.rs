@@ -1,0 +1,613 @@
+//! Design-space sweeps: one metric at the end of tracking over a grid of two scenario
+//! parameters, from the exact curves (nothing is sampled).
+//!
+//! Conventions as everywhere: error = estimate − truth, RMS over the random SVME
+//! amplitude (or process) and the white noise, position in `u` at the last sample,
+//! velocity in `u/s`. Grid values are stored row by row: `values[iy * nx + ix]`.
+
+use super::exact::{CurvePoint, exact_end_point};
+use crate::estimate::EstimatorKind;
+use crate::estimate::filter::Sym2;
+use crate::model::{Scenario, ScenarioError};
+
+/// Largest number of points on one sweep axis.
+pub const MAX_AXIS_POINTS: usize = 1000;
+
+/// Largest number of grid cells of one sweep.
+pub const MAX_CELLS: usize = 250_000;
+
+/// A scenario parameter that a sweep can vary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum SweepParam {
+    /// SVME correlation interval `Tn`, s.
+    Tn,
+    /// RMS SVME amplitude `σ_am`, u.
+    SigmaAm,
+    /// Measurement rate, Hz.
+    Rate,
+    /// White-noise RMS `σ_n`, u.
+    Noise,
+    /// Tracking time, s.
+    TMax,
+    /// Process-noise density `q`, u²/s³.
+    Q,
+    /// Memory limit of the memory-limited filter, samples.
+    NMax,
+    /// Calibration rate of the bias-augmented filter, Hz (turns calibration on).
+    CalRate,
+    /// Calibration noise RMS, u (turns calibration on).
+    CalNoise,
+}
+
+impl SweepParam {
+    /// Every parameter, in display order.
+    pub const ALL: [Self; 9] = [
+        Self::Tn,
+        Self::SigmaAm,
+        Self::Rate,
+        Self::Noise,
+        Self::TMax,
+        Self::Q,
+        Self::NMax,
+        Self::CalRate,
+        Self::CalNoise,
+    ];
+
+    /// Name as on the command line (`--x tn:…`), the same as the scenario option's flag.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Tn => "tn",
+            Self::SigmaAm => "sigma-am",
+            Self::Rate => "rate",
+            Self::Noise => "noise",
+            Self::TMax => "t-max",
+            Self::Q => "q",
+            Self::NMax => "n-max",
+            Self::CalRate => "cal-rate",
+            Self::CalNoise => "cal-noise",
+        }
+    }
+
+    /// Parses a name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// Symbol and unit for axis labels.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Tn => "Tn (s)",
+            Self::SigmaAm => "σ_am (u)",
+            Self::Rate => "rate (Hz)",
+            Self::Noise => "σ_n (u)",
+            Self::TMax => "tracking time (s)",
+            Self::Q => "q (u²/s³)",
+            Self::NMax => "n_max (samples)",
+            Self::CalRate => "calibration rate (Hz)",
+            Self::CalNoise => "calibration σ (u)",
+        }
+    }
+
+    /// The parameter's value in a scenario (calibration off: the default calibration's).
+    pub fn get(self, s: &Scenario) -> f64 {
+        let cal = s.estimators.calibration.unwrap_or_default();
+        match self {
+            Self::Tn => s.tn_s,
+            Self::SigmaAm => s.sigma_am,
+            Self::Rate => s.rate_hz,
+            Self::Noise => s.sigma_n,
+            Self::TMax => s.t_max_s,
+            Self::Q => s.estimators.q,
+            Self::NMax => s.estimators.n_max as f64,
+            Self::CalRate => cal.rate_hz,
+            Self::CalNoise => cal.sigma,
+        }
+    }
+
+    /// Sets the parameter. With `t_max_follows_tn`, setting `Tn` also sets the tracking
+    /// time (the paper tracks over one `Tn`). `n_max` is rounded to a whole number.
+    pub fn set(self, s: &mut Scenario, value: f64, t_max_follows_tn: bool) {
+        let mut cal = s.estimators.calibration.unwrap_or_default();
+        match self {
+            Self::Tn => {
+                s.tn_s = value;
+                if t_max_follows_tn {
+                    s.t_max_s = value;
+                }
+            }
+            Self::SigmaAm => s.sigma_am = value,
+            Self::Rate => s.rate_hz = value,
+            Self::Noise => s.sigma_n = value,
+            Self::TMax => s.t_max_s = value,
+            Self::Q => s.estimators.q = value,
+            // Saturating float-to-int cast; validation catches the out-of-range values.
+            Self::NMax => s.estimators.n_max = value.round().max(0.0) as usize,
+            Self::CalRate => {
+                cal.rate_hz = value;
+                s.estimators.calibration = Some(cal);
+            }
+            Self::CalNoise => {
+                cal.sigma = value;
+                s.estimators.calibration = Some(cal);
+            }
+        }
+    }
+}
+
+/// How the points of an axis are spaced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum AxisScale {
+    /// Evenly spaced values.
+    Linear,
+    /// Evenly spaced logarithms (needs a positive range).
+    Log,
+}
+
+/// One axis of a sweep: `n` values of `param` from `lo` to `hi` inclusive.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SweepAxis {
+    /// The parameter.
+    pub param: SweepParam,
+    /// First value.
+    pub lo: f64,
+    /// Last value.
+    pub hi: f64,
+    /// Spacing.
+    pub scale: AxisScale,
+    /// Number of values (2 … [`MAX_AXIS_POINTS`]).
+    pub n: usize,
+}
+
+/// A sweep that cannot be run, with the part of its description that is wrong.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SweepError {
+    /// An axis description is malformed or out of range.
+    #[error("{axis}: {message}")]
+    Axis {
+        /// Which axis (`x` or `y`) or the axis text.
+        axis: String,
+        /// What is wrong, with the valid form or range.
+        message: String,
+    },
+    /// A grid point gives an invalid scenario.
+    #[error("at {at}: {error}")]
+    Cell {
+        /// The grid point, e.g. `tn = 1e-4, rate = 10`.
+        at: String,
+        /// The scenario field that is out of range.
+        error: ScenarioError,
+    },
+}
+
+impl SweepAxis {
+    /// Parses `name:lo..hi:scale:n`, e.g. `tn:10..600:log:40` (`scale` is `lin` or `log`).
+    pub fn parse(spec: &str) -> Result<Self, SweepError> {
+        let bad = |message: String| SweepError::Axis { axis: format!("'{spec}'"), message };
+        let form = "expected name:lo..hi:lin|log:n, e.g. tn:10..600:log:40";
+        let parts: Vec<&str> = spec.trim().split(':').collect();
+        let [name, range, scale, n] = parts.as_slice() else {
+            return Err(bad(form.to_owned()));
+        };
+        let names = SweepParam::ALL.map(SweepParam::name).join(", ");
+        let param =
+            SweepParam::from_name(name).ok_or_else(|| bad(format!("unknown parameter '{name}': one of {names}")))?;
+        let (lo, hi) = range.split_once("..").ok_or_else(|| bad(format!("range '{range}': {form}")))?;
+        let num = |t: &str| t.trim().parse::<f64>().map_err(|_| bad(format!("'{t}' is not a number")));
+        let (lo, hi) = (num(lo)?, num(hi)?);
+        let scale = match *scale {
+            "lin" | "linear" => AxisScale::Linear,
+            "log" => AxisScale::Log,
+            other => return Err(bad(format!("scale '{other}': must be lin or log"))),
+        };
+        let n = n.trim().parse::<usize>().map_err(|_| bad(format!("point count '{n}' is not a whole number")))?;
+        let axis = Self { param, lo, hi, scale, n };
+        axis.check().map_err(bad)?;
+        Ok(axis)
+    }
+
+    /// Checks the range and count (not whether each value makes a valid scenario).
+    pub fn check(&self) -> Result<(), String> {
+        if !(self.lo.is_finite() && self.hi.is_finite()) {
+            return Err("the range must be finite numbers".to_owned());
+        }
+        if self.lo >= self.hi {
+            return Err(format!("range {}..{}: lo must be below hi", self.lo, self.hi));
+        }
+        if self.scale == AxisScale::Log && self.lo <= 0.0 {
+            return Err(format!("range {}..{}: a log axis needs lo > 0", self.lo, self.hi));
+        }
+        if self.n < 2 || self.n > MAX_AXIS_POINTS {
+            return Err(format!("{} points: must be between 2 and {MAX_AXIS_POINTS}", self.n));
+        }
+        Ok(())
+    }
+
+    /// The axis values, `lo` first and `hi` last.
+    pub fn values(&self) -> Vec<f64> {
+        let last = (self.n.max(2) - 1) as f64;
+        (0..self.n)
+            .map(|i| {
+                let f = i as f64 / last;
+                if i + 1 == self.n {
+                    return self.hi;
+                }
+                match self.scale {
+                    AxisScale::Linear => self.lo + (self.hi - self.lo) * f,
+                    AxisScale::Log => self.lo * libm::pow(self.hi / self.lo, f),
+                }
+            })
+            .collect()
+    }
+
+    /// Plot coordinate of a value: the value itself, or its base-10 logarithm.
+    pub fn coord(&self, value: f64) -> f64 {
+        match self.scale {
+            AxisScale::Linear => value,
+            AxisScale::Log => libm::log10(value),
+        }
+    }
+
+    /// The value at a plot coordinate (inverse of [`Self::coord`]).
+    pub fn value_at(&self, coord: f64) -> f64 {
+        match self.scale {
+            AxisScale::Linear => coord,
+            AxisScale::Log => libm::pow(10.0, coord),
+        }
+    }
+
+    /// The axis text, as parsed by [`Self::parse`].
+    pub fn spec(&self) -> String {
+        let scale = if self.scale == AxisScale::Log { "log" } else { "lin" };
+        format!("{}:{}..{}:{scale}:{}", self.param.name(), self.lo, self.hi, self.n)
+    }
+}
+
+/// What a sweep measures at the end of tracking.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum Metric {
+    /// RMS position error from the SVME, u.
+    SvmeRmsPos,
+    /// RMS position error from the white noise, u.
+    NoiseRmsPos,
+    /// RMS total position error, u.
+    TotalRmsPos,
+    /// RMS velocity error from the SVME, u/s.
+    SvmeRmsVel,
+    /// RMS velocity error from the white noise, u/s.
+    NoiseRmsVel,
+    /// RMS total velocity error, u/s.
+    TotalRmsVel,
+    /// Total RMS position error of the plain Kalman filter ÷ that of the bias-augmented one.
+    AugmentedGainPos,
+    /// Total RMS velocity error of the plain Kalman filter ÷ that of the bias-augmented one.
+    AugmentedGainVel,
+    /// Mean NEES of the chosen estimator, `E[εᵀ P⁻¹ ε] = tr(P⁻¹ Σ)` over (position, velocity): 2 when honest.
+    MeanNees,
+}
+
+impl Metric {
+    /// Every metric, in display order.
+    pub const ALL: [Self; 9] = [
+        Self::TotalRmsVel,
+        Self::SvmeRmsVel,
+        Self::NoiseRmsVel,
+        Self::TotalRmsPos,
+        Self::SvmeRmsPos,
+        Self::NoiseRmsPos,
+        Self::AugmentedGainVel,
+        Self::AugmentedGainPos,
+        Self::MeanNees,
+    ];
+
+    /// Name as on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::SvmeRmsPos => "svme_rms_pos",
+            Self::NoiseRmsPos => "noise_rms_pos",
+            Self::TotalRmsPos => "total_rms_pos",
+            Self::SvmeRmsVel => "svme_rms_vel",
+            Self::NoiseRmsVel => "noise_rms_vel",
+            Self::TotalRmsVel => "total_rms_vel",
+            Self::AugmentedGainPos => "augmented_gain_pos",
+            Self::AugmentedGainVel => "augmented_gain_vel",
+            Self::MeanNees => "mean_nees",
+        }
+    }
+
+    /// Parses a name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// Description with unit, for the colour bar and the CSV header comment.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::SvmeRmsPos => "RMS position error from the SVME (u)",
+            Self::NoiseRmsPos => "RMS position error from the noise (u)",
+            Self::TotalRmsPos => "RMS total position error (u)",
+            Self::SvmeRmsVel => "RMS velocity error from the SVME (u/s)",
+            Self::NoiseRmsVel => "RMS velocity error from the noise (u/s)",
+            Self::TotalRmsVel => "RMS total velocity error (u/s)",
+            Self::AugmentedGainPos => "position RMS: plain Kalman ÷ bias-augmented (×)",
+            Self::AugmentedGainVel => "velocity RMS: plain Kalman ÷ bias-augmented (×)",
+            Self::MeanNees => "mean NEES (2 = honest covariance)",
+        }
+    }
+
+    /// Unit of the value.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::SvmeRmsPos | Self::NoiseRmsPos | Self::TotalRmsPos => "u",
+            Self::SvmeRmsVel | Self::NoiseRmsVel | Self::TotalRmsVel => "u/s",
+            Self::AugmentedGainPos | Self::AugmentedGainVel => "×",
+            Self::MeanNees => "",
+        }
+    }
+
+    /// Does the metric compare two fixed filters (so the chosen estimator does not matter)?
+    pub fn is_comparison(self) -> bool {
+        matches!(self, Self::AugmentedGainPos | Self::AugmentedGainVel)
+    }
+
+    /// The metric for a valid scenario and estimator, at the last sample. `NaN` where it
+    /// is undefined (a zero-error denominator, a singular reported covariance).
+    pub fn evaluate(self, s: &Scenario, kind: EstimatorKind) -> f64 {
+        let end = |k| exact_end_point(s, k);
+        match self {
+            Self::AugmentedGainPos | Self::AugmentedGainVel => {
+                let (Some(plain), Some(aug)) = (end(EstimatorKind::Kalman), end(EstimatorKind::Augmented)) else {
+                    return f64::NAN;
+                };
+                let pick = |p: &CurvePoint| {
+                    let t = p.total_psin();
+                    if self == Self::AugmentedGainPos { t.p11 } else { t.p22 }
+                };
+                let (num, den) = (pick(&plain), pick(&aug));
+                if den > 0.0 { (num / den).sqrt() } else { f64::NAN }
+            }
+            _ => end(kind).map_or(f64::NAN, |p| self.of_point(&p)),
+        }
+    }
+
+    /// The metric of one estimator's end point (not for the comparison metrics).
+    pub fn of_point(self, p: &CurvePoint) -> f64 {
+        let total = p.total_psin();
+        match self {
+            Self::SvmeRmsPos => p.svme_psin.p11.sqrt(),
+            Self::NoiseRmsPos => p.noise_psin.p11.sqrt(),
+            Self::TotalRmsPos => total.p11.sqrt(),
+            Self::SvmeRmsVel => p.svme_psin.p22.sqrt(),
+            Self::NoiseRmsVel => p.noise_psin.p22.sqrt(),
+            Self::TotalRmsVel => total.p22.sqrt(),
+            Self::MeanNees => mean_nees(&p.reported_psin, &total),
+            Self::AugmentedGainPos | Self::AugmentedGainVel => f64::NAN,
+        }
+    }
+}
+
+/// `tr(P⁻¹ Σ)`: the expected NEES of errors with covariance `Σ` judged by `P`; `NaN`
+/// when `P` is not positive definite.
+pub fn mean_nees(p: &Sym2, sigma: &Sym2) -> f64 {
+    let det = p.p11 * p.p22 - p.p12 * p.p12;
+    if !(det > 0.0 && p.p11 > 0.0) {
+        return f64::NAN;
+    }
+    (p.p22 * sigma.p11 - 2.0 * p.p12 * sigma.p12 + p.p11 * sigma.p22) / det
+}
+
+/// A full sweep description.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SweepSpec {
+    /// The scenario every grid point starts from.
+    pub base: Scenario,
+    /// Horizontal axis.
+    pub x: SweepAxis,
+    /// Vertical axis.
+    pub y: SweepAxis,
+    /// What is computed.
+    pub metric: Metric,
+    /// The estimator the metric is of (ignored by the comparison metrics).
+    pub estimator: EstimatorKind,
+    /// Sweeping `Tn` also sets the tracking time to `Tn` (the paper's setting).
+    pub t_max_follows_tn: bool,
+}
+
+impl SweepSpec {
+    /// The scenario at axis values `(x, y)`.
+    pub fn scenario_at(&self, x: f64, y: f64) -> Scenario {
+        let mut s = self.base.clone();
+        // A tracking-time axis wins over "t_max follows Tn", whatever the order.
+        let follows = self.t_max_follows_tn && self.x.param != SweepParam::TMax && self.y.param != SweepParam::TMax;
+        self.x.param.set(&mut s, x, follows);
+        self.y.param.set(&mut s, y, follows);
+        s
+    }
+
+    /// Checks the axes, then every grid point's scenario; the first bad one is named.
+    pub fn validate(&self) -> Result<(), SweepError> {
+        for (name, axis) in [("x", &self.x), ("y", &self.y)] {
+            axis.check().map_err(|message| SweepError::Axis { axis: name.to_owned(), message })?;
+        }
+        if self.x.param == self.y.param {
+            return Err(SweepError::Axis {
+                axis: "y".to_owned(),
+                message: format!("sweeps {} like x: choose two different parameters", self.y.param.name()),
+            });
+        }
+        if self.x.n * self.y.n > MAX_CELLS {
+            return Err(SweepError::Axis {
+                axis: "x × y".to_owned(),
+                message: format!("{} × {} points: at most {MAX_CELLS} grid points", self.x.n, self.y.n),
+            });
+        }
+        let (xs, ys) = (self.x.values(), self.y.values());
+        for &y in &ys {
+            for &x in &xs {
+                self.scenario_at(x, y).validate().map_err(|error| SweepError::Cell { at: self.at(x, y), error })?;
+            }
+        }
+        Ok(())
+    }
+
+    fn at(&self, x: f64, y: f64) -> String {
+        format!("{} = {x}, {} = {y}", self.x.param.name(), self.y.param.name())
+    }
+
+    /// The metric at one grid point; `NaN` if its scenario is invalid.
+    pub fn value_at(&self, x: f64, y: f64) -> f64 {
+        let s = self.scenario_at(x, y);
+        if s.validate().is_err() {
+            return f64::NAN;
+        }
+        self.metric.evaluate(&s, self.estimator)
+    }
+
+    /// Work of the grid, in samples propagated (for progress and cost estimates).
+    pub fn cost(&self) -> f64 {
+        let (xs, ys) = (self.x.values(), self.y.values());
+        let per = if self.metric.is_comparison() { 2.0 } else { 1.0 };
+        ys.iter()
+            .flat_map(|&y| xs.iter().map(move |&x| (x, y)))
+            .map(|(x, y)| {
+                let s = self.scenario_at(x, y);
+                (s.t_max_s * s.rate_hz).clamp(0.0, crate::model::scenario::MAX_SAMPLES as f64) * per
+            })
+            .sum()
+    }
+}
+
+/// A computed grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepResult {
+    /// The sweep.
+    pub spec: SweepSpec,
+    /// Horizontal axis values.
+    pub xs: Vec<f64>,
+    /// Vertical axis values.
+    pub ys: Vec<f64>,
+    /// Metric values, row by row (`values[iy * xs.len() + ix]`); `NaN` where undefined.
+    pub values: Vec<f64>,
+}
+
+impl SweepResult {
+    /// The value at grid indices.
+    pub fn get(&self, ix: usize, iy: usize) -> f64 {
+        self.values.get(iy * self.xs.len() + ix).copied().unwrap_or(f64::NAN)
+    }
+
+    /// Smallest and largest finite values (`None` if there are none).
+    pub fn finite_range(&self) -> Option<(f64, f64)> {
+        let mut it = self.values.iter().copied().filter(|v| v.is_finite());
+        let first = it.next()?;
+        Some(it.fold((first, first), |(lo, hi), v| (lo.min(v), hi.max(v))))
+    }
+}
+
+/// A sweep in progress: computed cell by cell (x fastest), serially in small steps or in
+/// parallel batches, so that the app can show progress, stay responsive and cancel.
+#[derive(Clone, Debug)]
+pub struct SweepJob {
+    spec: SweepSpec,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    values: Vec<f64>,
+}
+
+impl SweepJob {
+    /// A job for a sweep whose axes are valid; grid points with an invalid scenario give `NaN`.
+    pub fn new(spec: SweepSpec) -> Result<Self, SweepError> {
+        for (name, axis) in [("x", &spec.x), ("y", &spec.y)] {
+            axis.check().map_err(|message| SweepError::Axis { axis: name.to_owned(), message })?;
+        }
+        if spec.x.n * spec.y.n > MAX_CELLS {
+            return Err(SweepError::Axis {
+                axis: "x × y".to_owned(),
+                message: format!("{} × {} points: at most {MAX_CELLS} grid points", spec.x.n, spec.y.n),
+            });
+        }
+        let (xs, ys) = (spec.x.values(), spec.y.values());
+        let values = Vec::with_capacity(xs.len() * ys.len());
+        Ok(Self { spec, xs, ys, values })
+    }
+
+    /// Grid points in all.
+    pub fn cells(&self) -> usize {
+        self.xs.len() * self.ys.len()
+    }
+
+    /// Grid points computed so far.
+    pub fn cells_done(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Is every grid point computed?
+    pub fn is_done(&self) -> bool {
+        self.cells_done() >= self.cells()
+    }
+
+    fn cell(&self, i: usize) -> f64 {
+        let nx = self.xs.len();
+        self.spec.value_at(self.xs[i % nx], self.ys[i / nx])
+    }
+
+    /// Computes up to `max_cells` more grid points on this thread.
+    pub fn step(&mut self, max_cells: usize) {
+        let end = (self.cells_done() + max_cells).min(self.cells());
+        for i in self.cells_done()..end {
+            let v = self.cell(i);
+            self.values.push(v);
+        }
+    }
+
+    /// Computes every remaining grid point (in parallel on native when `parallel`),
+    /// calling `progress(cells_done)` after each batch of rows; returns `false` if
+    /// `progress` asked to stop.
+    pub fn run_all(&mut self, parallel: bool, mut progress: impl FnMut(usize) -> bool) -> bool {
+        let rows_per_batch = if parallel { 4 * threads() } else { 1 };
+        while !self.is_done() {
+            let first = self.cells_done();
+            let last = (first + rows_per_batch * self.xs.len()).min(self.cells());
+            let batch = self.cells_in(first..last, parallel);
+            self.values.extend(batch);
+            if !progress(self.cells_done()) {
+                return false;
+            }
+        }
+        true
+    }
+
+    fn cells_in(&self, range: std::ops::Range<usize>, parallel: bool) -> Vec<f64> {
+        #[cfg(not(target_arch = "wasm32"))]
+        if parallel {
+            use rayon::prelude::*;
+            // Cells, not rows, are the parallel unit: a row's cost varies along x (Tn, rate).
+            return range.into_par_iter().with_min_len(2).map(|i| self.cell(i)).collect();
+        }
+        let _ = parallel;
+        range.map(|i| self.cell(i)).collect()
+    }
+
+    /// The grid (points not yet computed are `NaN`).
+    pub fn result(&self) -> SweepResult {
+        let mut values = self.values.clone();
+        values.resize(self.cells(), f64::NAN);
+        SweepResult { spec: self.spec.clone(), xs: self.xs.clone(), ys: self.ys.clone(), values }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn threads() -> usize {
+    1
+}
+
+/// Runs a whole sweep (in parallel on native).
+pub fn sweep(spec: SweepSpec) -> Result<SweepResult, SweepError> {
+    let mut job = SweepJob::new(spec)?;
+    job.run_all(true, |_| true);
+    Ok(job.result())
+}

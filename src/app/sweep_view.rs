@@ -1,0 +1,482 @@
+//! The sweep view: a metric at the end of tracking over two scenario parameters, as a
+//! heatmap with a colour bar, contour lines at the user's levels, the current scenario
+//! marked, a hover readout, and a click that loads a grid point into the other views.
+
+use egui::{Color32, ComboBox, DragValue, Ui};
+use egui_plot::{Corner, HLine, Heatmap, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points};
+
+use super::settings::{Settings, SweepSettings};
+use super::style;
+use super::sweep_runner::SweepRunner;
+use crate::analysis::contour::contour_lines;
+use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepResult, SweepSpec};
+use crate::estimate::EstimatorKind;
+use crate::model::Scenario;
+
+/// Most contour levels drawn at once.
+const MAX_LEVELS: usize = 8;
+
+/// The sweep's state between frames: the running job, the last result, its contours.
+#[derive(Default)]
+pub struct SweepState {
+    runner: SweepRunner,
+    result: Option<SweepResult>,
+    started_for: Option<SweepSpec>,
+    generation: u64,
+    error: Option<String>,
+    notice: Option<String>,
+    contours: Option<(String, u64, Vec<Contour>)>,
+    result_generation: u64,
+    compute_ms: f64,
+    started_at: Option<web_time::Instant>,
+}
+
+struct Contour {
+    level: f64,
+    lines: Vec<Vec<[f64; 2]>>,
+}
+
+/// The sweep of these settings. Sweeping `Tn` moves the tracking time with it when the
+/// scenario tracks over exactly one `Tn` (the paper's setting).
+pub fn spec_of(settings: &Settings) -> SweepSpec {
+    let sc = &settings.scenario;
+    let sw = &settings.sweep;
+    SweepSpec {
+        base: sc.clone(),
+        x: sw.x,
+        y: sw.y,
+        metric: sw.metric,
+        estimator: sw.estimator,
+        t_max_follows_tn: (sc.t_max_s - sc.tn_s).abs() <= 1e-9 * sc.tn_s,
+    }
+}
+
+/// The spec with the swept parameters of the base set to fixed values: two specs with the
+/// same key give the same grid (clicking a grid point then does not recompute).
+fn key_of(spec: &SweepSpec) -> SweepSpec {
+    SweepSpec { base: spec.scenario_at(spec.x.lo, spec.y.lo), ..spec.clone() }
+}
+
+impl SweepState {
+    /// Starts a sweep when its description changed, and collects finished results.
+    pub fn update(&mut self, settings: &Settings, ctx: &egui::Context) {
+        let key = key_of(&spec_of(settings));
+        if self.started_for.as_ref() != Some(&key) {
+            self.started_for = Some(key.clone());
+            self.runner.cancel();
+            match SweepJob::new(key.clone()) {
+                Ok(job) => {
+                    self.error = None;
+                    // Grid points outside the scenario's ranges stay blank; say why.
+                    self.notice = key.validate().err().map(|e| format!("blank grid points: {e}"));
+                    self.generation += 1;
+                    self.started_at = Some(web_time::Instant::now());
+                    self.runner.start(job, self.generation);
+                }
+                Err(e) => self.error = Some(e.to_string()),
+            }
+        }
+        if let Some((generation, result)) = self.runner.poll(8.0) {
+            if generation == self.generation {
+                self.compute_ms = self.started_at.map_or(0.0, |t| t.elapsed().as_secs_f64() * 1e3);
+                self.result = Some(result);
+                self.result_generation += 1;
+            }
+        }
+        if self.runner.is_running() {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The last finished sweep.
+    pub fn result(&self) -> Option<&SweepResult> {
+        self.result.as_ref()
+    }
+
+    /// Is a sweep being computed?
+    pub fn is_running(&self) -> bool {
+        self.runner.is_running()
+    }
+
+    fn contours(&mut self, levels: &str) -> (&[Contour], Vec<String>) {
+        let (values, bad) = parse_levels(levels);
+        let fresh = self.contours.as_ref().is_some_and(|(l, g, _)| l == levels && *g == self.result_generation);
+        if !fresh {
+            let lines = match &self.result {
+                Some(r) => {
+                    let cx: Vec<f64> = r.xs.iter().map(|&v| r.spec.x.coord(v)).collect();
+                    let cy: Vec<f64> = r.ys.iter().map(|&v| r.spec.y.coord(v)).collect();
+                    values
+                        .iter()
+                        .map(|&level| Contour { level, lines: contour_lines(&cx, &cy, &r.values, level) })
+                        .collect()
+                }
+                None => Vec::new(),
+            };
+            self.contours = Some((levels.to_owned(), self.result_generation, lines));
+        }
+        let c = self.contours.as_ref().map_or(&[][..], |(_, _, c)| c.as_slice());
+        (c, bad)
+    }
+}
+
+/// Parses the contour levels: numbers separated by commas, semicolons or spaces. Returns
+/// the valid levels (at most [`MAX_LEVELS`]) and a message for each bad entry.
+pub fn parse_levels(text: &str) -> (Vec<f64>, Vec<String>) {
+    let mut levels = Vec::new();
+    let mut bad = Vec::new();
+    for token in text.split([',', ';', ' ']).map(str::trim).filter(|t| !t.is_empty()) {
+        match token.parse::<f64>() {
+            Ok(v) if v.is_finite() && levels.len() < MAX_LEVELS => levels.push(v),
+            Ok(v) if v.is_finite() => bad.push(format!("'{token}': at most {MAX_LEVELS} levels")),
+            _ => bad.push(format!("'{token}' is not a number")),
+        }
+    }
+    (levels, bad)
+}
+
+/// Draws the view; returns a scenario when the user clicked a grid point.
+pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, reset_view: bool) -> Option<Scenario> {
+    controls_ui(ui, &mut settings.sweep);
+    let (levels_ok, levels_bad) = {
+        let (c, bad) = state.contours(&settings.sweep.levels);
+        (c.len(), bad)
+    };
+    ui.horizontal_wrapped(|ui| {
+        if state.runner.is_running() {
+            let (done, total) = state.runner.progress();
+            ui.label("Computing:");
+            ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(200.0).show_percentage());
+            ui.label(format!("{done} / {total} grid points"));
+            if ui.button("Cancel").clicked() {
+                state.runner.cancel();
+            }
+        } else if let Some(r) = &state.result {
+            ui.label(format!("{} × {} grid points in {:.0} ms", r.xs.len(), r.ys.len(), state.compute_ms));
+        }
+        if let Some(e) = &state.error {
+            ui.colored_label(ui.visuals().error_fg_color, format!("⚠ Not computed: {e}"));
+        }
+        if let Some(n) = &state.notice {
+            ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {n}"));
+        }
+        for b in &levels_bad {
+            ui.colored_label(ui.visuals().error_fg_color, format!("⚠ Contour levels: {b}"));
+        }
+        let _ = levels_ok;
+    });
+    ui.weak("Each grid point is the exact end-of-tracking value (no Monte Carlo). Click a grid point to load that scenario; the ring marks the current one.");
+    let Some(result) = state.result.as_ref() else {
+        ui.label("No sweep yet.");
+        return None;
+    };
+    let contours = state.contours.as_ref().map_or(&[][..], |(_, _, c)| c.as_slice());
+    draw(ui, settings, result, contours, reset_view)
+}
+
+fn axis_ui(ui: &mut Ui, name: &str, axis: &mut SweepAxis) {
+    ui.horizontal(|ui| {
+        let label = ui.label(format!("{name}:"));
+        ComboBox::from_id_salt(("sweep-param", name))
+            .selected_text(axis.param.label())
+            .show_ui(ui, |ui| {
+                for p in SweepParam::ALL {
+                    let was = axis.param;
+                    if ui.selectable_value(&mut axis.param, p, p.label()).changed() && was != p {
+                        *axis = default_axis(p);
+                    }
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        let from = ui.label("from");
+        ui.add(DragValue::new(&mut axis.lo).speed(0.0).range(-1e12..=1e12)).labelled_by(from.id);
+        let to = ui.label("to");
+        ui.add(DragValue::new(&mut axis.hi).speed(0.0).range(-1e12..=1e12)).labelled_by(to.id);
+        let scale = ui.label("scale");
+        ComboBox::from_id_salt(("sweep-scale", name))
+            .selected_text(if axis.scale == AxisScale::Log { "log" } else { "linear" })
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut axis.scale, AxisScale::Linear, "linear");
+                ui.selectable_value(&mut axis.scale, AxisScale::Log, "log");
+            })
+            .response
+            .labelled_by(scale.id);
+        let points = ui.label("points");
+        ui.add(DragValue::new(&mut axis.n).range(2..=400)).labelled_by(points.id);
+    });
+}
+
+/// A sensible range for a parameter just chosen for an axis.
+fn default_axis(param: SweepParam) -> SweepAxis {
+    let (lo, hi, scale) = match param {
+        SweepParam::Tn => (10.0, 600.0, AxisScale::Log),
+        SweepParam::SigmaAm => (0.1, 10.0, AxisScale::Log),
+        SweepParam::Rate => (0.5, 50.0, AxisScale::Log),
+        SweepParam::Noise => (0.01, 3.0, AxisScale::Log),
+        SweepParam::TMax => (10.0, 600.0, AxisScale::Log),
+        SweepParam::Q => (1e-6, 1.0, AxisScale::Log),
+        SweepParam::NMax => (10.0, 1000.0, AxisScale::Log),
+        SweepParam::CalRate => (0.01, 1.0, AxisScale::Log),
+        SweepParam::CalNoise => (0.01, 1.0, AxisScale::Log),
+    };
+    SweepAxis { param, lo, hi, scale, n: 30 }
+}
+
+fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings) {
+    axis_ui(ui, "x", &mut sw.x);
+    axis_ui(ui, "y", &mut sw.y);
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label("Metric");
+        ComboBox::from_id_salt("sweep-metric")
+            .selected_text(sw.metric.label())
+            .width(300.0)
+            .show_ui(ui, |ui| {
+                for m in Metric::ALL {
+                    ui.selectable_value(&mut sw.metric, m, m.label());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        let est = ui.label("of");
+        ui.add_enabled_ui(!sw.metric.is_comparison(), |ui| {
+            ComboBox::from_id_salt("sweep-estimator")
+                .selected_text(style::short(sw.estimator))
+                .show_ui(ui, |ui| {
+                    for k in EstimatorKind::ALL {
+                        ui.selectable_value(&mut sw.estimator, k, k.label());
+                    }
+                })
+                .response
+                .labelled_by(est.id)
+                .on_disabled_hover_text(
+                    "The comparison metrics always compare the plain and the bias-augmented Kalman filters",
+                );
+        });
+        let lv = ui.label(format!("Contour levels ({})", unit_text(sw.metric)));
+        ui.add(egui::TextEdit::singleline(&mut sw.levels).desired_width(120.0))
+            .labelled_by(lv.id)
+            .on_hover_text("Numbers separated by commas, in the metric's unit");
+        ui.checkbox(&mut sw.log_colour, "Log colour scale");
+    });
+}
+
+fn unit_text(m: Metric) -> &'static str {
+    match m.unit() {
+        "" => "no unit",
+        u => u,
+    }
+}
+
+/// Viridis, sampled at 9 points (matplotlib's table).
+const VIRIDIS: [[u8; 3]; 9] = [
+    [68, 1, 84],
+    [71, 44, 122],
+    [59, 81, 139],
+    [44, 113, 142],
+    [33, 144, 141],
+    [39, 173, 129],
+    [92, 200, 99],
+    [170, 220, 50],
+    [253, 231, 37],
+];
+
+/// The colour of a fraction `f` in `[0, 1]` of the colour scale.
+fn viridis(f: f64) -> Color32 {
+    let f = f.clamp(0.0, 1.0) * (VIRIDIS.len() - 1) as f64;
+    let i = (f.floor() as usize).min(VIRIDIS.len() - 2);
+    let t = f - i as f64;
+    let mix = |a: u8, b: u8| (a as f64 + (b as f64 - a as f64) * t).round() as u8;
+    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
+    Color32::from_rgb(mix(a[0], b[0]), mix(a[1], b[1]), mix(a[2], b[2]))
+}
+
+/// Colour-scale coordinate of a value: the value, or its logarithm (`NaN` if not positive).
+fn colour_coord(v: f64, log: bool) -> f64 {
+    if !log {
+        v
+    } else if v > 0.0 {
+        v.log10()
+    } else {
+        f64::NAN
+    }
+}
+
+fn draw(
+    ui: &mut Ui,
+    settings: &mut Settings,
+    r: &SweepResult,
+    contours: &[Contour],
+    reset_view: bool,
+) -> Option<Scenario> {
+    let spec = &r.spec;
+    let (nx, ny) = (r.xs.len(), r.ys.len());
+    let cx: Vec<f64> = r.xs.iter().map(|&v| spec.x.coord(v)).collect();
+    let cy: Vec<f64> = r.ys.iter().map(|&v| spec.y.coord(v)).collect();
+    let dx = (cx[nx - 1] - cx[0]) / (nx - 1) as f64;
+    let dy = (cy[ny - 1] - cy[0]) / (ny - 1) as f64;
+    // The log scale needs positive values; fall back to linear otherwise.
+    let any_positive = r.values.iter().any(|&v| v > 0.0);
+    let log = settings.sweep.log_colour && any_positive;
+    let coords: Vec<f64> = r.values.iter().map(|&v| colour_coord(v, log)).collect();
+    let finite = coords.iter().copied().filter(|v| v.is_finite());
+    let (mut c_lo, mut c_hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    if !(c_lo.is_finite() && c_hi.is_finite()) {
+        (c_lo, c_hi) = (0.0, 1.0);
+    }
+    if c_hi - c_lo < 1e-12 * c_hi.abs().max(1e-300) {
+        (c_lo, c_hi) = (c_lo - 0.5, c_hi + 0.5);
+    }
+    let map = move |c: f64| if c.is_finite() { viridis((c - c_lo) / (c_hi - c_lo)) } else { Color32::from_gray(110) };
+    let metric = spec.metric;
+    let unit = metric.unit();
+    let (x_axis, y_axis) = (spec.x, spec.y);
+    let label_of = |a: &SweepAxis| {
+        if a.scale == AxisScale::Log {
+            format!("{} — log scale", a.param.label())
+        } else {
+            a.param.label().to_owned()
+        }
+    };
+    let cell_at = |p: PlotPoint| -> Option<(usize, usize)> {
+        let ix = ((p.x - cx[0]) / dx).round();
+        let iy = ((p.y - cy[0]) / dy).round();
+        ((0.0..nx as f64).contains(&ix) && (0.0..ny as f64).contains(&iy)).then_some((ix as usize, iy as usize))
+    };
+    let hover = |h: &egui_plot::HoverPosition<'_>| {
+        let (name, p) = style::hovered(h);
+        let (ix, iy) = cell_at(p)?;
+        let head = if name.is_empty() { String::new() } else { format!("{name}\n") };
+        Some(format!(
+            "{head}{} = {}\n{} = {}\n{} = {} {unit}",
+            x_axis.param.label(),
+            style::format_value(r.xs[ix]),
+            y_axis.param.label(),
+            style::format_value(r.ys[iy]),
+            metric.name(),
+            style::format_value(r.get(ix, iy)),
+        ))
+    };
+    let axis_fmt = |a: SweepAxis| {
+        move |m: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| match a.scale {
+            AxisScale::Log => style::format_pow10(m.value),
+            AxisScale::Linear => style::format_value(m.value),
+        }
+    };
+    let dark = ui.visuals().dark_mode;
+    let avail = ui.available_size();
+    let bar_w = 130.0;
+    let plot_w = (avail.x - bar_w - 12.0).max(200.0);
+    let plot_h = (avail.y - 8.0).max(200.0);
+    let marker =
+        [x_axis.coord(x_axis.param.get(&settings.scenario)), y_axis.coord(y_axis.param.get(&settings.scenario))];
+    let mut clicked = None;
+    ui.horizontal(|ui| {
+        let mut plot = Plot::new("sweep-map")
+            .width(plot_w)
+            .height(plot_h)
+            .legend(style::legend(Corner::RightTop))
+            .x_axis_label(label_of(&x_axis))
+            .y_axis_label(label_of(&y_axis))
+            .x_axis_formatter(axis_fmt(x_axis))
+            .y_axis_formatter(axis_fmt(y_axis))
+            .label_formatter(hover)
+            .allow_double_click_reset(true);
+        if reset_view {
+            plot = plot.reset();
+        }
+        let resp = plot.show(ui, |pu| {
+            let heat = Heatmap::new(coords.clone(), nx)
+                .at(PlotPoint::new(cx[0] - dx / 2.0, cy[0] - dy / 2.0))
+                .tile_size(dx as f32, dy as f32)
+                .show_labels(false)
+                .formatter(Box::new(|_| String::new()))
+                .custom_mapping(Box::new(map));
+            pu.add(heat);
+            let ink = if dark { Color32::WHITE } else { Color32::BLACK };
+            let styles = [LineStyle::Solid, LineStyle::dashed_loose(), LineStyle::dotted_loose()];
+            for (i, c) in contours.iter().enumerate() {
+                let name = format!("{} = {} {unit}", metric.name(), style::format_value(c.level));
+                for line in &c.lines {
+                    let pts: Vec<[f64; 2]> = line.clone();
+                    pu.add(
+                        Line::new(name.clone(), PlotPoints::from(pts))
+                            .color(Color32::WHITE)
+                            .width(2.5)
+                            .style(styles[i % styles.len()]),
+                    );
+                }
+                if c.lines.is_empty() {
+                    // Keep the level in the legend even where the map never reaches it.
+                    pu.add(
+                        Line::new(format!("{name} (not reached)"), PlotPoints::from(Vec::<[f64; 2]>::new())).color(ink),
+                    );
+                }
+            }
+            if marker.iter().all(|v| v.is_finite()) {
+                pu.add(
+                    Points::new("current scenario", vec![marker])
+                        .shape(MarkerShape::Circle)
+                        .filled(false)
+                        .radius(8.0)
+                        .color(Color32::from_rgb(0xff, 0x30, 0x30)),
+                );
+            }
+            pu.pointer_coordinate()
+        });
+        if resp.response.clicked() {
+            if let Some((ix, iy)) = resp.inner.and_then(cell_at) {
+                clicked = Some(spec.scenario_at(r.xs[ix], r.ys[iy]));
+            }
+        }
+        colour_bar(ui, metric, log, c_lo, c_hi, contours, bar_w, plot_h);
+    });
+    clicked
+}
+
+#[allow(clippy::too_many_arguments)]
+fn colour_bar(ui: &mut Ui, metric: Metric, log: bool, lo: f64, hi: f64, contours: &[Contour], w: f32, h: f32) {
+    const STEPS: usize = 128;
+    let values: Vec<f64> = (0..STEPS).map(|i| lo + (hi - lo) * (i as f64 + 0.5) / STEPS as f64).collect();
+    let fmt = move |m: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
+        if log { style::format_pow10(m.value) } else { style::format_value(m.value) }
+    };
+    let title = if log { format!("{} — log scale", metric.label()) } else { metric.label().to_owned() };
+    Plot::new("sweep-colour-bar")
+        .width(w)
+        .height(h)
+        .show_x(false)
+        .show_axes([false, true])
+        .show_grid(false)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .default_x_bounds(0.0, 1.0)
+        .default_y_bounds(lo, hi)
+        .y_axis_formatter(fmt)
+        .y_axis_label(title)
+        .label_formatter(move |hp| {
+            let (_, p) = style::hovered(hp);
+            let v = if log { 10f64.powf(p.y) } else { p.y };
+            Some(format!("{} {}", style::format_value(v), metric.unit()))
+        })
+        .show(ui, |pu| {
+            let map = move |c: f64| viridis((c - lo) / (hi - lo));
+            pu.add(
+                Heatmap::new(values, 1)
+                    .at(PlotPoint::new(0.0, lo))
+                    .tile_size(1.0, ((hi - lo) / STEPS as f64) as f32)
+                    .show_labels(false)
+                    .formatter(Box::new(|_| String::new()))
+                    .custom_mapping(Box::new(map)),
+            );
+            for c in contours {
+                let y = colour_coord(c.level, log);
+                if y.is_finite() {
+                    pu.add(HLine::new("", y).color(Color32::WHITE).width(2.0));
+                }
+            }
+        });
+}
