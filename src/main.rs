@@ -75,7 +75,7 @@ fn main() {
                 eframe::WebOptions::default(),
                 Box::new(|cc| {
                     svme_lab::app::fonts::install(&cc.egui_ctx);
-                    Ok(Box::new(svme_lab::app::SvmeApp::from_web(cc.storage)))
+                    Ok(Box::new(svme_lab::app::SvmeApp::from_web()))
                 }),
             )
             .await;

@@ -14,7 +14,7 @@
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 use crate::estimate::EstimatorKind;
-use crate::estimate::filter::{FilterDesign, Sym2, two_point_gain};
+use crate::estimate::filter::{FilterDesign, Sym2, mul3, sandwich3, two_point_gain};
 use crate::estimate::fixed_sample::Gram;
 use crate::model::{Scenario, SvmeModel};
 
@@ -68,6 +68,16 @@ pub struct ErrorCurves {
 /// Computes the exact curves of `kind` for a valid scenario.
 pub fn exact_curves(s: &Scenario, kind: EstimatorKind) -> ErrorCurves {
     ErrorCurves { kind, points: points_of(s, kind, false) }
+}
+
+/// [`exact_curves`] of a recursive filter whose gains are already computed (`design`,
+/// from the same scenario), or of the fixed sample (`None`).
+pub fn exact_curves_with(s: &Scenario, kind: EstimatorKind, design: Option<&FilterDesign>) -> ErrorCurves {
+    let points = match design {
+        Some(d) => recursive_curves(s, d, false),
+        None => fixed_sample_curves(s, false),
+    };
+    ErrorCurves { kind, points }
 }
 
 /// The exact error components of `kind` at the end of tracking (the last sample) only,
@@ -156,16 +166,16 @@ fn recursive_curves(s: &Scenario, d: &FilterDesign, last_only: bool) -> Vec<Curv
     for ev in &d.events {
         let f = Matrix3::new(1.0, ev.dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, ev.phi_bias);
         let a = Matrix3::identity() - ev.gain * ev.h.transpose();
-        let af = a * f;
+        let af = mul3(&a, &f);
         let kkt = ev.gain * ev.gain.transpose();
         if gm {
-            let mut pred = f * c * f.transpose();
+            let mut pred = sandwich3(&f, &c);
             pred[(2, 2)] += 1.0 - ev.phi_bias * ev.phi_bias;
-            c = a * pred * a.transpose();
+            c = sandwich3(&a, &pred);
         } else {
             e = af * e;
         }
-        noise = af * noise * af.transpose() + kkt * ev.r_true;
+        noise = sandwich3(&af, &noise) + kkt * ev.r_true;
         if ev.sample.is_some_and(|k| !last_only || k == last) {
             let pt = finish(s, ev.t_s, shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), ev.p_filter);
             out.push(pt);

@@ -3,6 +3,7 @@
 
 mod controls;
 mod errors_view;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod export;
 pub mod fonts;
 pub mod link;
@@ -95,8 +96,14 @@ impl SvmeApp {
     /// Restores the settings from eframe's storage; a store that fails to load gives the
     /// defaults and a notice.
     pub fn from_storage(storage: Option<&dyn eframe::Storage>) -> Self {
+        Self::from_saved(storage.and_then(|s| s.get_string(STORAGE_KEY)))
+    }
+
+    /// The app with saved settings (JSON), if any; settings that fail to load give the
+    /// defaults and a notice.
+    pub fn from_saved(saved: Option<String>) -> Self {
         let mut notice = None;
-        let settings = match storage.and_then(|s| s.get_string(STORAGE_KEY)) {
+        let settings = match saved {
             Some(text) => Settings::from_json(&text).unwrap_or_else(|e| {
                 notice = Some(format!("Saved settings could not be loaded ({e}); defaults restored"));
                 Settings::default()
@@ -163,6 +170,7 @@ impl SvmeApp {
         self.last_frame = Some(now);
         self.poll_monte_carlo(ui.ctx());
         self.drain_inbox();
+        #[cfg(not(target_arch = "wasm32"))]
         self.handle_dropped_files(ui.ctx());
 
         egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
@@ -345,6 +353,7 @@ impl SvmeApp {
     }
 
     /// Loads a scenario file; a bad one changes nothing and says which field is wrong.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn open_scenario(&mut self, path: &std::path::Path) {
         match export::read_scenario(path) {
             Ok(s) => {
@@ -356,6 +365,7 @@ impl SvmeApp {
         }
     }
 
+    #[cfg(not(target_arch = "wasm32"))]
     fn handle_dropped_files(&mut self, ctx: &egui::Context) {
         let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
             i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).filter(|p| !p.as_os_str().is_empty()).collect()

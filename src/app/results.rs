@@ -5,7 +5,7 @@ use web_time::Instant;
 
 use super::settings::Settings;
 use crate::analysis::closed_form::{self, ClosedForm};
-use crate::analysis::exact::{ErrorCurves, exact_curves};
+use crate::analysis::exact::{ErrorCurves, exact_curves_with};
 use crate::analysis::monte_carlo::McResult;
 use crate::estimate::filter::FilterDesign;
 use crate::estimate::{EstimatorKind, fixed_sample};
@@ -104,7 +104,7 @@ pub fn compute(settings: &Settings) -> Results {
     let (s, note) = live_scenario(settings);
     let mut notices: Vec<String> = note.into_iter().collect();
     let kinds = settings.enabled_kinds();
-    let curves = kinds.iter().map(|&k| exact_curves(&s, k)).collect();
+
     let closed = closed_form_of(s.svme)
         .map(|f| {
             (1..=CLOSED_POINTS)
@@ -117,6 +117,8 @@ pub fn compute(settings: &Settings) -> Results {
         .unwrap_or_default();
     let designs: Vec<(EstimatorKind, Option<FilterDesign>)> =
         kinds.iter().map(|&k| (k, FilterDesign::new(&s, k))).collect();
+    // One gain schedule per estimator, for the exact curves and every track.
+    let curves = designs.iter().map(|(k, d)| exact_curves_with(&s, *k, d.as_ref())).collect();
     let track = simulate(&s, settings.highlighted_run);
     let estimates = designs.iter().map(|(k, d)| estimate_track(*k, d.as_ref(), &track)).collect();
     let faded = (1..=FADED_TRACKS as u64)

@@ -72,3 +72,31 @@ pub fn format_value(v: f64) -> String {
         format!("{v:.2e}")
     }
 }
+
+/// Grid marks for an axis whose coordinate is `log10` of the value: decades, then 2 and 5
+/// (or every digit when zoomed in), so that tick labels read 1, 2, 5, 10, … instead of
+/// 10^0.1 steps. Very narrow ranges fall back to egui_plot's own spacing.
+pub fn log_grid(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+    let (a, b) = input.bounds;
+    let span = b - a;
+    if !(a.is_finite() && b.is_finite()) || !(0.5..=300.0).contains(&span) {
+        return egui_plot::log_grid_spacer(10)(input);
+    }
+    let mantissas: &[f64] = if span > 5.0 {
+        &[1.0]
+    } else if span > 1.5 {
+        &[1.0, 2.0, 5.0]
+    } else {
+        &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]
+    };
+    let mut marks = Vec::new();
+    for k in (a.floor() as i64)..=(b.ceil() as i64) {
+        for &m in mantissas {
+            let value = k as f64 + m.log10();
+            if (a..=b).contains(&value) {
+                marks.push(egui_plot::GridMark { value, step_size: if m == 1.0 { 1.0 } else { 0.3 } });
+            }
+        }
+    }
+    marks
+}

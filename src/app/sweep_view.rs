@@ -190,9 +190,9 @@ fn axis_ui(ui: &mut Ui, name: &str, axis: &mut SweepAxis) {
             .response
             .labelled_by(label.id);
         let from = ui.label("from");
-        ui.add(DragValue::new(&mut axis.lo).speed(0.0).range(-1e12..=1e12)).labelled_by(from.id);
+        ui.add(value_field(&mut axis.lo)).labelled_by(from.id);
         let to = ui.label("to");
-        ui.add(DragValue::new(&mut axis.hi).speed(0.0).range(-1e12..=1e12)).labelled_by(to.id);
+        ui.add(value_field(&mut axis.hi)).labelled_by(to.id);
         let scale = ui.label("scale");
         ComboBox::from_id_salt(("sweep-scale", name))
             .selected_text(if axis.scale == AxisScale::Log { "log" } else { "linear" })
@@ -205,6 +205,11 @@ fn axis_ui(ui: &mut Ui, name: &str, axis: &mut SweepAxis) {
         let points = ui.label("points");
         ui.add(DragValue::new(&mut axis.n).range(2..=400)).labelled_by(points.id);
     });
+}
+
+/// A typed number (no dragging: ranges span decades), shown with about four digits.
+fn value_field(v: &mut f64) -> DragValue<'_> {
+    DragValue::new(v).speed(0.0).range(-1e12..=1e12).custom_formatter(|x, _| style::format_value(x))
 }
 
 /// A sensible range for a parameter just chosen for an axis.
@@ -382,6 +387,12 @@ fn draw(
             .y_axis_formatter(axis_fmt(y_axis))
             .label_formatter(hover)
             .allow_double_click_reset(true);
+        if x_axis.scale == AxisScale::Log {
+            plot = plot.x_grid_spacer(style::log_grid);
+        }
+        if y_axis.scale == AxisScale::Log {
+            plot = plot.y_grid_spacer(style::log_grid);
+        }
         if reset_view {
             plot = plot.reset();
         }
@@ -442,8 +453,11 @@ fn colour_bar(ui: &mut Ui, metric: Metric, log: bool, lo: f64, hi: f64, contours
         if log { style::format_pow10(m.value) } else { style::format_value(m.value) }
     };
     let title = if log { format!("{} — log scale", metric.label()) } else { metric.label().to_owned() };
-    Plot::new("sweep-colour-bar")
-        .width(w)
+    let mut bar = Plot::new("sweep-colour-bar");
+    if log {
+        bar = bar.y_grid_spacer(style::log_grid);
+    }
+    bar.width(w)
         .height(h)
         .show_x(false)
         .show_axes([false, true])

@@ -14,6 +14,25 @@ pub fn fragment() -> String {
     window().and_then(|w| w.location().hash().ok()).unwrap_or_default().trim_start_matches('#').to_owned()
 }
 
+/// Key of the settings in the page's localStorage.
+const LOCAL_KEY: &str = "svme-lab-settings";
+
+fn local_storage() -> Option<web_sys::Storage> {
+    window()?.local_storage().ok().flatten()
+}
+
+/// The settings this browser saved last, as JSON.
+fn load_local() -> Option<String> {
+    local_storage()?.get_item(LOCAL_KEY).ok().flatten()
+}
+
+/// Remembers the settings in this browser (best effort: private modes may refuse).
+fn save_local(settings: &Settings) {
+    if let Some(s) = local_storage() {
+        let _ = s.set_item(LOCAL_KEY, &settings.to_json());
+    }
+}
+
 /// The page's full URL.
 pub fn href() -> String {
     window().and_then(|w| w.location().href().ok()).unwrap_or_default()
@@ -21,6 +40,7 @@ pub fn href() -> String {
 
 /// Writes the settings into the URL (without adding history entries) and the title.
 pub fn publish(settings: &Settings) {
+    save_local(settings);
     let Some(w) = window() else { return };
     if let Some(doc) = w.document() {
         doc.set_title(&link::title(settings));
@@ -34,6 +54,12 @@ pub fn publish(settings: &Settings) {
 /// Times the default full recompute: the median of 31 runs, to the title and the console.
 pub fn bench() -> f64 {
     let settings = Settings::default();
+    // Warm up first: the browser runs new wasm in a baseline tier and optimises hot code
+    // after a while; the figure to compare with native is the optimised one.
+    let warm = web_time::Instant::now();
+    while warm.elapsed().as_secs_f64() < 1.0 {
+        std::hint::black_box(compute(&settings));
+    }
     let mut times: Vec<f64> = (0..31)
         .map(|_| {
             let start = web_time::Instant::now();
@@ -53,8 +79,9 @@ pub fn bench() -> f64 {
 
 impl SvmeApp {
     /// The app for a web page: settings from the URL fragment when there is one (a bad
-    /// one gives the defaults and a notice naming the field), else from storage.
-    pub fn from_web(storage: Option<&dyn eframe::Storage>) -> Self {
+    /// one gives the defaults and a notice naming the field), else from this browser's
+    /// localStorage.
+    pub fn from_web() -> Self {
         let frag = fragment();
         if frag.starts_with("bench") {
             let mut app = Self::new(Settings::default());
@@ -76,7 +103,7 @@ impl SvmeApp {
             return app;
         }
         if frag.is_empty() {
-            return Self::from_storage(storage);
+            return Self::from_saved(load_local());
         }
         match link::from_fragment(&frag) {
             Ok(settings) => Self::new(settings),

@@ -138,6 +138,40 @@ fn q_uv(q: f64, dt_s: f64) -> Matrix2<f64> {
     Matrix2::new(dt2 * dt_s / 3.0, dt2 / 2.0, dt2 / 2.0, dt_s) * q
 }
 
+/// `a·b`, written out so that it is inlined and unrolled even where this crate is
+/// optimised for size (the browser build), which nalgebra's generic product is not.
+/// Same summation order as nalgebra's (over `k` = 0, 1, 2), so the same bits.
+#[inline(always)]
+pub fn mul3(a: &Matrix3<f64>, b: &Matrix3<f64>) -> Matrix3<f64> {
+    let (a, b): ([[f64; 3]; 3], [[f64; 3]; 3]) = ((*a).into(), (*b).into()); // columns
+    let mut out = [[0.0; 3]; 3];
+    for (j, col) in out.iter_mut().enumerate() {
+        for (i, x) in col.iter_mut().enumerate() {
+            *x = a[0][i] * b[j][0] + a[1][i] * b[j][1] + a[2][i] * b[j][2];
+        }
+    }
+    out.into()
+}
+
+/// `x·aᵀ`, written out like [`mul3`].
+#[inline(always)]
+pub fn mul3_bt(x: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
+    let (x, a): ([[f64; 3]; 3], [[f64; 3]; 3]) = ((*x).into(), (*a).into()); // columns
+    let mut out = [[0.0; 3]; 3];
+    for (j, col) in out.iter_mut().enumerate() {
+        for (i, v) in col.iter_mut().enumerate() {
+            *v = x[0][i] * a[0][j] + x[1][i] * a[1][j] + x[2][i] * a[2][j];
+        }
+    }
+    out.into()
+}
+
+/// `a·p·aᵀ`.
+#[inline(always)]
+pub fn sandwich3(a: &Matrix3<f64>, p: &Matrix3<f64>) -> Matrix3<f64> {
+    mul3_bt(&mul3(a, p), a)
+}
+
 fn transition(dt_s: f64, phi_bias: f64) -> Matrix3<f64> {
     Matrix3::new(1.0, dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, phi_bias)
 }
@@ -249,9 +283,10 @@ impl FilterDesign {
                 None => cal.next(),
             };
             let Some(&zk) = meas else { break };
-            let xp = transition(ev.dt_s, ev.phi_bias) * x;
-            let innov = zk - ev.h.dot(&xp);
-            x = xp + ev.gain * innov;
+            // x ← Φx + K(z − h·Φx), written out (see `mul3`); same bits as the matrix form.
+            let xp = Vector3::new(x[0] + ev.dt_s * x[1], x[1], ev.phi_bias * x[2]);
+            let innov = zk - (ev.h[0] * xp[0] + ev.h[1] * xp[1] + ev.h[2] * xp[2]);
+            x = Vector3::new(xp[0] + ev.gain[0] * innov, xp[1] + ev.gain[1] * innov, xp[2] + ev.gain[2] * innov);
             if ev.sample.is_some() {
                 out.push([x[0], x[1]]);
             }
@@ -276,7 +311,7 @@ fn step(
 ) -> Event {
     let phi_bias = s.svme.transition(dt_s, s.tn_s);
     let f = transition(dt_s, phi_bias);
-    let mut pp = f * *p * f.transpose();
+    let mut pp = sandwich3(&f, p);
     let quv = q_uv(m.q, dt_s);
     for i in 0..2 {
         for j in 0..2 {
@@ -296,7 +331,7 @@ fn step(
         k
     });
     let a = Matrix3::identity() - gain * h_filter.transpose();
-    let mut post = a * pp * a.transpose() + gain * gain.transpose() * r_design;
+    let mut post = sandwich3(&a, &pp) + gain * gain.transpose() * r_design;
     post = (post + post.transpose()) * 0.5;
     *p = post;
     Event { t_s, dt_s, sample, h: h_filter, r_true, phi_bias, gain, p_filter: Sym2::from_uv_block(&post) }
