@@ -79,7 +79,7 @@ pub fn format_value(v: f64) -> String {
 pub fn log_grid(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     let (a, b) = input.bounds;
     let span = b - a;
-    if !(a.is_finite() && b.is_finite()) || !(0.5..=300.0).contains(&span) {
+    if !(a.is_finite() && b.is_finite() && (0.5..=300.0).contains(&span)) {
         return egui_plot::log_grid_spacer(10)(input);
     }
     let mantissas: &[f64] = if span > 5.0 {
