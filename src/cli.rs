@@ -38,6 +38,9 @@ pub enum Command {
     Mc(McArgs),
     /// A metric at the end of tracking over a grid of two parameters, as long-format CSV `x,y,value`.
     Sweep(SweepArgs),
+    /// Radar plan view as CSV: true track, plots, estimated tracks, Monte Carlo tracks and
+    /// scatter, and the error ellipses at a time cursor (`series,t,x_m,y_m`).
+    Plan(PlanArgs),
     /// Prints a hash of a fixed set of computations, to check that another build (the
     /// browser's `#selftest`) computes the same bits.
     Digest,
@@ -143,6 +146,68 @@ pub struct SweepArgs {
     /// Run on one thread (the numbers are the same either way).
     #[arg(long)]
     serial: bool,
+}
+
+/// Options of `plan`. Range in m, azimuth in mrad; x east, y north; headings clockwise from north.
+#[derive(Args, Debug)]
+pub struct PlanArgs {
+    /// Target east coordinate at t = 0, m.
+    #[arg(long, default_value_t = 12_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    x0: f64,
+    /// Target north coordinate at t = 0, m.
+    #[arg(long, default_value_t = 16_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    y0: f64,
+    /// Course, degrees clockwise from north (−360 … 360).
+    #[arg(long, default_value_t = 270.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    heading: f64,
+    /// Speed, m/s (0 … 1e4).
+    #[arg(long, default_value_t = 250.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    speed: f64,
+    /// Revisit rate, Hz.
+    #[arg(long, default_value_t = 1.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    rate: f64,
+    /// Tracking time, s.
+    #[arg(long = "t-max", default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    t_max: f64,
+    /// Range SVME model: sine, linear, constant, gauss-markov.
+    #[arg(long = "range-shape", default_value = "sine", value_parser = parse_shape)]
+    range_shape: SvmeModel,
+    /// Range SVME correlation interval, s.
+    #[arg(long = "range-tn", default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    range_tn: f64,
+    /// Range SVME RMS amplitude, m.
+    #[arg(long = "range-sigma-am", default_value_t = 20.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    range_sigma_am: f64,
+    /// Range white noise RMS, m.
+    #[arg(long = "range-noise", default_value_t = 10.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    range_noise: f64,
+    /// Azimuth SVME model: sine, linear, constant, gauss-markov.
+    #[arg(long = "az-shape", default_value = "linear", value_parser = parse_shape)]
+    az_shape: SvmeModel,
+    /// Azimuth SVME correlation interval, s.
+    #[arg(long = "az-tn", default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    az_tn: f64,
+    /// Azimuth SVME RMS amplitude, mrad.
+    #[arg(long = "az-sigma-am", default_value_t = 1.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    az_sigma_am: f64,
+    /// Azimuth white noise RMS, mrad.
+    #[arg(long = "az-noise", default_value_t = 0.5, value_parser = parse_f64, allow_negative_numbers = true)]
+    az_noise: f64,
+    /// Estimator of both channels for the ellipses, Monte Carlo tracks and scatter.
+    #[arg(long, default_value = "recursive")]
+    estimator: String,
+    /// Time of the ellipses, s (default: the end of tracking).
+    #[arg(long, value_parser = parse_f64, allow_negative_numbers = true)]
+    cursor: Option<f64>,
+    /// Monte Carlo runs for the scatter at the cursor (0 … 100,000).
+    #[arg(long, default_value_t = 500, value_parser = parse_count, allow_negative_numbers = true)]
+    runs: usize,
+    /// Faded Monte Carlo tracks (0 … 100).
+    #[arg(long, default_value_t = 8, value_parser = parse_count, allow_negative_numbers = true)]
+    tracks: usize,
+    /// Random seed.
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
+    seed: u64,
 }
 
 fn parse_f64(s: &str) -> Result<f64, String> {
@@ -330,6 +395,92 @@ pub fn sweep(args: &SweepArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 
+/// The command-line flag of a radar scenario field.
+fn plan_flag(field: &str) -> &'static str {
+    match field {
+        "x0_m" => "--x0",
+        "y0_m" => "--y0",
+        "heading_deg" => "--heading",
+        "speed_mps" => "--speed",
+        "rate_hz" => "--rate",
+        "t_max_s" => "--t-max",
+        "range.tn_s" => "--range-tn",
+        "range.sigma_am" => "--range-sigma-am",
+        "range.sigma_n" => "--range-noise",
+        "azimuth.tn_s" => "--az-tn",
+        "azimuth.sigma_am" => "--az-sigma-am",
+        "azimuth.sigma_n" => "--az-noise",
+        _ => "argument",
+    }
+}
+
+/// Writes the `plan` CSV.
+pub fn plan(args: &PlanArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    use crate::radar::plan::{ellipse, plan};
+    use crate::radar::{Channel, RadarScenario};
+    let rs = RadarScenario {
+        x0_m: args.x0,
+        y0_m: args.y0,
+        heading_deg: args.heading,
+        speed_mps: args.speed,
+        rate_hz: args.rate,
+        t_max_s: args.t_max,
+        range: Channel {
+            svme: args.range_shape,
+            tn_s: args.range_tn,
+            sigma_am: args.range_sigma_am,
+            sigma_n: args.range_noise,
+        },
+        azimuth: Channel { svme: args.az_shape, tn_s: args.az_tn, sigma_am: args.az_sigma_am, sigma_n: args.az_noise },
+        seed: args.seed,
+    };
+    rs.validate().map_err(|e| usage(format!("{} = {}: {}", plan_flag(e.field), e.value, e.range)))?;
+    let kind = estimator_of(&args.estimator, "--estimator")?;
+    let cursor = args.cursor.unwrap_or(rs.t_max_s);
+    if !(cursor.is_finite() && cursor > 0.0 && cursor <= rs.t_max_s) {
+        return Err(usage(format!("--cursor = {cursor}: must be > 0 s and ≤ --t-max ({} s)", rs.t_max_s)));
+    }
+    if args.runs > 100_000 {
+        return Err(usage(format!("--runs = {}: must be between 0 and 100,000", args.runs)));
+    }
+    if args.tracks > 100 {
+        return Err(usage(format!("--tracks = {}: must be between 0 and 100", args.tracks)));
+    }
+    let mut kinds = vec![EstimatorKind::FixedSample, EstimatorKind::Recursive];
+    if !kinds.contains(&kind) {
+        kinds.push(kind);
+    }
+    let p = plan(&rs, &kinds, kind, cursor, args.tracks, args.runs);
+    let mut text = String::from(csv::PLAN_HEADER);
+    text.push('\n');
+    let mut rows = |name: &str, t: &mut dyn Iterator<Item = f64>, pts: &[[f64; 2]]| {
+        for (tt, q) in t.zip(pts) {
+            text.push_str(&format!("{name},{tt},{},{}\n", q[0], q[1]));
+        }
+    };
+    rows("truth", &mut p.t_s.iter().copied(), &p.truth);
+    rows("plots", &mut p.t_s.iter().copied(), &p.plots);
+    for (k, track) in &p.tracks {
+        rows(&format!("estimate_{}", k.name()), &mut p.t_s.iter().skip(1).copied(), track);
+    }
+    for (i, track) in p.faded.iter().enumerate() {
+        rows(&format!("mc_track_{}", i + 1), &mut p.t_s.iter().skip(1).copied(), track);
+    }
+    let e = &p.ellipse;
+    rows("centre", &mut std::iter::once(e.t_s), &[e.centre]);
+    rows("truth_at_cursor", &mut std::iter::once(e.t_s), &[e.truth]);
+    for (name, cov, k) in [
+        ("ellipse_total_1sigma", &e.total, 1.0),
+        ("ellipse_total_2sigma", &e.total, 2.0),
+        ("ellipse_svme_1sigma", &e.svme, 1.0),
+        ("ellipse_noise_1sigma", &e.noise, 1.0),
+    ] {
+        rows(name, &mut std::iter::repeat(e.t_s), &ellipse(e.centre, cov, k, 72));
+    }
+    rows("mc_scatter", &mut std::iter::repeat(e.t_s), &p.scatter);
+    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+}
+
 /// Parses the arguments and runs a subcommand; returns the process exit code.
 /// `None` means no subcommand was given (the caller opens the app or prints help).
 pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Option<i32> {
@@ -361,6 +512,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Curves(a) => curves(a, &mut lock),
         Command::Mc(a) => mc(a, &mut lock),
         Command::Sweep(a) => sweep(a, &mut lock),
+        Command::Plan(a) => plan(a, &mut lock),
         Command::Digest => writeln!(lock, "{}", crate::analysis::digest::reference_digest())
             .map_err(|e| usage(format!("cannot write output: {e}"))),
     };

@@ -12,6 +12,7 @@
 //! * [`estimate`]: the fixed-sample least squares and the recursive filters (gain schedules).
 //! * [`analysis`]: the paper's closed forms (printed and corrected), exact discrete error
 //!   curves for every estimator, Monte Carlo with confidence limits and NEES.
+//! * [`radar`]: range and azimuth channels of a radar, the plan (x–y) picture with error ellipses.
 //! * `cli` (native): the headless `curves` and `mc` commands.
 //! * `app` (feature `gui`): the interactive desktop and browser app.
 //!
@@ -20,6 +21,7 @@
 pub mod analysis;
 pub mod estimate;
 pub mod model;
+pub mod radar;
 
 #[cfg(feature = "gui")]
 pub mod app;

@@ -110,6 +110,13 @@ fn bad_arguments_give_one_line_exit_2_and_no_stdout() {
         (&["sweep", "--x", "tn:10..600:log:1000", "--y", "rate:1..2:lin:1000"], "--x × --y"),
         (&["sweep", "--y", "rate:1..2:lin:3"], "--x"),
         (&["sweep", "--x", "noise:-1..1:lin:3", "--y", "rate:1..2:lin:3"], "--noise"),
+        (&["plan", "--x0", "0", "--y0", "5000", "--heading", "180", "--speed", "200"], "--heading"),
+        (&["plan", "--cursor", "100"], "--cursor"),
+        (&["plan", "--az-noise", "-1"], "--az-noise"),
+        (&["plan", "--range-tn", "0"], "--range-tn"),
+        (&["plan", "--rate", "0"], "--rate"),
+        (&["plan", "--estimator", "oracle"], "--estimator"),
+        (&["plan", "--runs", "200000"], "--runs"),
     ];
     for (args, name) in cases {
         let (code, out, err) = run(args);
@@ -160,5 +167,44 @@ fn sweep_long_format_rows_match_single_curves() {
         let col = h.iter().position(|x| x == "total_psin_22").expect("column");
         let want = r.last().expect("rows")[col].sqrt();
         assert!((row[2] - want).abs() <= 1e-12 * want, "({tn}, {rate}): {} vs {want}", row[2]);
+    }
+}
+
+#[test]
+fn plan_writes_every_series_and_ellipses_around_the_centre() {
+    let (code, out, err) = run(&["plan", "--runs", "50", "--tracks", "2", "--cursor", "30", "--estimator", "consider"]);
+    assert_eq!(code, 0, "{err}");
+    let mut lines = out.lines();
+    assert_eq!(lines.next(), Some("series,t,x_m,y_m"));
+    let rows: Vec<(String, [f64; 3])> = lines
+        .map(|l| {
+            let mut it = l.split(',');
+            let name = it.next().expect("series").to_owned();
+            let v: Vec<f64> = it.map(|x| x.parse().expect("number")).collect();
+            (name, [v[0], v[1], v[2]])
+        })
+        .collect();
+    let count = |name: &str| rows.iter().filter(|(n, _)| n == name).count();
+    assert_eq!(count("truth"), 61);
+    assert_eq!(count("plots"), 61);
+    for name in ["estimate_ls", "estimate_recursive", "estimate_consider", "mc_track_1", "mc_track_2"] {
+        assert_eq!(count(name), 60, "{name}");
+    }
+    assert_eq!(count("mc_scatter"), 50);
+    assert_eq!(count("centre"), 1);
+    // The truth starts where asked and moves west at 250 m/s.
+    let truth: Vec<[f64; 3]> = rows.iter().filter(|(n, _)| n == "truth").map(|r| r.1).collect();
+    assert_eq!(truth[0], [0.0, 12_000.0, 16_000.0]);
+    assert!((truth[60][1] - (12_000.0 - 250.0 * 60.0)).abs() < 1e-6 && (truth[60][2] - 16_000.0).abs() < 1e-6);
+    // The 2-sigma ellipse is the 1-sigma one scaled by 2 about the centre, at the cursor time.
+    let c = rows.iter().find(|(n, _)| n == "centre").expect("centre").1;
+    assert_eq!(c[0], 30.0);
+    let e1: Vec<[f64; 3]> = rows.iter().filter(|(n, _)| n == "ellipse_total_1sigma").map(|r| r.1).collect();
+    let e2: Vec<[f64; 3]> = rows.iter().filter(|(n, _)| n == "ellipse_total_2sigma").map(|r| r.1).collect();
+    assert_eq!(e1.len(), e2.len());
+    for (a, b) in e1.iter().zip(&e2) {
+        for j in [1, 2] {
+            assert!(((b[j] - c[j]) - 2.0 * (a[j] - c[j])).abs() < 1e-6 * (1.0 + (b[j] - c[j]).abs()));
+        }
     }
 }

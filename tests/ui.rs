@@ -233,3 +233,54 @@ fn sweep_view_bad_input_is_named_and_keeps_the_map() {
     assert!(h.query_by_label_contains("'abc' is not a number").is_some());
     assert_eq!(h.state().sweep.result().map(|x| &x.values), Some(&values), "the last map stays");
 }
+
+#[test]
+fn plan_view_draws_ellipses_that_match_its_monte_carlo_and_opens_a_channel() {
+    let mut st = Settings { view: View::Plan, ..Settings::default() };
+    st.radar.runs = 400;
+    st.radar.cursor_s = 40.0;
+    let mut h = harness(st);
+    for label in [
+        "start east (km)",
+        "heading (° from north)",
+        "revisit rate (Hz)",
+        "σ_am (mrad)",
+        "σ_n (m)",
+        "Ellipses of",
+        "cursor (s)",
+        "Monte Carlo runs",
+        "Radar plan",
+    ] {
+        assert!(h.query_all_by_label(label).next().is_some(), "no control labelled {label}");
+    }
+    let plan = h.state().plan.plan().expect("computed").clone();
+    assert_eq!(plan.scatter.len(), 400);
+    assert_eq!(plan.ellipse.t_s, 40.0);
+    // The exact ellipse describes the scatter: sample variances within 20 % (400 runs).
+    let n = plan.scatter.len() as f64;
+    let (mx, my) =
+        (plan.scatter.iter().map(|p| p[0]).sum::<f64>() / n, plan.scatter.iter().map(|p| p[1]).sum::<f64>() / n);
+    let vx = plan.scatter.iter().map(|p| (p[0] - mx).powi(2)).sum::<f64>() / (n - 1.0);
+    let vy = plan.scatter.iter().map(|p| (p[1] - my).powi(2)).sum::<f64>() / (n - 1.0);
+    assert!((vx / plan.ellipse.total.p11 - 1.0).abs() < 0.2, "{vx} vs {}", plan.ellipse.total.p11);
+    assert!((vy / plan.ellipse.total.p22 - 1.0).abs() < 0.2, "{vy} vs {}", plan.ellipse.total.p22);
+
+    // A course through the radar is refused with the field named; the last plan stays.
+    let good = h.state().settings.radar.scenario.clone();
+    {
+        let rs = &mut h.state_mut().settings.radar.scenario;
+        (rs.x0_m, rs.y0_m, rs.heading_deg) = (3000.0, 4000.0, 216.87); // straight at the radar, 5 km away
+    }
+    h.run_steps(2);
+    assert!(h.query_by_label_contains("heading_deg").is_some());
+    assert_eq!(h.state().plan.plan().map(|p| p.scatter.len()), Some(400));
+    h.state_mut().settings.radar.scenario = good;
+    h.run_steps(2);
+
+    h.get_by_label("Azimuth channel in Error components").click();
+    h.run_steps(3);
+    let s = &h.state().settings;
+    assert_eq!(s.view, View::Errors);
+    assert_eq!(s.scenario.sigma_am, s.radar.scenario.azimuth.sigma_am);
+    assert_eq!(s.scenario.svme, s.radar.scenario.azimuth.svme);
+}

@@ -120,3 +120,8 @@ pub fn sweep_csv(r: &super::sweep::SweepResult) -> String {
     }
     text
 }
+
+/// Header of a radar plan file: the series (`truth`, `plots`, `estimate_<kind>`,
+/// `mc_track_<i>`, `centre`, `truth_at_cursor`, `ellipse_<part>_<k>sigma`, `mc_scatter`),
+/// time in s, east and north in m.
+pub const PLAN_HEADER: &str = "series,t,x_m,y_m";

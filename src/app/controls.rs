@@ -17,7 +17,7 @@ pub struct ControlActions {
     pub preset: Option<usize>,
 }
 
-fn model_label(m: SvmeModel) -> &'static str {
+pub(crate) fn model_label(m: SvmeModel) -> &'static str {
     match m {
         SvmeModel::Sine => "Sinusoidal (eq. 2)",
         SvmeModel::Linear => "Linear drift (eq. 1)",

@@ -33,6 +33,7 @@ pub fn to_fragment(st: &Settings) -> String {
             View::Tracks => "tracks",
             View::Errors => "errors",
             View::Sweep => "sweep",
+            View::Plan => "plan",
         },
         u8::from(st.normalised),
     );
@@ -103,7 +104,8 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                     "tracks" => View::Tracks,
                     "errors" => View::Errors,
                     "sweep" => View::Sweep,
-                    _ => return Err(format!("view = '{value}': tracks, errors or sweep")),
+                    "plan" => View::Plan,
+                    _ => return Err(format!("view = '{value}': tracks, errors, sweep or plan")),
                 }
             }
             "norm" => st.normalised = value == "1",

@@ -8,6 +8,7 @@ pub mod export;
 pub mod fonts;
 pub mod link;
 mod mc;
+pub mod plan_view;
 mod presets;
 pub mod results;
 pub mod series;
@@ -61,6 +62,8 @@ pub struct SvmeApp {
     bench_mode: bool,
     /// The sweep view's computation and result.
     pub sweep: sweep_view::SweepState,
+    /// The plan view's computation.
+    pub plan: plan_view::PlanState,
 }
 
 impl SvmeApp {
@@ -88,6 +91,7 @@ impl SvmeApp {
             published: None,
             bench_mode: false,
             sweep: sweep_view::SweepState::default(),
+            plan: plan_view::PlanState::default(),
         };
         app.recompute_if_needed();
         app
@@ -189,6 +193,9 @@ impl SvmeApp {
         if self.settings.view == View::Sweep {
             self.sweep.update(&self.settings, ui.ctx());
         }
+        if self.settings.view == View::Plan {
+            self.plan.update(&self.settings.radar);
+        }
         let reset_view = std::mem::take(&mut self.reset_view);
         egui::CentralPanel::default().show(ui, |ui| match self.settings.view {
             View::Tracks => tracks_view::tracks_ui(
@@ -215,6 +222,13 @@ impl SvmeApp {
                         style::format_value(sw.y.param.get(&s)),
                     ));
                     self.settings.scenario = s;
+                }
+            }
+            View::Plan => {
+                if let Some(s) = plan_view::plan_ui(ui, &mut self.settings, &mut self.plan, reset_view) {
+                    self.messages.push("Opened a radar channel as the scenario (its unit u: m or mrad)".to_owned());
+                    self.settings.scenario = s;
+                    self.reset_view = true;
                 }
             }
         });
@@ -244,6 +258,8 @@ impl SvmeApp {
                 .on_hover_text("SVME, noise and total errors over tracking time");
             ui.selectable_value(&mut self.settings.view, View::Sweep, "Sweep")
                 .on_hover_text("A metric at the end of tracking over two parameters: heatmap and contours");
+            ui.selectable_value(&mut self.settings.view, View::Plan, "Radar plan")
+                .on_hover_text("Range and azimuth channels of a radar: tracks and error ellipses in the plane");
             ui.separator();
             if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data (or double-click a plot)").clicked()
             {

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam};
 use crate::estimate::EstimatorKind;
 use crate::model::{Calibration, Scenario};
+use crate::radar::RadarScenario;
 
 /// Which view fills the central area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -15,6 +16,28 @@ pub enum View {
     Errors,
     /// A metric over a grid of two parameters: heatmap and contour lines.
     Sweep,
+    /// A radar's plan view: range and azimuth channels, tracks and error ellipses.
+    Plan,
+}
+
+/// What the plan view shows.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RadarSettings {
+    /// The radar scenario.
+    pub scenario: RadarScenario,
+    /// The estimator of the ellipses, the Monte Carlo tracks and scatter.
+    pub ellipse_kind: EstimatorKind,
+    /// Time of the ellipses, s.
+    pub cursor_s: f64,
+    /// Monte Carlo runs of the scatter at the cursor.
+    pub runs: usize,
+}
+
+impl Default for RadarSettings {
+    fn default() -> Self {
+        Self { scenario: RadarScenario::default(), ellipse_kind: EstimatorKind::Recursive, cursor_s: 60.0, runs: 300 }
+    }
 }
 
 /// What the sweep view computes and how it draws it.
@@ -82,6 +105,8 @@ pub struct Settings {
     pub export_dir: String,
     /// The sweep view.
     pub sweep: SweepSettings,
+    /// The plan view.
+    pub radar: RadarSettings,
 }
 
 impl Default for Settings {
@@ -101,6 +126,7 @@ impl Default for Settings {
             cursor_s: 30.0,
             export_dir: ".".to_owned(),
             sweep: SweepSettings::default(),
+            radar: RadarSettings::default(),
         }
     }
 }

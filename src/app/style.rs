@@ -55,17 +55,17 @@ pub fn hovered(h: &egui_plot::HoverPosition<'_>) -> (String, egui_plot::PlotPoin
     }
 }
 
-/// A value shown on a log axis, from its base-10 logarithm: plain between 0.01 and 10⁴,
+/// A value shown on a log axis, from its base-10 logarithm: plain between 0.001 and 10⁴,
 /// else in scientific notation.
 pub fn format_pow10(log_value: f64) -> String {
     format_value(10f64.powf(log_value))
 }
 
-/// A value with about four significant digits: plain between 0.01 and 10⁴, else scientific.
+/// A value with about four significant digits: plain between 0.001 and 10⁴, else scientific.
 pub fn format_value(v: f64) -> String {
     if v == 0.0 {
         "0".to_owned()
-    } else if (0.01..1e4).contains(&v.abs()) {
+    } else if (1e-3..1e4).contains(&v.abs()) {
         let s = format!("{v:.4}");
         s.trim_end_matches('0').trim_end_matches('.').to_owned()
     } else {

@@ -1,0 +1,291 @@
+//! The plan view: a radar at the origin, the target's true track, the measured plots, the
+//! fixed-sample and recursive estimated tracks, faded Monte Carlo tracks, and at the time
+//! cursor the 1σ/2σ error ellipses (SVME, noise, total) with the Monte Carlo scatter.
+//! Left: the whole picture in km; right: the neighbourhood of the cursor in m.
+
+use egui::{ComboBox, DragValue, Slider, Ui};
+use egui_plot::{Corner, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
+
+use super::controls::model_label;
+use super::settings::{RadarSettings, Settings, View};
+use super::style;
+use crate::estimate::EstimatorKind;
+use crate::estimate::filter::Sym2;
+use crate::model::{Scenario, SvmeModel};
+use crate::radar::plan::{Plan, ellipse, plan};
+use crate::radar::{Channel, Which};
+
+/// Most Monte Carlo run × revisit steps of the scatter computed in one frame.
+const MAX_PLAN_STEPS: usize = 2_000_000;
+/// Faded Monte Carlo tracks drawn.
+const FADED: usize = 8;
+
+/// The plan computed for the current radar settings.
+#[derive(Default)]
+pub struct PlanState {
+    computed_for: Option<RadarSettings>,
+    plan: Option<Plan>,
+    error: Option<String>,
+    notice: Option<String>,
+}
+
+impl PlanState {
+    /// Recomputes when the radar settings changed; an invalid scenario keeps the last plan.
+    pub fn update(&mut self, rs: &RadarSettings) {
+        if self.computed_for.as_ref() == Some(rs) {
+            return;
+        }
+        self.computed_for = Some(rs.clone());
+        if let Err(e) = rs.scenario.validate() {
+            self.error = Some(e.to_string());
+            return;
+        }
+        self.error = None;
+        let n = rs.scenario.n_samples();
+        let runs = rs.runs.min(MAX_PLAN_STEPS / n.max(1));
+        self.notice = (runs < rs.runs).then(|| format!("scatter capped at {runs} runs ({n} revisits each)"));
+        let kinds = [EstimatorKind::FixedSample, EstimatorKind::Recursive];
+        self.plan = Some(plan(&rs.scenario, &kinds, rs.ellipse_kind, rs.cursor_s, FADED, runs));
+    }
+
+    /// The last plan computed.
+    pub fn plan(&self) -> Option<&Plan> {
+        self.plan.as_ref()
+    }
+}
+
+fn channel_ui(ui: &mut Ui, name: &str, unit: &str, c: &mut Channel) {
+    ui.horizontal_wrapped(|ui| {
+        ui.strong(name);
+        let m = ui.label("SVME");
+        ComboBox::from_id_salt(("plan-model", name))
+            .selected_text(model_label(c.svme))
+            .show_ui(ui, |ui| {
+                for s in SvmeModel::ALL {
+                    ui.selectable_value(&mut c.svme, s, model_label(s));
+                }
+            })
+            .response
+            .labelled_by(m.id);
+        let tn = ui.label("Tn (s)");
+        ui.add(DragValue::new(&mut c.tn_s).range(1.0..=36_000.0).speed(1.0)).labelled_by(tn.id);
+        let am = ui.label(format!("σ_am ({unit})"));
+        ui.add(DragValue::new(&mut c.sigma_am).range(0.0..=1e5).speed(0.1)).labelled_by(am.id);
+        let n = ui.label(format!("σ_n ({unit})"));
+        ui.add(DragValue::new(&mut c.sigma_n).range(0.0..=1e5).speed(0.1)).labelled_by(n.id);
+    });
+}
+
+fn controls_ui(ui: &mut Ui, r: &mut RadarSettings) {
+    let s = &mut r.scenario;
+    ui.horizontal_wrapped(|ui| {
+        ui.strong("Target");
+        let mut km = [s.x0_m / 1e3, s.y0_m / 1e3];
+        let x = ui.label("start east (km)");
+        if ui.add(DragValue::new(&mut km[0]).range(-1e4..=1e4).speed(0.1)).labelled_by(x.id).changed() {
+            s.x0_m = km[0] * 1e3;
+        }
+        let y = ui.label("north (km)");
+        if ui.add(DragValue::new(&mut km[1]).range(-1e4..=1e4).speed(0.1)).labelled_by(y.id).changed() {
+            s.y0_m = km[1] * 1e3;
+        }
+        let h = ui.label("heading (° from north)");
+        ui.add(DragValue::new(&mut s.heading_deg).range(-360.0..=360.0).speed(1.0)).labelled_by(h.id);
+        let v = ui.label("speed (m/s)");
+        ui.add(DragValue::new(&mut s.speed_mps).range(0.0..=1e4).speed(1.0)).labelled_by(v.id);
+        let rate = ui.label("revisit rate (Hz)");
+        ui.add(DragValue::new(&mut s.rate_hz).range(0.01..=100.0).speed(0.01)).labelled_by(rate.id);
+        let t = ui.label("tracking time (s)");
+        ui.add(DragValue::new(&mut s.t_max_s).range(1.0..=3600.0).speed(1.0)).labelled_by(t.id);
+    });
+    channel_ui(ui, "Range", "m", &mut s.range);
+    channel_ui(ui, "Azimuth", "mrad", &mut s.azimuth);
+    ui.horizontal_wrapped(|ui| {
+        let e = ui.label("Ellipses of");
+        ComboBox::from_id_salt("plan-estimator")
+            .selected_text(style::short(r.ellipse_kind))
+            .show_ui(ui, |ui| {
+                for k in [
+                    EstimatorKind::FixedSample,
+                    EstimatorKind::Recursive,
+                    EstimatorKind::Augmented,
+                    EstimatorKind::Consider,
+                ] {
+                    ui.selectable_value(&mut r.ellipse_kind, k, k.label());
+                }
+            })
+            .response
+            .labelled_by(e.id);
+        let t_max = r.scenario.t_max_s.max(1.0);
+        ui.add(Slider::new(&mut r.cursor_s, 0.0..=t_max).text("cursor (s)"));
+        let runs = ui.label("Monte Carlo runs");
+        ui.add(DragValue::new(&mut r.runs).range(0..=5000)).labelled_by(runs.id);
+    });
+}
+
+fn km(p: &[[f64; 2]]) -> PlotPoints<'static> {
+    PlotPoints::from(p.iter().map(|q| [q[0] / 1e3, q[1] / 1e3]).collect::<Vec<_>>())
+}
+
+fn sd(p: &Sym2) -> (f64, f64, f64) {
+    let (sx, sy) = (p.p11.max(0.0).sqrt(), p.p22.max(0.0).sqrt());
+    (sx, sy, if sx > 0.0 && sy > 0.0 { p.p12 / (sx * sy) } else { 0.0 })
+}
+
+fn sample_cov(pts: &[[f64; 2]]) -> Option<([f64; 2], Sym2)> {
+    if pts.len() < 2 {
+        return None;
+    }
+    let n = pts.len() as f64;
+    let m = [pts.iter().map(|p| p[0]).sum::<f64>() / n, pts.iter().map(|p| p[1]).sum::<f64>() / n];
+    let mut c = Sym2::default();
+    for p in pts {
+        let (dx, dy) = (p[0] - m[0], p[1] - m[1]);
+        c.p11 += dx * dx / (n - 1.0);
+        c.p12 += dx * dy / (n - 1.0);
+        c.p22 += dy * dy / (n - 1.0);
+    }
+    Some((m, c))
+}
+
+/// Draws the view; returns a scenario to open in the error view (a channel's).
+pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, reset_view: bool) -> Option<Scenario> {
+    controls_ui(ui, &mut settings.radar);
+    let mut open = None;
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("Range channel in Error components")
+            .on_hover_text("The range channel as the paper's coordinate U (m)")
+            .clicked()
+        {
+            open = Some(settings.radar.scenario.channel_scenario(Which::Range));
+        }
+        if ui
+            .button("Azimuth channel in Error components")
+            .on_hover_text("The azimuth channel as the paper's coordinate U (mrad)")
+            .clicked()
+        {
+            open = Some(settings.radar.scenario.channel_scenario(Which::Azimuth));
+        }
+        if let Some(e) = &state.error {
+            ui.colored_label(ui.visuals().error_fg_color, format!("⚠ Not computed: {e}"));
+        }
+        if let Some(n) = &state.notice {
+            ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {n}"));
+        }
+    });
+    if open.is_some() {
+        settings.view = View::Errors;
+        return open;
+    }
+    let Some(p) = state.plan.as_ref() else {
+        ui.label("No plan yet.");
+        return None;
+    };
+    let e = &p.ellipse;
+    let kind = settings.radar.ellipse_kind;
+    let col = style::colour(kind);
+    ui.horizontal_wrapped(|ui| {
+        let (sx, sy, rho) = sd(&e.total);
+        ui.label(format!(
+            "At t = {:.1} s, {}: exact total σx {:.1} m, σy {:.1} m, ρ {:.2}",
+            e.t_s,
+            style::short(kind),
+            sx,
+            sy,
+            rho
+        ));
+        if let Some((m, c)) = sample_cov(&p.scatter) {
+            let (mx, my, mr) = sd(&c);
+            ui.separator();
+            ui.label(format!("Monte Carlo ({} runs): σx {mx:.1} m, σy {my:.1} m, ρ {mr:.2}", p.scatter.len()));
+            ui.separator();
+            ui.label(format!("mean − centre ({:.1}, {:.1}) m", m[0] - e.centre[0], m[1] - e.centre[1]));
+        }
+        ui.separator();
+        ui.label(format!(
+            "dynamic error (centre − truth) ({:.1}, {:.1}) m",
+            e.centre[0] - e.truth[0],
+            e.centre[1] - e.truth[1]
+        ));
+    });
+    ui.weak("Ellipses: linearised exact covariance around the noise-free estimate (solid total 1σ and 2σ, dashed SVME 1σ, dotted noise 1σ); dots: Monte Carlo estimates at the cursor.");
+    let avail = ui.available_size();
+    let w = (avail.x / 2.0 - 8.0).max(240.0);
+    let h = (avail.y - 8.0).max(240.0);
+    let dark = ui.visuals().dark_mode;
+    ui.horizontal(|ui| {
+        let mut overview = Plot::new("plan-overview")
+            .width(w)
+            .height(h)
+            .data_aspect(1.0)
+            .legend(style::legend(Corner::LeftTop))
+            .x_axis_label("east (km)")
+            .y_axis_label("north (km)")
+            .label_formatter(|h| {
+                let (name, p) = style::hovered(h);
+                Some(format!("{name}\neast {:.3} km\nnorth {:.3} km", p.x, p.y))
+            });
+        if reset_view {
+            overview = overview.reset();
+        }
+        overview.show(ui, |pu| {
+            pu.add(
+                Points::new("radar", vec![[0.0, 0.0]]).shape(MarkerShape::Diamond).radius(7.0).color(style::ink(dark)),
+            );
+            pu.add(Line::new("true track", km(&p.truth)).color(style::ink(dark)).width(1.5));
+            pu.add(Points::new("measured plots", km(&p.plots)).color(style::MEASUREMENT).radius(1.5));
+            for track in &p.faded {
+                pu.add(Line::new("Monte Carlo tracks", km(track)).color(col.gamma_multiply(0.25)));
+            }
+            for (k, track) in &p.tracks {
+                pu.add(Line::new(style::short(*k), km(track)).color(style::colour(*k)).width(2.0));
+            }
+            pu.add(
+                Points::new("cursor (truth)", km(&[e.truth]))
+                    .shape(MarkerShape::Cross)
+                    .radius(6.0)
+                    .color(style::ink(dark)),
+            );
+        });
+        let (sx, sy, _) = sd(&e.total);
+        let half = 3.0 * sx.max(sy).max(1e-3);
+        let rel = |q: &[f64; 2]| [q[0] - e.centre[0], q[1] - e.centre[1]];
+        let mut zoom = Plot::new("plan-zoom")
+            .width(w)
+            .height(h)
+            .data_aspect(1.0)
+            .legend(style::legend(Corner::LeftTop))
+            .x_axis_label("east − centre (m)")
+            .y_axis_label("north − centre (m)")
+            .include_x(-half)
+            .include_x(half)
+            .include_y(-half)
+            .include_y(half)
+            .label_formatter(|h| {
+                let (name, p) = style::hovered(h);
+                Some(format!("{name}\neast − centre {:.2} m\nnorth − centre {:.2} m", p.x, p.y))
+            });
+        if reset_view {
+            zoom = zoom.reset();
+        }
+        zoom.show(ui, |pu| {
+            let scatter: Vec<[f64; 2]> = p.scatter.iter().map(rel).collect();
+            pu.add(Points::new("Monte Carlo estimates", scatter).color(col.gamma_multiply(0.6)).radius(1.8));
+            let draw =
+                |pu: &mut egui_plot::PlotUi<'_>, name: &str, cov: &Sym2, k: f64, style: LineStyle, width: f32| {
+                    let pts = ellipse([0.0, 0.0], cov, k, 96);
+                    pu.add(Line::new(name, PlotPoints::from(pts)).color(col).style(style).width(width));
+                };
+            draw(pu, "total 1σ", &e.total, 1.0, LineStyle::Solid, 2.0);
+            draw(pu, "total 2σ", &e.total, 2.0, LineStyle::Solid, 1.2);
+            draw(pu, "SVME 1σ", &e.svme, 1.0, LineStyle::dashed_loose(), 1.5);
+            draw(pu, "noise 1σ", &e.noise, 1.0, LineStyle::dotted_loose(), 1.5);
+            pu.add(Points::new("noise-free estimate (centre)", vec![[0.0, 0.0]]).radius(4.0).color(col));
+            pu.add(
+                Points::new("truth", vec![rel(&e.truth)]).shape(MarkerShape::Cross).radius(6.0).color(style::ink(dark)),
+            );
+        });
+    });
+    None
+}
