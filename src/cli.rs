@@ -152,13 +152,13 @@ pub struct SweepArgs {
 #[derive(Args, Debug)]
 pub struct PlanArgs {
     /// Target east coordinate at t = 0, m.
-    #[arg(long, default_value_t = 12_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 30_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
     x0: f64,
     /// Target north coordinate at t = 0, m.
-    #[arg(long, default_value_t = 16_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 40_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
     y0: f64,
     /// Course, degrees clockwise from north (−360 … 360).
-    #[arg(long, default_value_t = 270.0, value_parser = parse_f64, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 225.0, value_parser = parse_f64, allow_negative_numbers = true)]
     heading: f64,
     /// Speed, m/s (0 … 1e4).
     #[arg(long, default_value_t = 250.0, value_parser = parse_f64, allow_negative_numbers = true)]

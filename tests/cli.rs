@@ -172,7 +172,23 @@ fn sweep_long_format_rows_match_single_curves() {
 
 #[test]
 fn plan_writes_every_series_and_ellipses_around_the_centre() {
-    let (code, out, err) = run(&["plan", "--runs", "50", "--tracks", "2", "--cursor", "30", "--estimator", "consider"]);
+    let (code, out, err) = run(&[
+        "plan",
+        "--x0",
+        "12000",
+        "--y0",
+        "16000",
+        "--heading",
+        "270",
+        "--runs",
+        "50",
+        "--tracks",
+        "2",
+        "--cursor",
+        "30",
+        "--estimator",
+        "consider",
+    ]);
     assert_eq!(code, 0, "{err}");
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("series,t,x_m,y_m"));

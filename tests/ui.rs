@@ -269,7 +269,7 @@ fn plan_view_draws_ellipses_that_match_its_monte_carlo_and_opens_a_channel() {
     let good = h.state().settings.radar.scenario.clone();
     {
         let rs = &mut h.state_mut().settings.radar.scenario;
-        (rs.x0_m, rs.y0_m, rs.heading_deg) = (3000.0, 4000.0, 216.87); // straight at the radar, 5 km away
+        (rs.x0_m, rs.y0_m, rs.heading_deg) = (3000.0, 4000.0, 216.87); // straight at the radar from 5 km
     }
     h.run_steps(2);
     assert!(h.query_by_label_contains("heading_deg").is_some());

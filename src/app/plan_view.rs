@@ -209,7 +209,7 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             e.centre[1] - e.truth[1]
         ));
     });
-    ui.weak("Ellipses: linearised exact covariance around the noise-free estimate (solid total 1σ and 2σ, dashed SVME 1σ, dotted noise 1σ); dots: Monte Carlo estimates at the cursor.");
+    ui.weak("Ellipses: linearised exact covariance around the noise-free estimate (solid: total 1σ and 2σ; pink dashed: SVME 1σ; grey dotted: noise 1σ); dots: Monte Carlo estimates at the cursor.");
     let avail = ui.available_size();
     let w = (avail.x / 2.0 - 8.0).max(240.0);
     let h = (avail.y - 8.0).max(240.0);
@@ -258,10 +258,9 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             .legend(style::legend(Corner::LeftTop))
             .x_axis_label("east − centre (m)")
             .y_axis_label("north − centre (m)")
-            .include_x(-half)
-            .include_x(half)
-            .include_y(-half)
-            .include_y(half)
+            // Around the ellipses; the truth may lie outside (the dynamic error, in the readout).
+            .default_x_bounds(-half, half)
+            .default_y_bounds(-half, half)
             .label_formatter(|h| {
                 let (name, p) = style::hovered(h);
                 Some(format!("{name}\neast − centre {:.2} m\nnorth − centre {:.2} m", p.x, p.y))
@@ -273,14 +272,14 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             let scatter: Vec<[f64; 2]> = p.scatter.iter().map(rel).collect();
             pu.add(Points::new("Monte Carlo estimates", scatter).color(col.gamma_multiply(0.6)).radius(1.8));
             let draw =
-                |pu: &mut egui_plot::PlotUi<'_>, name: &str, cov: &Sym2, k: f64, style: LineStyle, width: f32| {
+                |pu: &mut egui_plot::PlotUi<'_>, name: &str, cov: &Sym2, k: f64, c: egui::Color32, ls: LineStyle| {
                     let pts = ellipse([0.0, 0.0], cov, k, 96);
-                    pu.add(Line::new(name, PlotPoints::from(pts)).color(col).style(style).width(width));
+                    pu.add(Line::new(name, PlotPoints::from(pts)).color(c).style(ls).width(2.0));
                 };
-            draw(pu, "total 1σ", &e.total, 1.0, LineStyle::Solid, 2.0);
-            draw(pu, "total 2σ", &e.total, 2.0, LineStyle::Solid, 1.2);
-            draw(pu, "SVME 1σ", &e.svme, 1.0, LineStyle::dashed_loose(), 1.5);
-            draw(pu, "noise 1σ", &e.noise, 1.0, LineStyle::dotted_loose(), 1.5);
+            draw(pu, "total 1σ", &e.total, 1.0, col, LineStyle::Solid);
+            draw(pu, "total 2σ", &e.total, 2.0, col.gamma_multiply(0.7), LineStyle::Solid);
+            draw(pu, "SVME 1σ", &e.svme, 1.0, style::SVME, LineStyle::dashed_loose());
+            draw(pu, "noise 1σ", &e.noise, 1.0, style::MEASUREMENT, LineStyle::dotted_loose());
             pu.add(Points::new("noise-free estimate (centre)", vec![[0.0, 0.0]]).radius(4.0).color(col));
             pu.add(
                 Points::new("truth", vec![rel(&e.truth)]).shape(MarkerShape::Cross).radius(6.0).color(style::ink(dark)),

@@ -57,13 +57,14 @@ pub struct RadarScenario {
 }
 
 impl Default for RadarScenario {
-    /// A target 20 km north-east of the radar crossing at 250 m/s, a sinusoidal range error of
-    /// 20 m and a linear azimuth drift of 1 mrad, tracked for 60 s at 1 Hz.
+    /// A target 50 km north-east of the radar inbound at 250 m/s, 8° off the radial, a
+    /// sinusoidal range error of 20 m and a linear azimuth drift of 1 mrad, tracked for
+    /// 60 s at 1 Hz.
     fn default() -> Self {
         Self {
-            x0_m: 12_000.0,
-            y0_m: 16_000.0,
-            heading_deg: 270.0,
+            x0_m: 30_000.0,
+            y0_m: 40_000.0,
+            heading_deg: 225.0,
             speed_mps: 250.0,
             rate_hz: 1.0,
             t_max_s: 60.0,
