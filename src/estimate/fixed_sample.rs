@@ -28,6 +28,18 @@ impl Gram {
         Matrix2::new(self.n, self.st, self.st, self.stt)
     }
 
+    /// `(HᵀH)⁻¹` row by row, `[[i11, i12], [i21, i22]]`, by the same closed 2 × 2 formula
+    /// as nalgebra's `try_inverse` (so the same bits), written out so that it stays fast
+    /// where this crate is optimised for size; `None` when singular.
+    #[inline(always)]
+    pub fn inverse_rows(&self) -> Option<[[f64; 2]; 2]> {
+        let det = self.n * self.stt - self.st * self.st;
+        if det == 0.0 {
+            return None;
+        }
+        Some([[self.stt / det, -self.st / det], [-self.st / det, self.n / det]])
+    }
+
     /// `(HᵀH)⁻¹` (epoch-0 parameters), `None` before two distinct samples.
     pub fn inverse(&self) -> Option<Sym2> {
         self.matrix().try_inverse().map(|m| Sym2::from_matrix(&m))
@@ -52,16 +64,17 @@ pub fn fit_line(t_s: &[f64], z: &[f64]) -> Option<(f64, f64)> {
 /// `[value at the last sample, slope]`, index 0 is sample 1.
 pub fn run(t_s: &[f64], z: &[f64]) -> Vec<[f64; 2]> {
     let mut gram = Gram::default();
-    let mut rhs = Vector2::zeros();
+    let mut rhs = [0.0; 2];
     let mut out = Vec::with_capacity(t_s.len().saturating_sub(1));
     for (i, (&t, &zi)) in t_s.iter().zip(z).enumerate() {
         gram.add(t);
-        rhs += Vector2::new(zi, t * zi);
+        rhs[0] += zi;
+        rhs[1] += t * zi;
         if i >= 1 {
-            let Some(inv) = gram.matrix().try_inverse() else {
+            let Some([a, b]) = gram.inverse_rows() else {
                 continue;
             };
-            let theta = inv * rhs;
+            let theta = [a[0] * rhs[0] + a[1] * rhs[1], b[0] * rhs[0] + b[1] * rhs[1]];
             out.push([theta[0] + theta[1] * t, theta[1]]);
         }
     }

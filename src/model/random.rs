@@ -99,7 +99,7 @@ impl NormalStream {
     }
 
     /// A standard normal deviate.
-    #[inline]
+    #[inline(always)]
     pub fn normal(&mut self) -> f64 {
         let t = self.tables;
         loop {
