@@ -473,7 +473,9 @@ pub fn plan(args: &PlanArgs, out: &mut dyn Write) -> Result<(), UsageError> {
         ("ellipse_total_1sigma", &e.total, 1.0),
         ("ellipse_total_2sigma", &e.total, 2.0),
         ("ellipse_svme_1sigma", &e.svme, 1.0),
+        ("ellipse_svme_2sigma", &e.svme, 2.0),
         ("ellipse_noise_1sigma", &e.noise, 1.0),
+        ("ellipse_noise_2sigma", &e.noise, 2.0),
     ] {
         rows(name, &mut std::iter::repeat(e.t_s), &ellipse(e.centre, cov, k, 72));
     }

@@ -284,3 +284,14 @@ fn plan_view_draws_ellipses_that_match_its_monte_carlo_and_opens_a_channel() {
     assert_eq!(s.scenario.sigma_am, s.radar.scenario.azimuth.sigma_am);
     assert_eq!(s.scenario.svme, s.radar.scenario.azimuth.svme);
 }
+
+#[test]
+fn plan_view_refuses_too_many_revisits_and_keeps_the_last_plan() {
+    let mut h = harness(Settings { view: View::Plan, ..Settings::default() });
+    let before = h.state().plan.plan().expect("computed").t_s.len();
+    h.state_mut().settings.radar.scenario.rate_hz = 100.0;
+    h.state_mut().settings.radar.scenario.t_max_s = 3600.0;
+    h.run_steps(2);
+    assert!(h.query_by_label_contains("at most 20000").is_some());
+    assert_eq!(h.state().plan.plan().map(|p| p.t_s.len()), Some(before));
+}

@@ -122,6 +122,6 @@ pub fn sweep_csv(r: &super::sweep::SweepResult) -> String {
 }
 
 /// Header of a radar plan file: the series (`truth`, `plots`, `estimate_<kind>`,
-/// `mc_track_<i>`, `centre`, `truth_at_cursor`, `ellipse_<part>_<k>sigma`, `mc_scatter`),
+/// `mc_track_<i>`, `centre`, `truth_at_cursor`, `ellipse_<total|svme|noise>_<1|2>sigma`, `mc_scatter`),
 /// time in s, east and north in m.
 pub const PLAN_HEADER: &str = "series,t,x_m,y_m";

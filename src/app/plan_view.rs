@@ -19,6 +19,8 @@ use crate::radar::{Channel, Which};
 const MAX_PLAN_STEPS: usize = 2_000_000;
 /// Faded Monte Carlo tracks drawn.
 const FADED: usize = 8;
+/// Most revisits the plan view computes (the CLI computes any size).
+const MAX_PLAN_REVISITS: usize = 20_000;
 
 /// The plan computed for the current radar settings.
 #[derive(Default)]
@@ -40,8 +42,14 @@ impl PlanState {
             self.error = Some(e.to_string());
             return;
         }
-        self.error = None;
         let n = rs.scenario.n_samples();
+        if n > MAX_PLAN_REVISITS {
+            self.error = Some(format!(
+                "rate_hz × t_max_s = {n} revisits: the plan view computes at most {MAX_PLAN_REVISITS} (svme-lab plan computes any size)"
+            ));
+            return;
+        }
+        self.error = None;
         let runs = rs.runs.min(MAX_PLAN_STEPS / n.max(1));
         self.notice = (runs < rs.runs).then(|| format!("scatter capped at {runs} runs ({n} revisits each)"));
         let kinds = [EstimatorKind::FixedSample, EstimatorKind::Recursive];
@@ -209,7 +217,7 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             e.centre[1] - e.truth[1]
         ));
     });
-    ui.weak("Ellipses: linearised exact covariance around the noise-free estimate (solid: total 1σ and 2σ; pink dashed: SVME 1σ; grey dotted: noise 1σ); dots: Monte Carlo estimates at the cursor.");
+    ui.weak("Ellipses: linearised exact covariance around the noise-free estimate (solid: total; pink dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor.");
     let avail = ui.available_size();
     let w = (avail.x / 2.0 - 8.0).max(240.0);
     let h = (avail.y - 8.0).max(240.0);
@@ -279,7 +287,9 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             draw(pu, "total 1σ", &e.total, 1.0, col, LineStyle::Solid);
             draw(pu, "total 2σ", &e.total, 2.0, col.gamma_multiply(0.7), LineStyle::Solid);
             draw(pu, "SVME 1σ", &e.svme, 1.0, style::SVME, LineStyle::dashed_loose());
+            draw(pu, "SVME 2σ", &e.svme, 2.0, style::SVME.gamma_multiply(0.6), LineStyle::dashed_loose());
             draw(pu, "noise 1σ", &e.noise, 1.0, style::MEASUREMENT, LineStyle::dotted_loose());
+            draw(pu, "noise 2σ", &e.noise, 2.0, style::MEASUREMENT.gamma_multiply(0.6), LineStyle::dotted_loose());
             pu.add(Points::new("noise-free estimate (centre)", vec![[0.0, 0.0]]).radius(4.0).color(col));
             pu.add(
                 Points::new("truth", vec![rel(&e.truth)]).shape(MarkerShape::Cross).radius(6.0).color(style::ink(dark)),
