@@ -137,7 +137,15 @@ fi
 
 # (g) cross-target bits: Monte Carlo streams, statistics, exact curves, closed forms and
 # a sweep hashed in the browser (#selftest) and natively (svme-lab digest).
-if native=$(cargo run --quiet -- digest 2>"$out/digest.log"); then
+# The native binary `cargo test` just built, when it is newer than the sources (no
+# rebuild: `cargo run` would recompile egui without the dev-dependencies' features).
+bin=target/debug/svme-lab
+if [[ -x "$bin" && -z "$(find src Cargo.toml Cargo.lock -newer "$bin" -print -quit)" ]]; then
+    digest_cmd=("$bin" digest)
+else
+    digest_cmd=(cargo run --quiet --no-default-features -- digest)
+fi
+if native=$("${digest_cmd[@]}" 2>"$out/digest.log"); then
     t=$(title_of selftest "${base}#selftest")
     if [[ "$t" == "SVME Lab selftest $native" ]]; then
         pass "(g) wasm32 and native compute the same bits: $native"
@@ -145,7 +153,7 @@ if native=$(cargo run --quiet -- digest 2>"$out/digest.log"); then
         fail "(g) wasm32 selftest '$t' differs from native '$native'"
     fi
 else
-    fail "(g) native 'cargo run -- digest' failed ($out/digest.log)"
+    fail "(g) native '${digest_cmd[*]}' failed ($out/digest.log)"
 fi
 
 # (e), (f): playwright-core (in web/node_modules) drives the same Chromium in real time.
