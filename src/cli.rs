@@ -319,25 +319,44 @@ pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> 
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 
+/// A progress bar on stderr, drawn only when stderr is a terminal.
+struct Progress {
+    total: usize,
+    unit: &'static str,
+    shown: bool,
+}
+
+impl Progress {
+    fn new(total: usize, unit: &'static str) -> Self {
+        Self { total, unit, shown: std::io::stderr().is_terminal() }
+    }
+
+    /// Draws `done` of the total; always asks the work to go on.
+    fn show(&mut self, done: usize) -> bool {
+        if self.shown {
+            let width = 40;
+            let filled = (done * width / self.total.max(1)).min(width);
+            eprint!("\r[{}{}] {done}/{} {}", "#".repeat(filled), " ".repeat(width - filled), self.total, self.unit);
+        }
+        true
+    }
+
+    fn finish(&self) {
+        if self.shown {
+            eprintln!();
+        }
+    }
+}
+
 /// Runs the Monte Carlo and writes its CSV.
 pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let s = args.scenario.scenario()?;
     let kind = estimator_of(&args.estimator, "--estimator")?;
     let mut job = McJob::new(&s, kind, args.runs, args.every)
         .map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
-    let show = std::io::stderr().is_terminal();
-    let total = job.runs();
-    job.run_all(!args.serial, |done| {
-        if show {
-            let width = 40;
-            let filled = done * width / total.max(1);
-            eprint!("\r[{}{}] {done}/{total} runs", "#".repeat(filled), " ".repeat(width - filled));
-        }
-        true
-    });
-    if show {
-        eprintln!();
-    }
+    let mut bar = Progress::new(job.runs(), "runs");
+    job.run_all(!args.serial, |done| bar.show(done));
+    bar.finish();
     let text = csv::mc_csv(&job.result());
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
@@ -378,19 +397,9 @@ pub fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec, UsageError> {
 pub fn sweep(args: &SweepArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let spec = sweep_spec(args)?;
     let mut job = SweepJob::new(spec).map_err(|e| usage(e.to_string()))?;
-    let show = std::io::stderr().is_terminal();
-    let total = job.cells();
-    job.run_all(!args.serial, |done| {
-        if show {
-            let width = 40;
-            let filled = done * width / total.max(1);
-            eprint!("\r[{}{}] {done}/{total} grid points", "#".repeat(filled), " ".repeat(width - filled));
-        }
-        true
-    });
-    if show {
-        eprintln!();
-    }
+    let mut bar = Progress::new(job.cells(), "grid points");
+    job.run_all(!args.serial, |done| bar.show(done));
+    bar.finish();
     let text = csv::sweep_csv(&job.result());
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }

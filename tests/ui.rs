@@ -166,6 +166,18 @@ fn a_store_that_fails_to_load_gives_defaults_and_a_notice() {
     assert!(app.messages.iter().any(|m| m.contains("defaults restored") && m.contains("tn_s")), "{:?}", app.messages);
 }
 
+/// The sweep runs on a worker thread: step the app until it delivers (a bound on the wait,
+/// not a timing check).
+fn wait_for_sweep(h: &mut Harness<'static, SvmeApp>) {
+    for _ in 0..3000 {
+        if h.state().sweep.result().is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        h.step();
+    }
+}
+
 #[test]
 fn sweep_view_computes_and_a_click_loads_the_grid_point() {
     use svme_lab::analysis::sweep::SweepParam;
@@ -176,14 +188,7 @@ fn sweep_view_computes_and_a_click_loads_the_grid_point() {
     for label in ["x:", "y:", "Metric", "Contour levels (u/s)", "Log colour scale", "Sweep"] {
         assert!(h.query_all_by_label(label).next().is_some(), "no control labelled {label}");
     }
-    // The sweep runs on a worker thread: wait for it (a bound on the wait, not a timing check).
-    for _ in 0..3000 {
-        if h.state().sweep.result().is_some() {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
-        h.step();
-    }
+    wait_for_sweep(&mut h);
     let r = h.state().sweep.result().expect("the sweep finished").clone();
     assert_eq!((r.xs.len(), r.ys.len()), (12, 10));
     assert_eq!((r.spec.x.param, r.spec.y.param), (SweepParam::Tn, SweepParam::Rate));
@@ -218,13 +223,7 @@ fn sweep_view_bad_input_is_named_and_keeps_the_map() {
     st.sweep.x.n = 6;
     st.sweep.y.n = 5;
     let mut h = harness(st);
-    for _ in 0..3000 {
-        if h.state().sweep.result().is_some() {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
-        h.step();
-    }
+    wait_for_sweep(&mut h);
     let values = h.state().sweep.result().expect("the sweep finished").values.clone();
     h.state_mut().settings.sweep.x.lo = 700.0; // above hi
     h.state_mut().settings.sweep.levels = "0.02, abc".to_owned();

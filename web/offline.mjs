@@ -2,7 +2,7 @@
 // time), stops the server, then reloads a link: the service worker must serve the
 // app from its cache. Console messages go to stderr.
 // Usage: node web/offline.mjs web/dist
-import { chromium } from "playwright-core";
+import { launch, newPage, waitForApp } from "./browser.mjs";
 import { createServer } from "node:http";
 import { readFile } from "node:fs/promises";
 import { extname, join, normalize } from "node:path";
@@ -22,30 +22,9 @@ const server = createServer(async (req, res) => {
 await new Promise((r) => server.listen(0, "127.0.0.1", r));
 const base = `http://127.0.0.1:${server.address().port}/`;
 
-// Waits for cond() in the page; fails at once if the page shows its error box.
-async function waitForApp(page, cond) {
-  const h = await page.waitForFunction(
-    (c) => {
-      const box = document.getElementById("error_text");
-      if (box && box.style.display === "block") return "error: " + box.textContent;
-      return new Function(`return (${c})()`)() ? "ok" : false;
-    },
-    cond.toString(),
-    { timeout: 60000 }
-  );
-  const r = await h.jsonValue();
-  if (r !== "ok") throw new Error(`page shows ${r}`);
-}
-
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  headless: true,
-  args: ["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
-});
+const browser = await launch();
 try {
-  const page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
-  page.on("console", (m) => console.error(`console.${m.type()}: ${m.text()}`));
-  page.on("pageerror", (e) => console.error(`pageerror: ${e.message}`));
+  const page = await newPage(browser);
   await page.goto(base);
   await waitForApp(page, () => document.title.startsWith("SVME Lab —"));
   // Let it run a few seconds in real time (more frames than under virtual time;

@@ -425,19 +425,11 @@ impl SweepSpec {
 
     /// Checks the axes, then every grid point's scenario; the first bad one is named.
     pub fn validate(&self) -> Result<(), SweepError> {
-        for (name, axis) in [("x", &self.x), ("y", &self.y)] {
-            axis.check().map_err(|message| SweepError::Axis { axis: name.to_owned(), message })?;
-        }
+        self.check_grid()?;
         if self.x.param == self.y.param {
             return Err(SweepError::Axis {
                 axis: "y".to_owned(),
                 message: format!("sweeps {} like x: choose two different parameters", self.y.param.name()),
-            });
-        }
-        if self.x.n * self.y.n > MAX_CELLS {
-            return Err(SweepError::Axis {
-                axis: "x × y".to_owned(),
-                message: format!("{} × {} points: at most {MAX_CELLS} grid points", self.x.n, self.y.n),
             });
         }
         let (xs, ys) = (self.x.values(), self.y.values());
@@ -445,6 +437,20 @@ impl SweepSpec {
             for &x in &xs {
                 self.scenario_at(x, y).validate().map_err(|error| SweepError::Cell { at: self.at(x, y), error })?;
             }
+        }
+        Ok(())
+    }
+
+    /// Checks both axes and the grid size (not the scenarios at the grid points).
+    pub fn check_grid(&self) -> Result<(), SweepError> {
+        for (name, axis) in [("x", &self.x), ("y", &self.y)] {
+            axis.check().map_err(|message| SweepError::Axis { axis: name.to_owned(), message })?;
+        }
+        if self.x.n * self.y.n > MAX_CELLS {
+            return Err(SweepError::Axis {
+                axis: "x × y".to_owned(),
+                message: format!("{} × {} points: at most {MAX_CELLS} grid points", self.x.n, self.y.n),
+            });
         }
         Ok(())
     }
@@ -516,15 +522,7 @@ pub struct SweepJob {
 impl SweepJob {
     /// A job for a sweep whose axes are valid; grid points with an invalid scenario give `NaN`.
     pub fn new(spec: SweepSpec) -> Result<Self, SweepError> {
-        for (name, axis) in [("x", &spec.x), ("y", &spec.y)] {
-            axis.check().map_err(|message| SweepError::Axis { axis: name.to_owned(), message })?;
-        }
-        if spec.x.n * spec.y.n > MAX_CELLS {
-            return Err(SweepError::Axis {
-                axis: "x × y".to_owned(),
-                message: format!("{} × {} points: at most {MAX_CELLS} grid points", spec.x.n, spec.y.n),
-            });
-        }
+        spec.check_grid()?;
         let (xs, ys) = (spec.x.values(), spec.y.values());
         let values = Vec::with_capacity(xs.len() * ys.len());
         Ok(Self { spec, xs, ys, values })

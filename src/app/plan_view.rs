@@ -27,6 +27,8 @@ const MAX_PLAN_REVISITS: usize = 20_000;
 pub struct PlanState {
     computed_for: Option<RadarSettings>,
     plan: Option<Plan>,
+    /// Mean and sample covariance of the plan's Monte Carlo scatter, m and m².
+    scatter_stats: Option<([f64; 2], Sym2)>,
     error: Option<String>,
     notice: Option<String>,
 }
@@ -53,7 +55,9 @@ impl PlanState {
         let runs = rs.runs.min(MAX_PLAN_STEPS / n.max(1));
         self.notice = (runs < rs.runs).then(|| format!("scatter capped at {runs} runs ({n} revisits each)"));
         let kinds = [EstimatorKind::FixedSample, EstimatorKind::Recursive];
-        self.plan = Some(plan(&rs.scenario, &kinds, rs.ellipse_kind, rs.cursor_s, FADED, runs));
+        let p = plan(&rs.scenario, &kinds, rs.ellipse_kind, rs.cursor_s, FADED, runs);
+        self.scatter_stats = sample_cov(&p.scatter);
+        self.plan = Some(p);
     }
 
     /// The last plan computed.
@@ -203,8 +207,8 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             sy,
             rho
         ));
-        if let Some((m, c)) = sample_cov(&p.scatter) {
-            let (mx, my, mr) = sd(&c);
+        if let Some((m, c)) = &state.scatter_stats {
+            let (mx, my, mr) = sd(c);
             ui.separator();
             ui.label(format!("Monte Carlo ({} runs): σx {mx:.1} m, σy {my:.1} m, ρ {mr:.2}", p.scatter.len()));
             ui.separator();

@@ -26,9 +26,46 @@ pub struct SweepState {
     error: Option<String>,
     notice: Option<String>,
     contours: Option<(String, u64, Vec<Contour>)>,
+    grid: Option<Grid>,
     result_generation: u64,
     compute_ms: f64,
     started_at: Option<web_time::Instant>,
+}
+
+/// The last result in plot and colour coordinates, rebuilt only for a new result or a
+/// change of colour scale (not every frame).
+struct Grid {
+    generation: u64,
+    log_wanted: bool,
+    /// Plot coordinates of the grid columns and rows.
+    cx: Vec<f64>,
+    cy: Vec<f64>,
+    /// Colour coordinate of every cell (the value, or its log10), `NaN` where undefined.
+    coords: Vec<f64>,
+    /// Colour-scale range.
+    lo: f64,
+    hi: f64,
+    /// The log scale is in use (it needs positive values).
+    log: bool,
+}
+
+impl Grid {
+    fn of(r: &SweepResult, generation: u64, log_wanted: bool) -> Self {
+        let cx = r.xs.iter().map(|&v| r.spec.x.coord(v)).collect();
+        let cy = r.ys.iter().map(|&v| r.spec.y.coord(v)).collect();
+        // The log scale needs positive values; fall back to linear otherwise.
+        let log = log_wanted && r.values.iter().any(|&v| v > 0.0);
+        let coords: Vec<f64> = r.values.iter().map(|&v| colour_coord(v, log)).collect();
+        let finite = coords.iter().copied().filter(|v| v.is_finite());
+        let (mut lo, mut hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        if !(lo.is_finite() && hi.is_finite()) {
+            (lo, hi) = (0.0, 1.0);
+        }
+        if hi - lo < 1e-12 * hi.abs().max(1e-300) {
+            (lo, hi) = (lo - 0.5, hi + 0.5);
+        }
+        Self { generation, log_wanted, cx, cy, coords, lo, hi, log }
+    }
 }
 
 struct Contour {
@@ -98,6 +135,14 @@ impl SweepState {
         self.runner.is_running()
     }
 
+    fn refresh_grid(&mut self, log_wanted: bool) {
+        let fresh =
+            self.grid.as_ref().is_some_and(|g| g.generation == self.result_generation && g.log_wanted == log_wanted);
+        if !fresh {
+            self.grid = self.result.as_ref().map(|r| Grid::of(r, self.result_generation, log_wanted));
+        }
+    }
+
     fn contours(&mut self, levels: &str) -> (&[Contour], Vec<String>) {
         let (values, bad) = parse_levels(levels);
         let fresh = self.contours.as_ref().is_some_and(|(l, g, _)| l == levels && *g == self.result_generation);
@@ -138,10 +183,7 @@ pub fn parse_levels(text: &str) -> (Vec<f64>, Vec<String>) {
 /// Draws the view; returns a scenario when the user clicked a grid point.
 pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, reset_view: bool) -> Option<Scenario> {
     controls_ui(ui, &mut settings.sweep);
-    let (levels_ok, levels_bad) = {
-        let (c, bad) = state.contours(&settings.sweep.levels);
-        (c.len(), bad)
-    };
+    let levels_bad = state.contours(&settings.sweep.levels).1;
     ui.horizontal_wrapped(|ui| {
         if state.runner.is_running() {
             let (done, total) = state.runner.progress();
@@ -163,15 +205,15 @@ pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, re
         for b in &levels_bad {
             ui.colored_label(ui.visuals().error_fg_color, format!("⚠ Contour levels: {b}"));
         }
-        let _ = levels_ok;
     });
     ui.weak("Each grid point is the exact end-of-tracking value (no Monte Carlo). Click a grid point to load that scenario; the ring marks the current one.");
-    let Some(result) = state.result.as_ref() else {
+    state.refresh_grid(settings.sweep.log_colour);
+    let (Some(result), Some(grid)) = (state.result.as_ref(), state.grid.as_ref()) else {
         ui.label("No sweep yet.");
         return None;
     };
     let contours = state.contours.as_ref().map_or(&[][..], |(_, _, c)| c.as_slice());
-    draw(ui, settings, result, contours, reset_view)
+    draw(ui, settings, result, grid, contours, reset_view)
 }
 
 fn axis_ui(ui: &mut Ui, name: &str, axis: &mut SweepAxis) {
@@ -311,27 +353,16 @@ fn draw(
     ui: &mut Ui,
     settings: &mut Settings,
     r: &SweepResult,
+    grid: &Grid,
     contours: &[Contour],
     reset_view: bool,
 ) -> Option<Scenario> {
     let spec = &r.spec;
     let (nx, ny) = (r.xs.len(), r.ys.len());
-    let cx: Vec<f64> = r.xs.iter().map(|&v| spec.x.coord(v)).collect();
-    let cy: Vec<f64> = r.ys.iter().map(|&v| spec.y.coord(v)).collect();
+    let (cx, cy) = (&grid.cx, &grid.cy);
     let dx = (cx[nx - 1] - cx[0]) / (nx - 1) as f64;
     let dy = (cy[ny - 1] - cy[0]) / (ny - 1) as f64;
-    // The log scale needs positive values; fall back to linear otherwise.
-    let any_positive = r.values.iter().any(|&v| v > 0.0);
-    let log = settings.sweep.log_colour && any_positive;
-    let coords: Vec<f64> = r.values.iter().map(|&v| colour_coord(v, log)).collect();
-    let finite = coords.iter().copied().filter(|v| v.is_finite());
-    let (mut c_lo, mut c_hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
-    if !(c_lo.is_finite() && c_hi.is_finite()) {
-        (c_lo, c_hi) = (0.0, 1.0);
-    }
-    if c_hi - c_lo < 1e-12 * c_hi.abs().max(1e-300) {
-        (c_lo, c_hi) = (c_lo - 0.5, c_hi + 0.5);
-    }
+    let (log, coords, c_lo, c_hi) = (grid.log, &grid.coords, grid.lo, grid.hi);
     let map = move |c: f64| if c.is_finite() { viridis((c - c_lo) / (c_hi - c_lo)) } else { Color32::from_gray(110) };
     let metric = spec.metric;
     let unit = metric.unit();

@@ -70,12 +70,16 @@ impl PlanEstimator {
         Self { kind, range, azimuth }
     }
 
-    fn channel(&self, which: Which, t_s: &[f64], z: &[f64]) -> Vec<[f64; 2]> {
-        let design = match which {
+    /// A channel's gain schedule (`None` for the fixed sample).
+    fn design(&self, which: Which) -> Option<&FilterDesign> {
+        match which {
             Which::Range => self.range.as_ref(),
             Which::Azimuth => self.azimuth.as_ref(),
-        };
-        match design {
+        }
+    }
+
+    fn channel(&self, which: Which, t_s: &[f64], z: &[f64]) -> Vec<[f64; 2]> {
+        match self.design(which) {
             Some(d) => d.run(z, &[]),
             None => fixed_sample::run(t_s, z),
         }
@@ -135,11 +139,7 @@ pub fn ellipse_at(rs: &RadarScenario, est: &PlanEstimator, k: usize) -> PlanElli
     let centre = to_xy(free_r, free_b);
     let point = |which: Which| {
         let s = rs.channel_scenario(which);
-        let design = match which {
-            Which::Range => est.range.as_ref(),
-            Which::Azimuth => est.azimuth.as_ref(),
-        };
-        exact_curves_with(&s, est.kind, design).points.get(k - 1).copied().unwrap_or_default()
+        exact_curves_with(&s, est.kind, est.design(which)).points.get(k - 1).copied().unwrap_or_default()
     };
     let (pr, pb) = (point(Which::Range), point(Which::Azimuth));
     let svme = linearised_cov(free_r, free_b, pr.svme_psin.p11, pb.svme_psin.p11);
