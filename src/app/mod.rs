@@ -1,6 +1,7 @@
 //! The interactive app (feature `gui`): controls on the left, the views in the middle,
 //! a status bar below. It reads results from the numerical core and draws them.
 
+mod background;
 mod controls;
 mod errors_view;
 #[cfg(not(target_arch = "wasm32"))]
@@ -143,7 +144,7 @@ impl SvmeApp {
                     .into_iter()
                     .filter_map(|k| McJob::new(&live, k, runs, every).ok())
                     .collect();
-                self.runner.start(jobs, self.generation);
+                self.runner.start(mc::McBatch::new(jobs), self.generation);
             }
             self.computed_for = Some(key);
         }
