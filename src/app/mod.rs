@@ -7,6 +7,7 @@ mod errors_view;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod export;
 pub mod fonts;
+pub mod i18n;
 pub mod link;
 mod mc;
 pub mod plan_view;
@@ -171,6 +172,7 @@ impl SvmeApp {
     /// The whole UI, inside a root `Ui` (called by eframe, and by the UI tests).
     pub fn ui_root(&mut self, ui: &mut egui::Ui) {
         let now = Instant::now();
+        i18n::set_lang(self.settings.lang);
         let dt_s = self.last_frame.map_or(0.0, |t| now.duration_since(t).as_secs_f64()).min(0.1);
         self.last_frame = Some(now);
         self.poll_monte_carlo(ui.ctx());

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::i18n::Lang;
 use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam};
 use crate::estimate::EstimatorKind;
 use crate::model::{Calibration, Scenario};
@@ -107,6 +108,8 @@ pub struct Settings {
     pub sweep: SweepSettings,
     /// The plan view.
     pub radar: RadarSettings,
+    /// The interface language.
+    pub lang: Lang,
 }
 
 impl Default for Settings {
@@ -127,6 +130,7 @@ impl Default for Settings {
             export_dir: ".".to_owned(),
             sweep: SweepSettings::default(),
             radar: RadarSettings::default(),
+            lang: Lang::En,
         }
     }
 }
