@@ -44,6 +44,9 @@ pub enum Command {
     /// Prints a hash of a fixed set of computations, to check that another build (the
     /// browser's `#selftest`) computes the same bits.
     Digest,
+    /// Prints the equation section of `docs/errata.md` (Markdown), generated from the
+    /// paper's equations as printed and as corrected (`src/paper/errata.rs`).
+    Errata,
 }
 
 /// Scenario options shared by the subcommands.
@@ -525,6 +528,8 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Sweep(a) => sweep(a, &mut lock),
         Command::Plan(a) => plan(a, &mut lock),
         Command::Digest => writeln!(lock, "{}", crate::analysis::digest::reference_digest())
+            .map_err(|e| usage(format!("cannot write output: {e}"))),
+        Command::Errata => writeln!(lock, "{}", crate::paper::errata::markdown())
             .map_err(|e| usage(format!("cannot write output: {e}"))),
     };
     Some(match result {

@@ -21,6 +21,7 @@
 pub mod analysis;
 pub mod estimate;
 pub mod model;
+pub mod paper;
 pub mod radar;
 
 #[cfg(feature = "gui")]

@@ -4,9 +4,11 @@
 use egui::{Id, Ui};
 use egui_plot::{Corner, FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, Points};
 
+use super::i18n::{fill, t};
 use super::series::{Components, ErrorSeries, Scale};
 use super::settings::Settings;
 use super::style;
+use super::tour::{self, Target};
 
 /// Which of the four quantities a plot shows.
 #[derive(Clone, Copy)]
@@ -17,6 +19,7 @@ enum Quantity {
     Cross,
 }
 
+/// Title and unit of a plot, in English (drawn through `t`).
 fn titles(q: Quantity, sc: Scale) -> (&'static str, &'static str) {
     match (q, sc.normalised) {
         (Quantity::Pos0, false) => ("Position error at epoch 0, RMS", "u"),
@@ -42,18 +45,18 @@ fn pick(es: &super::series::EstimatorSeries, q: Quantity) -> &Components {
 /// Draws the view.
 pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc: Scale, reset_view: bool) {
     ui.horizontal(|ui| {
-        ui.checkbox(&mut settings.show_svme, "SVME part")
-            .on_hover_text("Dashed: the error caused by the slowly varying error");
-        ui.checkbox(&mut settings.show_noise, "Noise part")
-            .on_hover_text("Dotted: the error caused by the white noise");
-        ui.checkbox(&mut settings.show_total, "Total").on_hover_text("Solid: SVME and noise together");
-        ui.checkbox(&mut settings.show_paper, "Paper (continuous)")
-            .on_hover_text("Black: the paper's continuous fixed-sample formula (corrected), SVME part");
-        ui.checkbox(&mut settings.normalised, "Normalised (Fig. 3)")
-            .on_hover_text("Divide by σ_am, σ_am/Tn; time as t/Tn; the SVME part signed per unit ΔUmax");
+        ui.checkbox(&mut settings.show_svme, t("SVME part"))
+            .on_hover_text(t("Dashed: the error caused by the slowly varying error"));
+        ui.checkbox(&mut settings.show_noise, t("Noise part"))
+            .on_hover_text(t("Dotted: the error caused by the white noise"));
+        ui.checkbox(&mut settings.show_total, t("Total")).on_hover_text(t("Solid: SVME and noise together"));
+        ui.checkbox(&mut settings.show_paper, t("Paper (continuous)"))
+            .on_hover_text(t("Black: the paper's continuous fixed-sample formula (corrected), SVME part"));
+        ui.checkbox(&mut settings.normalised, t("Normalised (Fig. 3)"))
+            .on_hover_text(t("Divide by σ_am, σ_am/Tn; time as t/Tn; the SVME part signed per unit ΔUmax"));
     });
-    ui.weak("Solid: total · dashed: SVME part · dotted: noise part · dots and band: Monte Carlo RMS with 95 % limits · white/black: the paper's continuous formula. Click a legend entry to hide an estimator.");
-    let x_label = if sc.normalised { "t / Tn" } else { "tracking time t (s)" };
+    ui.weak(t("Solid: total · dashed: SVME part · dotted: noise part · dots and band: Monte Carlo RMS with 95 % limits · white/black: the paper's continuous formula. Click a legend entry to hide an estimator."));
+    let x_label = if sc.normalised { t("t / Tn") } else { t("tracking time t (s)") };
     let avail = ui.available_size();
     let plot_h = ((avail.y - 40.0) / 3.0).max(120.0);
     let plot_w = (avail.x / 2.0 - 8.0).max(200.0);
@@ -65,6 +68,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
             for q in row {
                 ui.vertical(|ui| {
                     let (title, unit) = titles(q, sc);
+                    let (title, unit) = (t(title), t(unit));
                     ui.label(egui::RichText::new(title).strong());
                     let [lo, hi] = y_range(series, settings, q);
                     let mut plot = Plot::new(("errors", q as u8))
@@ -80,13 +84,13 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                     if reset_view {
                         plot = plot.reset();
                     }
-                    plot.show(ui, |pu| {
+                    let shown = plot.show(ui, |pu| {
                         for es in &series.estimators {
                             let Some(kind) = es.kind else { continue };
                             let c = pick(es, q);
                             let col = style::colour(kind);
                             // One legend entry per estimator: the line style tells the component.
-                            let name = style::short(kind);
+                            let name = t(style::short(kind));
                             if settings.show_total {
                                 pu.line(Line::new(name, PlotPoints::Borrowed(&c.total)).color(col).width(2.0));
                             }
@@ -116,7 +120,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                             };
                             if !paper.is_empty() {
                                 pu.line(
-                                    Line::new("paper (continuous, SVME)", PlotPoints::Borrowed(paper))
+                                    Line::new(t("paper (continuous, SVME)"), PlotPoints::Borrowed(paper))
                                         .color(style::ink(dark))
                                         .width(1.5),
                                 );
@@ -130,47 +134,65 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                                     Quantity::PosN => (&m.pos, &m.pos_lo, &m.pos_hi),
                                     _ => (&m.vel, &m.vel_lo, &m.vel_hi),
                                 };
-                                let name = style::short(kind);
+                                let name = t(style::short(kind));
                                 pu.add(FilledArea::new(name, &m.t, lo, hi).fill_color(col.gamma_multiply(0.18)));
                                 pu.add(Points::new(name, PlotPoints::Borrowed(pts)).color(col).radius(2.5));
                             }
                         }
                     });
+                    let target = match q {
+                        Quantity::PosN => Some(Target::PositionNow),
+                        Quantity::Vel => Some(Target::Velocity),
+                        Quantity::Pos0 | Quantity::Cross => None,
+                    };
+                    if let Some(target) = target {
+                        tour::outline(ui, target, shown.response.rect);
+                    }
                 });
             }
         });
     }
-    ui.label(egui::RichText::new("Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator").strong());
+    ui.label(egui::RichText::new(t("Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator")).strong());
     let mut plot = Plot::new("nees")
         .height(plot_h - 10.0)
         .legend(legend())
         .y_axis_formatter(|mark, _| style::format_pow10(mark.value))
         .link_axis(link, [true, false])
         .x_axis_label(x_label)
-        .y_axis_label("mean NEES (log scale)")
+        .y_axis_label(t("mean NEES (log scale)"))
         .label_formatter(move |h| nees_hover(h, x_label));
     if reset_view {
         plot = plot.reset();
     }
-    plot.show(ui, |pu| {
+    let shown = plot.show(ui, |pu| {
         for m in &series.mc {
             let Some(kind) = m.kind else { continue };
             let col = style::colour(kind);
             pu.add(
-                FilledArea::new("χ² 95 % band", &m.t, &m.nees_lo, &m.nees_hi)
+                FilledArea::new(t("χ² 95 % band"), &m.t, &m.nees_lo, &m.nees_hi)
                     .fill_color(egui::Color32::from_gray(128).gamma_multiply(0.25)),
             );
-            pu.line(Line::new(style::short(kind), PlotPoints::Borrowed(&m.nees)).color(col).width(2.0));
+            pu.line(Line::new(t(style::short(kind)), PlotPoints::Borrowed(&m.nees)).color(col).width(2.0));
         }
     });
+    tour::outline(ui, Target::Nees, shown.response.rect);
     if series.mc.is_empty() {
-        ui.weak("Set Monte Carlo runs above 0 for the Monte Carlo points and NEES.");
+        ui.weak(t("Set Monte Carlo runs above 0 for the Monte Carlo points and NEES."));
     }
 }
 
 fn hover(h: &egui_plot::HoverPosition<'_>, x_label: &str, unit: &str) -> Option<String> {
     let (name, p) = style::hovered(h);
-    Some(format!("{name}\n{x_label} = {:.4}\n{:.5} {unit}", p.x, p.y))
+    Some(fill(
+        "{name}\n{x} = {x_value}\n{y} {unit}",
+        &[
+            ("name", &name),
+            ("x", &x_label),
+            ("x_value", &format!("{:.4}", p.x)),
+            ("y", &format!("{:.5}", p.y)),
+            ("unit", &unit),
+        ],
+    ))
 }
 
 fn legend() -> Legend {
@@ -211,5 +233,8 @@ fn y_range(series: &ErrorSeries, settings: &Settings, q: Quantity) -> [f64; 2] {
 
 fn nees_hover(h: &egui_plot::HoverPosition<'_>, x_label: &str) -> Option<String> {
     let (name, p) = style::hovered(h);
-    Some(format!("{name}\n{x_label} = {:.4}\nmean NEES = {}", p.x, style::format_pow10(p.y)))
+    Some(fill(
+        "{name}\n{x} = {x_value}\nmean NEES = {nees}",
+        &[("name", &name), ("x", &x_label), ("x_value", &format!("{:.4}", p.x)), ("nees", &style::format_pow10(p.y))],
+    ))
 }

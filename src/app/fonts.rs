@@ -1,7 +1,8 @@
 //! The app's fonts, the only ones it carries (egui's bundled fonts are turned off, which
 //! keeps ~0.6 MB out of the browser build):
 //! * DejaVu Sans (subset: Latin, Greek, Cyrillic, combining marks, sub- and superscripts,
-//!   arrows, mathematical operators, shapes), so that `σ_am`, `ψ0₁₂`, `U̇`, `≤`, `⚠` and
+//!   arrows, mathematical operators, shapes, ✔ ✘ and the modifier letter ᵗ), so that
+//!   `σ_am`, `ψ0₁₂`, `U̇`, `∫₀ᵗ`, `≤`, `⚠` and
 //!   the Ukrainian interface render on every platform;
 //! * Hack (subset of the same ranges) for monospace text, with DejaVu Sans behind it.
 //!

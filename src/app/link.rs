@@ -1,9 +1,10 @@
 //! Shareable links: the scenario and the view in the URL fragment, and the page title.
 //!
 //! Fragment: `#v1&shape=sine&tn=60&sam=1&rate=10&noise=0.3&tmax=60&u0=0&udot=0.2&q=0&nmax=100
-//! &cal=0.2,0.2&seed=1&runs=200&run=0&est=ls,recursive,memory,augmented,consider&view=errors&norm=0`.
+//! &cal=0.2,0.2&seed=1&runs=200&run=0&est=ls,recursive,memory,augmented,consider&view=errors&norm=0&lang=en`.
 //! Every key is optional (missing ones take the defaults); a bad one is reported by name.
 
+use super::i18n::{Lang, fill, scenario_error};
 use super::settings::{Settings, View};
 use crate::estimate::EstimatorKind;
 use crate::model::{Calibration, SvmeModel};
@@ -14,7 +15,7 @@ pub fn to_fragment(st: &Settings) -> String {
     let e = &s.estimators;
     let est: Vec<&str> = st.enabled_kinds().into_iter().map(EstimatorKind::name).collect();
     let mut f = format!(
-        "v1&shape={}&tn={}&sam={}&rate={}&noise={}&tmax={}&u0={}&udot={}&q={}&nmax={}&seed={}&runs={}&run={}&est={}&view={}&norm={}",
+        "v1&shape={}&tn={}&sam={}&rate={}&noise={}&tmax={}&u0={}&udot={}&q={}&nmax={}&seed={}&runs={}&run={}&est={}&view={}&norm={}&lang={}",
         s.svme.name(),
         s.tn_s,
         s.sigma_am,
@@ -34,8 +35,10 @@ pub fn to_fragment(st: &Settings) -> String {
             View::Errors => "errors",
             View::Sweep => "sweep",
             View::Plan => "plan",
+            View::Paper => "paper",
         },
         u8::from(st.normalised),
+        st.lang.code(),
     );
     if let Some(c) = e.calibration {
         f.push_str(&format!("&cal={},{}", c.rate_hz, c.sigma));
@@ -44,11 +47,14 @@ pub fn to_fragment(st: &Settings) -> String {
 }
 
 fn num(key: &str, v: &str) -> Result<f64, String> {
-    v.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{key} = '{v}' is not a finite number"))
+    v.parse::<f64>()
+        .ok()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| fill("{key} = '{v}' is not a finite number", &[("key", &key), ("v", &v)]))
 }
 
 fn whole(key: &str, v: &str) -> Result<u64, String> {
-    v.parse::<u64>().map_err(|_| format!("{key} = '{v}' is not a whole number ≥ 0"))
+    v.parse::<u64>().map_err(|_| fill("{key} = '{v}' is not a whole number ≥ 0", &[("key", &key), ("v", &v)]))
 }
 
 /// Settings from a fragment (with or without `#`), checked like a saved scenario.
@@ -61,8 +67,9 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
         match key {
             "v1" | "bench" => {}
             "shape" => {
-                sc.svme = SvmeModel::from_name(value)
-                    .ok_or_else(|| format!("shape = '{value}': one of sine, linear, constant, gauss-markov"))?
+                sc.svme = SvmeModel::from_name(value).ok_or_else(|| {
+                    fill("shape = '{value}': one of sine, linear, constant, gauss-markov", &[("value", &value)])
+                })?
             }
             "tn" => sc.tn_s = num(key, value)?,
             "sam" => sc.sigma_am = num(key, value)?,
@@ -75,14 +82,16 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
             "nmax" => sc.estimators.n_max = whole(key, value)? as usize,
             "seed" => sc.seed = whole(key, value)?,
             "cal" => {
-                let (r, s) = value.split_once(',').ok_or_else(|| format!("cal = '{value}': rate,noise (Hz,u)"))?;
+                let (r, s) = value
+                    .split_once(',')
+                    .ok_or_else(|| fill("cal = '{value}': rate,noise (Hz,u)", &[("value", &value)]))?;
                 sc.estimators.calibration =
                     Some(Calibration { rate_hz: num("cal rate", r)?, sigma: num("cal noise", s)? });
             }
             "runs" => {
                 let runs = whole(key, value)?;
                 if runs > 10_000 {
-                    return Err(format!("runs = {runs}: must be between 0 and 10,000"));
+                    return Err(fill("runs = {runs}: must be between 0 and 10,000", &[("runs", &runs)]));
                 }
                 st.mc_runs = runs as usize;
             }
@@ -91,7 +100,10 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                 let mut enabled = [false; 6];
                 for name in value.split(',').filter(|n| !n.is_empty()) {
                     let kind = EstimatorKind::from_name(name).ok_or_else(|| {
-                        format!("est: unknown estimator '{name}' (ls, recursive, memory, kalman, augmented, consider)")
+                        fill(
+                            "est: unknown estimator '{name}' (ls, recursive, memory, kalman, augmented, consider)",
+                            &[("name", &name)],
+                        )
                     })?;
                     if let Some(i) = EstimatorKind::ALL.iter().position(|&k| k == kind) {
                         enabled[i] = true;
@@ -105,17 +117,27 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                     "errors" => View::Errors,
                     "sweep" => View::Sweep,
                     "plan" => View::Plan,
-                    _ => return Err(format!("view = '{value}': tracks, errors, sweep or plan")),
+                    "paper" => View::Paper,
+                    _ => {
+                        return Err(fill(
+                            "view = '{value}': tracks, errors, sweep, plan or paper",
+                            &[("value", &value)],
+                        ));
+                    }
                 }
             }
             "norm" => st.normalised = value == "1",
-            _ => return Err(format!("unknown key '{key}'")),
+            "lang" => {
+                st.lang =
+                    Lang::from_code(value).ok_or_else(|| fill("lang = '{value}': en or uk", &[("value", &value)]))?
+            }
+            _ => return Err(fill("unknown key '{key}'", &[("key", &key)])),
         }
     }
     if let Some(c) = st.scenario.estimators.calibration {
         st.calibration = c;
     }
-    st.scenario.validate().map_err(|e| e.to_string())?;
+    st.scenario.validate().map_err(|e| scenario_error(&e))?;
     Ok(st)
 }
 
@@ -138,12 +160,14 @@ mod tests {
         st.calibration = Calibration { rate_hz: 0.5, sigma: 0.25 };
         st.view = View::Tracks;
         st.normalised = true;
+        st.lang = Lang::Uk;
         st.enabled = [false, true, false, true, true, false];
         let back = from_fragment(&to_fragment(&st)).expect("round trip");
         assert_eq!(back.scenario, st.scenario);
         assert_eq!(back.enabled, st.enabled);
         assert_eq!(back.view, st.view);
         assert!(back.normalised);
+        assert_eq!(back.lang, Lang::Uk);
     }
 
     #[test]
@@ -156,6 +180,7 @@ mod tests {
             ("#v1&runs=99999", "runs"),
             ("#v1&colour=red", "colour"),
             ("#v1&tn=inf", "tn"),
+            ("#v1&lang=fr", "lang"),
         ] {
             let err = from_fragment(frag).expect_err(frag);
             assert!(err.contains(field), "{frag}: '{err}' should name {field}");

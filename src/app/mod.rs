@@ -10,6 +10,7 @@ pub mod fonts;
 pub mod i18n;
 pub mod link;
 mod mc;
+pub mod paper_view;
 pub mod plan_view;
 mod presets;
 pub mod results;
@@ -18,12 +19,14 @@ pub mod settings;
 mod style;
 mod sweep_runner;
 pub mod sweep_view;
+pub mod tour;
 mod tracks_view;
 #[cfg(target_arch = "wasm32")]
 mod web;
 
 use web_time::Instant;
 
+use self::i18n::{fill, t};
 use self::results::{Results, SYNC_MC_STEPS, capped_runs, compute, live_scenario, mc_steps};
 use self::series::{ErrorSeries, Scale, TrackSeries};
 use self::settings::{Settings, View};
@@ -56,7 +59,7 @@ pub struct SvmeApp {
     reset_view: bool,
     #[cfg_attr(target_arch = "wasm32", allow(dead_code))] // files are desktop-only
     scenario_path: String,
-    invalid: Option<String>,
+    invalid: Option<crate::model::ScenarioError>,
     inbox: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
     /// Settings last written to the page's URL and title (browser).
     published: Option<Settings>,
@@ -66,6 +69,10 @@ pub struct SvmeApp {
     pub sweep: sweep_view::SweepState,
     /// The plan view's computation.
     pub plan: plan_view::PlanState,
+    /// The Paper view's Fig. 3.
+    pub paper: paper_view::PaperState,
+    /// The guided tour.
+    pub tour: tour::Tour,
 }
 
 impl SvmeApp {
@@ -94,6 +101,8 @@ impl SvmeApp {
             bench_mode: false,
             sweep: sweep_view::SweepState::default(),
             plan: plan_view::PlanState::default(),
+            paper: paper_view::PaperState::default(),
+            tour: tour::Tour::default(),
         };
         app.recompute_if_needed();
         app
@@ -111,7 +120,7 @@ impl SvmeApp {
         let mut notice = None;
         let settings = match saved {
             Some(text) => Settings::from_json(&text).unwrap_or_else(|e| {
-                notice = Some(format!("Saved settings could not be loaded ({e}); defaults restored"));
+                notice = Some(fill("Saved settings could not be loaded ({e}); defaults restored", &[("e", &e)]));
                 Settings::default()
             }),
             None => Settings::default(),
@@ -128,7 +137,7 @@ impl SvmeApp {
             let (live, _) = live_scenario(&self.settings);
             if let Err(e) = live.validate() {
                 // Keep the last good results; say what is wrong.
-                self.invalid = Some(e.to_string());
+                self.invalid = Some(e);
                 return;
             }
             self.invalid = None;
@@ -180,12 +189,19 @@ impl SvmeApp {
         #[cfg(not(target_arch = "wasm32"))]
         self.handle_dropped_files(ui.ctx());
 
+        if self.tour.window_ui(ui.ctx(), &mut self.settings) {
+            self.reset_view = true;
+        }
+        self.tour.publish_target();
         egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
         egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
+                // Presets and "Reset to defaults" keep the language.
+                let lang = self.settings.lang;
                 let actions = controls::controls_ui(ui, &mut self.settings);
                 if actions.reset || actions.preset.is_some() {
+                    self.settings.lang = lang;
                     self.reset_view = true;
                 }
                 ui.separator();
@@ -198,6 +214,9 @@ impl SvmeApp {
         }
         if self.settings.view == View::Plan {
             self.plan.update(&self.settings.radar);
+        }
+        if self.settings.view == View::Paper {
+            self.paper.update(&self.settings);
         }
         let reset_view = std::mem::take(&mut self.reset_view);
         egui::CentralPanel::default().show(ui, |ui| match self.settings.view {
@@ -217,19 +236,22 @@ impl SvmeApp {
             View::Sweep => {
                 if let Some(s) = sweep_view::sweep_ui(ui, &mut self.settings, &mut self.sweep, reset_view) {
                     let sw = &self.settings.sweep;
-                    self.messages.push(format!(
-                        "Loaded from the sweep: {} = {}, {} = {}",
-                        sw.x.param.name(),
-                        style::format_value(sw.x.param.get(&s)),
-                        sw.y.param.name(),
-                        style::format_value(sw.y.param.get(&s)),
+                    self.messages.push(fill(
+                        "Loaded from the sweep: {x} = {x_value}, {y} = {y_value}",
+                        &[
+                            ("x", &sw.x.param.name()),
+                            ("x_value", &style::format_value(sw.x.param.get(&s))),
+                            ("y", &sw.y.param.name()),
+                            ("y_value", &style::format_value(sw.y.param.get(&s))),
+                        ],
                     ));
                     self.settings.scenario = s;
                 }
             }
+            View::Paper => paper_view::paper_ui(ui, &mut self.settings, &self.paper, reset_view),
             View::Plan => {
                 if let Some(s) = plan_view::plan_ui(ui, &mut self.settings, &mut self.plan, reset_view) {
-                    self.messages.push("Opened a radar channel as the scenario (its unit u: m or mrad)".to_owned());
+                    self.messages.push(t("Opened a radar channel as the scenario (its unit u: m or mrad)").to_owned());
                     self.settings.scenario = s;
                     self.reset_view = true;
                 }
@@ -252,56 +274,93 @@ impl SvmeApp {
     }
 
     fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.heading("SVME Lab");
             ui.separator();
-            ui.selectable_value(&mut self.settings.view, View::Tracks, "Tracks")
-                .on_hover_text("Truth, measurements and estimates over time");
-            ui.selectable_value(&mut self.settings.view, View::Errors, "Error components")
-                .on_hover_text("SVME, noise and total errors over tracking time");
-            ui.selectable_value(&mut self.settings.view, View::Sweep, "Sweep")
-                .on_hover_text("A metric at the end of tracking over two parameters: heatmap and contours");
-            ui.selectable_value(&mut self.settings.view, View::Plan, "Radar plan")
-                .on_hover_text("Range and azimuth channels of a radar: tracks and error ellipses in the plane");
+            let tabs = [
+                (View::Tracks, "Tracks", "Truth, measurements and estimates over time"),
+                (View::Errors, "Error components", "SVME, noise and total errors over tracking time"),
+                (View::Sweep, "Sweep", "A metric at the end of tracking over two parameters: heatmap and contours"),
+                (
+                    View::Plan,
+                    "Radar plan",
+                    "Range and azimuth channels of a radar: tracks and error ellipses in the plane",
+                ),
+                (
+                    View::Paper,
+                    "Paper",
+                    "The paper's equations as printed and as corrected, its Fig. 3 and conclusion computed live",
+                ),
+            ];
+            for (view, name, hint) in tabs {
+                ui.selectable_value(&mut self.settings.view, view, t(name)).on_hover_text(t(hint));
+            }
             ui.separator();
-            if ui.button("⟲ Reset view").on_hover_text("Fit every plot to its data (or double-click a plot)").clicked()
+            if ui
+                .button(t("⟲ Reset view"))
+                .on_hover_text(t("Fit every plot to its data (or double-click a plot)"))
+                .clicked()
             {
                 self.reset_view = true;
             }
+            if ui
+                .button(t("Guided tour"))
+                .on_hover_text(t("Seven steps through the paper's points, each setting up a scenario"))
+                .clicked()
+            {
+                self.tour.go(0, &mut self.settings);
+                self.reset_view = true;
+            }
             #[cfg(target_arch = "wasm32")]
-            if ui.button("Copy link").on_hover_text("A link that opens exactly this scenario").clicked() {
+            if ui.button(t("Copy link")).on_hover_text(t("A link that opens exactly this scenario")).clicked() {
                 ui.ctx().copy_text(web::href());
-                self.messages.push("Link copied".into());
+                self.messages.push(t("Link copied").to_owned());
             }
             ui.separator();
-            ui.label("error = estimate − truth · u = unit of the coordinate");
+            egui::ComboBox::from_id_salt("language")
+                .selected_text(self.settings.lang.native_name())
+                .show_ui(ui, |ui| {
+                    for lang in i18n::Lang::ALL {
+                        ui.selectable_value(&mut self.settings.lang, lang, lang.native_name());
+                    }
+                })
+                .response
+                .on_hover_text(t("Interface language"));
+            ui.separator();
+            ui.label(t("error = estimate − truth · u = unit of the coordinate"));
         });
     }
 
     fn status_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.label(format!("computed in {:.2} ms · frame {:.1} ms", self.results.compute_ms, self.frame_ms));
+            ui.label(fill(
+                "computed in {compute} ms · frame {frame} ms",
+                &[("compute", &format!("{:.2}", self.results.compute_ms)), ("frame", &format!("{:.1}", self.frame_ms))],
+            ));
             let s = &self.results.scenario;
             ui.separator();
-            ui.label(format!("{} samples at {:.4} Hz", s.n_samples(), s.rate_hz));
+            ui.label(fill(
+                "{n} samples at {rate} Hz",
+                &[("n", &s.n_samples()), ("rate", &format!("{:.4}", s.rate_hz))],
+            ));
             if self.runner.is_running() {
                 let (done, total) = self.runner.progress();
                 ui.separator();
-                ui.label("Monte Carlo:");
+                ui.label(t("Monte Carlo:"));
                 ui.add(
                     egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(160.0).show_percentage(),
                 );
-                if ui.button("Cancel").clicked() {
+                if ui.button(t("Cancel")).clicked() {
                     self.runner.cancel();
-                    self.messages.push("Monte Carlo cancelled".into());
+                    self.messages.push(t("Monte Carlo cancelled").to_owned());
                 }
             } else if let Some(mc) = &self.mc {
                 ui.separator();
-                ui.label(format!("Monte Carlo: {} runs", mc.first().map_or(0, |m| m.runs)));
+                ui.label(fill("Monte Carlo: {n} runs", &[("n", &mc.first().map_or(0, |m| m.runs))]));
             }
             if let Some(e) = &self.invalid {
                 ui.separator();
-                ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {e}"));
+                ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {}", i18n::scenario_error(e)));
             }
             for n in &self.results.notices {
                 ui.separator();
@@ -315,30 +374,39 @@ impl SvmeApp {
     }
 
     fn files_ui(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Files");
+        ui.heading(t("Files"));
         #[cfg(not(target_arch = "wasm32"))]
         {
             ui.horizontal(|ui| {
-                let label = ui.label("Export folder");
+                let label = ui.label(t("Export folder"));
                 ui.text_edit_singleline(&mut self.settings.export_dir).labelled_by(label.id);
             });
             ui.horizontal_wrapped(|ui| {
-                if ui.button("Export curves CSV").on_hover_text("One file per estimator, the CLI's columns").clicked() {
+                if ui
+                    .button(t("Export curves CSV"))
+                    .on_hover_text(t("One file per estimator, the CLI's columns"))
+                    .clicked()
+                {
                     let dir = std::path::PathBuf::from(&self.settings.export_dir);
                     let msg = match export::write_curves(&dir, &self.results, self.mc.as_deref()) {
-                        Ok(files) => format!("Wrote {} CSV files to {}", files.len(), dir.display()),
-                        Err(e) => format!("Export failed: {e}"),
+                        Ok(files) => {
+                            fill("Wrote {n} CSV files to {dir}", &[("n", &files.len()), ("dir", &dir.display())])
+                        }
+                        Err(e) => fill("Export failed: {e}", &[("e", &e)]),
                     };
                     self.messages.push(msg);
                 }
-                if ui.button("Save PNG").on_hover_text("A picture of the window").clicked() {
+                if ui.button(t("Save PNG")).on_hover_text(t("A picture of the window")).clicked() {
                     let path = std::path::PathBuf::from(&self.settings.export_dir).join("svme-lab.png");
                     let inbox = self.inbox.clone();
                     let ctx = ui.ctx().clone();
+                    // The callback runs outside the frame: translate now.
+                    let saved = t("Saved {path}").to_owned();
+                    let failed = t("PNG failed: {e}").to_owned();
                     let callback = egui::ScreenshotCallback::new(move |image| {
                         let msg = match export::write_png(&path, &image) {
-                            Ok(()) => format!("Saved {}", path.display()),
-                            Err(e) => format!("PNG failed: {e}"),
+                            Ok(()) => saved.replace("{path}", &path.display().to_string()),
+                            Err(e) => failed.replace("{e}", &e.to_string()),
                         };
                         if let Ok(mut m) = inbox.lock() {
                             m.push(msg);
@@ -349,26 +417,26 @@ impl SvmeApp {
                 }
             });
             ui.horizontal(|ui| {
-                let label = ui.label("Scenario file");
+                let label = ui.label(t("Scenario file"));
                 ui.text_edit_singleline(&mut self.scenario_path).labelled_by(label.id);
             });
             ui.horizontal(|ui| {
-                if ui.button("Save scenario").clicked() {
+                if ui.button(t("Save scenario")).clicked() {
                     let path = std::path::PathBuf::from(&self.scenario_path);
                     let msg = match export::write_scenario(&path, &self.settings.scenario) {
-                        Ok(()) => format!("Saved {}", path.display()),
-                        Err(e) => format!("Save failed: {e}"),
+                        Ok(()) => fill("Saved {path}", &[("path", &path.display())]),
+                        Err(e) => fill("Save failed: {e}", &[("e", &e)]),
                     };
                     self.messages.push(msg);
                 }
-                if ui.button("Open scenario").on_hover_text("Or drop a JSON file on the window").clicked() {
+                if ui.button(t("Open scenario")).on_hover_text(t("Or drop a JSON file on the window")).clicked() {
                     let path = std::path::PathBuf::from(&self.scenario_path);
                     self.open_scenario(&path);
                 }
             });
         }
         #[cfg(target_arch = "wasm32")]
-        ui.weak("Files are available in the desktop app.");
+        ui.weak(t("Files are available in the desktop app."));
     }
 
     /// Loads a scenario file; a bad one changes nothing and says which field is wrong.
@@ -378,9 +446,9 @@ impl SvmeApp {
             Ok(s) => {
                 self.settings.scenario = s;
                 self.reset_view = true;
-                self.messages.push(format!("Opened {}", path.display()));
+                self.messages.push(fill("Opened {path}", &[("path", &path.display())]));
             }
-            Err(e) => self.messages.push(format!("Not loaded: {e}")),
+            Err(e) => self.messages.push(fill("Not loaded: {e}", &[("e", &e)])),
         }
     }
 

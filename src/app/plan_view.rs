@@ -7,11 +7,12 @@ use egui::{ComboBox, DragValue, Slider, Ui};
 use egui_plot::{Corner, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
 
 use super::controls::model_label;
+use super::i18n::{fill, scenario_error, t};
 use super::settings::{RadarSettings, Settings, View};
 use super::style;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
-use crate::model::{Scenario, SvmeModel};
+use crate::model::{Scenario, ScenarioError, SvmeModel};
 use crate::radar::plan::{Plan, ellipse, plan};
 use crate::radar::{Channel, Which};
 
@@ -22,6 +23,14 @@ const FADED: usize = 8;
 /// Most revisits the plan view computes (the CLI computes any size).
 const MAX_PLAN_REVISITS: usize = 20_000;
 
+/// Why the plan was not computed (put into words when drawn, in the current language).
+enum PlanError {
+    /// A radar parameter is out of range.
+    Invalid(ScenarioError),
+    /// More revisits than the view computes.
+    TooManyRevisits(usize),
+}
+
 /// The plan computed for the current radar settings.
 #[derive(Default)]
 pub struct PlanState {
@@ -29,8 +38,9 @@ pub struct PlanState {
     plan: Option<Plan>,
     /// Mean and sample covariance of the plan's Monte Carlo scatter, m and m².
     scatter_stats: Option<([f64; 2], Sym2)>,
-    error: Option<String>,
-    notice: Option<String>,
+    error: Option<PlanError>,
+    /// The scatter was capped: the runs computed and the revisits of each.
+    capped: Option<(usize, usize)>,
 }
 
 impl PlanState {
@@ -41,19 +51,17 @@ impl PlanState {
         }
         self.computed_for = Some(rs.clone());
         if let Err(e) = rs.scenario.validate() {
-            self.error = Some(e.to_string());
+            self.error = Some(PlanError::Invalid(e));
             return;
         }
         let n = rs.scenario.n_samples();
         if n > MAX_PLAN_REVISITS {
-            self.error = Some(format!(
-                "rate_hz × t_max_s = {n} revisits: the plan view computes at most {MAX_PLAN_REVISITS} (svme-lab plan computes any size)"
-            ));
+            self.error = Some(PlanError::TooManyRevisits(n));
             return;
         }
         self.error = None;
         let runs = rs.runs.min(MAX_PLAN_STEPS / n.max(1));
-        self.notice = (runs < rs.runs).then(|| format!("scatter capped at {runs} runs ({n} revisits each)"));
+        self.capped = (runs < rs.runs).then_some((runs, n));
         let kinds = [EstimatorKind::FixedSample, EstimatorKind::Recursive];
         let p = plan(&rs.scenario, &kinds, rs.ellipse_kind, rs.cursor_s, FADED, runs);
         self.scatter_stats = sample_cov(&p.scatter);
@@ -66,24 +74,38 @@ impl PlanState {
     }
 }
 
+impl PlanError {
+    fn text(&self) -> String {
+        match self {
+            Self::Invalid(e) => scenario_error(e),
+            Self::TooManyRevisits(n) => fill(
+                "rate_hz × t_max_s = {n} revisits: the plan view computes at most {max} (svme-lab plan computes any size)",
+                &[("n", n), ("max", &MAX_PLAN_REVISITS)],
+            ),
+        }
+    }
+}
+
+/// A channel's controls; `name` and `unit` are English (shown through the table).
 fn channel_ui(ui: &mut Ui, name: &str, unit: &str, c: &mut Channel) {
+    let unit = t(unit);
     ui.horizontal_wrapped(|ui| {
-        ui.strong(name);
-        let m = ui.label("SVME");
+        ui.strong(t(name));
+        let m = ui.label(t("SVME"));
         ComboBox::from_id_salt(("plan-model", name))
-            .selected_text(model_label(c.svme))
+            .selected_text(t(model_label(c.svme)))
             .show_ui(ui, |ui| {
                 for s in SvmeModel::ALL {
-                    ui.selectable_value(&mut c.svme, s, model_label(s));
+                    ui.selectable_value(&mut c.svme, s, t(model_label(s)));
                 }
             })
             .response
             .labelled_by(m.id);
-        let tn = ui.label("Tn (s)");
+        let tn = ui.label(t("Tn (s)"));
         ui.add(DragValue::new(&mut c.tn_s).range(1.0..=36_000.0).speed(1.0)).labelled_by(tn.id);
-        let am = ui.label(format!("σ_am ({unit})"));
+        let am = ui.label(fill("σ_am ({unit})", &[("unit", &unit)]));
         ui.add(DragValue::new(&mut c.sigma_am).range(0.0..=1e5).speed(0.1)).labelled_by(am.id);
-        let n = ui.label(format!("σ_n ({unit})"));
+        let n = ui.label(fill("σ_n ({unit})", &[("unit", &unit)]));
         ui.add(DragValue::new(&mut c.sigma_n).range(0.0..=1e5).speed(0.1)).labelled_by(n.id);
     });
 }
@@ -91,31 +113,31 @@ fn channel_ui(ui: &mut Ui, name: &str, unit: &str, c: &mut Channel) {
 fn controls_ui(ui: &mut Ui, r: &mut RadarSettings) {
     let s = &mut r.scenario;
     ui.horizontal_wrapped(|ui| {
-        ui.strong("Target");
+        ui.strong(t("Target"));
         let mut km = [s.x0_m / 1e3, s.y0_m / 1e3];
-        let x = ui.label("start east (km)");
+        let x = ui.label(t("start east (km)"));
         if ui.add(DragValue::new(&mut km[0]).range(-1e4..=1e4).speed(0.1)).labelled_by(x.id).changed() {
             s.x0_m = km[0] * 1e3;
         }
-        let y = ui.label("north (km)");
+        let y = ui.label(t("north (km)"));
         if ui.add(DragValue::new(&mut km[1]).range(-1e4..=1e4).speed(0.1)).labelled_by(y.id).changed() {
             s.y0_m = km[1] * 1e3;
         }
-        let h = ui.label("heading (° from north)");
+        let h = ui.label(t("heading (° from north)"));
         ui.add(DragValue::new(&mut s.heading_deg).range(-360.0..=360.0).speed(1.0)).labelled_by(h.id);
-        let v = ui.label("speed (m/s)");
+        let v = ui.label(t("speed (m/s)"));
         ui.add(DragValue::new(&mut s.speed_mps).range(0.0..=1e4).speed(1.0)).labelled_by(v.id);
-        let rate = ui.label("revisit rate (Hz)");
+        let rate = ui.label(t("revisit rate (Hz)"));
         ui.add(DragValue::new(&mut s.rate_hz).range(0.01..=100.0).speed(0.01)).labelled_by(rate.id);
-        let t = ui.label("tracking time (s)");
+        let t = ui.label(t("tracking time (s)"));
         ui.add(DragValue::new(&mut s.t_max_s).range(1.0..=3600.0).speed(1.0)).labelled_by(t.id);
     });
     channel_ui(ui, "Range", "m", &mut s.range);
     channel_ui(ui, "Azimuth", "mrad", &mut s.azimuth);
     ui.horizontal_wrapped(|ui| {
-        let e = ui.label("Ellipses of");
+        let e = ui.label(t("Ellipses of"));
         ComboBox::from_id_salt("plan-estimator")
-            .selected_text(style::short(r.ellipse_kind))
+            .selected_text(t(style::short(r.ellipse_kind)))
             .show_ui(ui, |ui| {
                 for k in [
                     EstimatorKind::FixedSample,
@@ -123,14 +145,14 @@ fn controls_ui(ui: &mut Ui, r: &mut RadarSettings) {
                     EstimatorKind::Augmented,
                     EstimatorKind::Consider,
                 ] {
-                    ui.selectable_value(&mut r.ellipse_kind, k, k.label());
+                    ui.selectable_value(&mut r.ellipse_kind, k, t(k.label()));
                 }
             })
             .response
             .labelled_by(e.id);
         let t_max = r.scenario.t_max_s.max(1.0);
-        ui.add(Slider::new(&mut r.cursor_s, 0.0..=t_max).text("cursor (s)"));
-        let runs = ui.label("Monte Carlo runs");
+        ui.add(Slider::new(&mut r.cursor_s, 0.0..=t_max).text(t("cursor (s)")));
+        let runs = ui.label(t("Monte Carlo runs"));
         ui.add(DragValue::new(&mut r.runs).range(0..=5000)).labelled_by(runs.id);
     });
 }
@@ -166,24 +188,25 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
     let mut open = None;
     ui.horizontal_wrapped(|ui| {
         if ui
-            .button("Range channel in Error components")
-            .on_hover_text("The range channel as the paper's coordinate U (m)")
+            .button(t("Range channel in Error components"))
+            .on_hover_text(t("The range channel as the paper's coordinate U (m)"))
             .clicked()
         {
             open = Some(settings.radar.scenario.channel_scenario(Which::Range));
         }
         if ui
-            .button("Azimuth channel in Error components")
-            .on_hover_text("The azimuth channel as the paper's coordinate U (mrad)")
+            .button(t("Azimuth channel in Error components"))
+            .on_hover_text(t("The azimuth channel as the paper's coordinate U (mrad)"))
             .clicked()
         {
             open = Some(settings.radar.scenario.channel_scenario(Which::Azimuth));
         }
         if let Some(e) = &state.error {
-            ui.colored_label(ui.visuals().error_fg_color, format!("⚠ Not computed: {e}"));
+            ui.colored_label(ui.visuals().error_fg_color, fill("⚠ Not computed: {error}", &[("error", &e.text())]));
         }
-        if let Some(n) = &state.notice {
-            ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {n}"));
+        if let Some((runs, n)) = state.capped {
+            let text = fill("⚠ scatter capped at {runs} runs ({n} revisits each)", &[("runs", &runs), ("n", &n)]);
+            ui.colored_label(ui.visuals().warn_fg_color, text);
         }
     });
     if open.is_some() {
@@ -191,7 +214,7 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
         return open;
     }
     let Some(p) = state.plan.as_ref() else {
-        ui.label("No plan yet.");
+        ui.label(t("No plan yet."));
         return None;
     };
     let e = &p.ellipse;
@@ -199,29 +222,41 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
     let col = style::colour(kind);
     ui.horizontal_wrapped(|ui| {
         let (sx, sy, rho) = sd(&e.total);
-        ui.label(format!(
-            "At t = {:.1} s, {}: exact total σx {:.1} m, σy {:.1} m, ρ {:.2}",
-            e.t_s,
-            style::short(kind),
-            sx,
-            sy,
-            rho
+        ui.label(fill(
+            "At t = {t} s, {estimator}: exact total σx {sx} m, σy {sy} m, ρ {rho}",
+            &[
+                ("t", &format!("{:.1}", e.t_s)),
+                ("estimator", &t(style::short(kind))),
+                ("sx", &format!("{sx:.1}")),
+                ("sy", &format!("{sy:.1}")),
+                ("rho", &format!("{rho:.2}")),
+            ],
         ));
         if let Some((m, c)) = &state.scatter_stats {
             let (mx, my, mr) = sd(c);
             ui.separator();
-            ui.label(format!("Monte Carlo ({} runs): σx {mx:.1} m, σy {my:.1} m, ρ {mr:.2}", p.scatter.len()));
+            ui.label(fill(
+                "Monte Carlo ({n} runs): σx {sx} m, σy {sy} m, ρ {rho}",
+                &[
+                    ("n", &p.scatter.len()),
+                    ("sx", &format!("{mx:.1}")),
+                    ("sy", &format!("{my:.1}")),
+                    ("rho", &format!("{mr:.2}")),
+                ],
+            ));
             ui.separator();
-            ui.label(format!("mean − centre ({:.1}, {:.1}) m", m[0] - e.centre[0], m[1] - e.centre[1]));
+            ui.label(fill(
+                "mean − centre ({dx}, {dy}) m",
+                &[("dx", &format!("{:.1}", m[0] - e.centre[0])), ("dy", &format!("{:.1}", m[1] - e.centre[1]))],
+            ));
         }
         ui.separator();
-        ui.label(format!(
-            "dynamic error (centre − truth) ({:.1}, {:.1}) m",
-            e.centre[0] - e.truth[0],
-            e.centre[1] - e.truth[1]
+        ui.label(fill(
+            "dynamic error (centre − truth) ({dx}, {dy}) m",
+            &[("dx", &format!("{:.1}", e.centre[0] - e.truth[0])), ("dy", &format!("{:.1}", e.centre[1] - e.truth[1]))],
         ));
     });
-    ui.weak("Ellipses: linearised exact covariance around the noise-free estimate (solid: total; pink dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor.");
+    ui.weak(t("Ellipses: linearised exact covariance around the noise-free estimate (solid: total; pink dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor."));
     let avail = ui.available_size();
     let w = (avail.x / 2.0 - 8.0).max(240.0);
     let h = (avail.y - 8.0).max(240.0);
@@ -232,29 +267,35 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             .height(h)
             .data_aspect(1.0)
             .legend(style::legend(Corner::LeftTop))
-            .x_axis_label("east (km)")
-            .y_axis_label("north (km)")
+            .x_axis_label(t("east (km)"))
+            .y_axis_label(t("north (km)"))
             .label_formatter(|h| {
                 let (name, p) = style::hovered(h);
-                Some(format!("{name}\neast {:.3} km\nnorth {:.3} km", p.x, p.y))
+                Some(fill(
+                    "{name}\neast {x} km\nnorth {y} km",
+                    &[("name", &name), ("x", &format!("{:.3}", p.x)), ("y", &format!("{:.3}", p.y))],
+                ))
             });
         if reset_view {
             overview = overview.reset();
         }
         overview.show(ui, |pu| {
             pu.add(
-                Points::new("radar", vec![[0.0, 0.0]]).shape(MarkerShape::Diamond).radius(7.0).color(style::ink(dark)),
+                Points::new(t("radar"), vec![[0.0, 0.0]])
+                    .shape(MarkerShape::Diamond)
+                    .radius(7.0)
+                    .color(style::ink(dark)),
             );
-            pu.add(Line::new("true track", km(&p.truth)).color(style::ink(dark)).width(1.5));
-            pu.add(Points::new("measured plots", km(&p.plots)).color(style::MEASUREMENT).radius(1.5));
+            pu.add(Line::new(t("true track"), km(&p.truth)).color(style::ink(dark)).width(1.5));
+            pu.add(Points::new(t("measured plots"), km(&p.plots)).color(style::MEASUREMENT).radius(1.5));
             for track in &p.faded {
-                pu.add(Line::new("Monte Carlo tracks", km(track)).color(col.gamma_multiply(0.25)));
+                pu.add(Line::new(t("Monte Carlo tracks"), km(track)).color(col.gamma_multiply(0.25)));
             }
             for (k, track) in &p.tracks {
-                pu.add(Line::new(style::short(*k), km(track)).color(style::colour(*k)).width(2.0));
+                pu.add(Line::new(t(style::short(*k)), km(track)).color(style::colour(*k)).width(2.0));
             }
             pu.add(
-                Points::new("cursor (truth)", km(&[e.truth]))
+                Points::new(t("cursor (truth)"), km(&[e.truth]))
                     .shape(MarkerShape::Cross)
                     .radius(6.0)
                     .color(style::ink(dark)),
@@ -268,25 +309,28 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             .height(h)
             .data_aspect(1.0)
             .legend(style::legend(Corner::LeftTop))
-            .x_axis_label("east − centre (m)")
-            .y_axis_label("north − centre (m)")
+            .x_axis_label(t("east − centre (m)"))
+            .y_axis_label(t("north − centre (m)"))
             // Around the ellipses; the truth may lie outside (the dynamic error, in the readout).
             .default_x_bounds(-half, half)
             .default_y_bounds(-half, half)
             .label_formatter(|h| {
                 let (name, p) = style::hovered(h);
-                Some(format!("{name}\neast − centre {:.2} m\nnorth − centre {:.2} m", p.x, p.y))
+                Some(fill(
+                    "{name}\neast − centre {x} m\nnorth − centre {y} m",
+                    &[("name", &name), ("x", &format!("{:.2}", p.x)), ("y", &format!("{:.2}", p.y))],
+                ))
             });
         if reset_view {
             zoom = zoom.reset();
         }
         zoom.show(ui, |pu| {
             let scatter: Vec<[f64; 2]> = p.scatter.iter().map(rel).collect();
-            pu.add(Points::new("Monte Carlo estimates", scatter).color(col.gamma_multiply(0.6)).radius(1.8));
+            pu.add(Points::new(t("Monte Carlo estimates"), scatter).color(col.gamma_multiply(0.6)).radius(1.8));
             let draw =
                 |pu: &mut egui_plot::PlotUi<'_>, name: &str, cov: &Sym2, k: f64, c: egui::Color32, ls: LineStyle| {
                     let pts = ellipse([0.0, 0.0], cov, k, 96);
-                    pu.add(Line::new(name, PlotPoints::from(pts)).color(c).style(ls).width(2.0));
+                    pu.add(Line::new(t(name), PlotPoints::from(pts)).color(c).style(ls).width(2.0));
                 };
             draw(pu, "total 1σ", &e.total, 1.0, col, LineStyle::Solid);
             draw(pu, "total 2σ", &e.total, 2.0, col.gamma_multiply(0.7), LineStyle::Solid);
@@ -294,9 +338,12 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             draw(pu, "SVME 2σ", &e.svme, 2.0, style::SVME.gamma_multiply(0.6), LineStyle::dashed_loose());
             draw(pu, "noise 1σ", &e.noise, 1.0, style::MEASUREMENT, LineStyle::dotted_loose());
             draw(pu, "noise 2σ", &e.noise, 2.0, style::MEASUREMENT.gamma_multiply(0.6), LineStyle::dotted_loose());
-            pu.add(Points::new("noise-free estimate (centre)", vec![[0.0, 0.0]]).radius(4.0).color(col));
+            pu.add(Points::new(t("noise-free estimate (centre)"), vec![[0.0, 0.0]]).radius(4.0).color(col));
             pu.add(
-                Points::new("truth", vec![rel(&e.truth)]).shape(MarkerShape::Cross).radius(6.0).color(style::ink(dark)),
+                Points::new(t("truth"), vec![rel(&e.truth)])
+                    .shape(MarkerShape::Cross)
+                    .radius(6.0)
+                    .color(style::ink(dark)),
             );
         });
     });

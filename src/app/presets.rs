@@ -6,9 +6,9 @@ use crate::model::{Calibration, Scenario, SvmeModel};
 
 /// A named preset.
 pub struct Preset {
-    /// Button text.
+    /// Button text, in English (the key of its translation: drawn through `t`).
     pub name: &'static str,
-    /// What to look at.
+    /// What to look at, in English (drawn through `t`).
     pub hint: &'static str,
     /// Applies the preset to the settings.
     pub apply: fn(&mut Settings),

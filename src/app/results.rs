@@ -3,6 +3,7 @@
 
 use web_time::Instant;
 
+use super::i18n::fill;
 use super::settings::Settings;
 use crate::analysis::closed_form::{self, ClosedForm};
 use crate::analysis::exact::{ErrorCurves, exact_curves_with};
@@ -52,22 +53,86 @@ pub struct Results {
     /// Time the computation took, ms.
     pub compute_ms: f64,
     /// Caps applied, for the status bar.
-    pub notices: Vec<String>,
+    pub notices: Vec<Notice>,
+}
+
+/// A cap applied to the computation, for the status bar. It keeps its numbers and is
+/// worded when shown ([`std::fmt::Display`]), so it follows a change of language without a
+/// recomputation.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Notice {
+    /// The live views reduced the sample rate to stay within [`LIVE_MAX_SAMPLES`].
+    RateCapped {
+        /// The rate asked for, Hz.
+        rate_hz: f64,
+        /// The tracking time, s.
+        t_max_s: f64,
+        /// Samples at the rate asked for.
+        n_samples: usize,
+        /// The rate the live views use, Hz.
+        live_rate_hz: f64,
+    },
+    /// The Monte Carlo runs were reduced to stay within [`APP_MAX_MC_STEPS`].
+    McCapped {
+        /// Runs asked for.
+        runs: usize,
+        /// Samples of a track.
+        n_samples: usize,
+        /// Enabled estimators.
+        estimators: usize,
+        /// The limit of run × sample steps.
+        max_steps: f64,
+        /// Runs done.
+        capped_runs: usize,
+    },
+}
+
+impl Notice {
+    /// The text in the current language.
+    pub fn text(&self) -> String {
+        match *self {
+            Self::RateCapped { rate_hz, t_max_s, n_samples, live_rate_hz } => fill(
+                "{rate} Hz × {t_max} s would be {n} samples: live views use {live_rate} Hz (CLI computes any size)",
+                &[
+                    ("rate", &format!("{rate_hz:.4}")),
+                    ("t_max", &format!("{t_max_s:.0}")),
+                    ("n", &n_samples),
+                    ("live_rate", &format!("{live_rate_hz:.4}")),
+                ],
+            ),
+            Self::McCapped { runs, n_samples, estimators, max_steps, capped_runs } => fill(
+                "Monte Carlo capped: {runs} runs × {n} samples × {k} estimators exceeds {max} steps; runs reduced to {capped}",
+                &[
+                    ("runs", &runs),
+                    ("n", &n_samples),
+                    ("k", &estimators),
+                    ("max", &format!("{max_steps:.0e}")),
+                    ("capped", &capped_runs),
+                ],
+            ),
+        }
+    }
+
+    /// Whether the text (in the current language) contains `pattern`.
+    pub fn contains(&self, pattern: &str) -> bool {
+        self.text().contains(pattern)
+    }
+}
+
+impl std::fmt::Display for Notice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text())
+    }
 }
 
 /// The scenario the live views use: the settings' one, with the rate capped so that
 /// the track has at most [`LIVE_MAX_SAMPLES`] samples.
-pub fn live_scenario(settings: &Settings) -> (Scenario, Option<String>) {
+pub fn live_scenario(settings: &Settings) -> (Scenario, Option<Notice>) {
     let mut s = settings.scenario.clone();
     if s.n_samples() > LIVE_MAX_SAMPLES {
         let rate = ((LIVE_MAX_SAMPLES - 1) as f64 / s.t_max_s).max(1e-3);
-        let note = format!(
-            "{:.4} Hz × {:.0} s would be {} samples: live views use {:.4} Hz (CLI computes any size)",
-            s.rate_hz,
-            s.t_max_s,
-            s.n_samples(),
-            rate
-        );
+        let note =
+            Notice::RateCapped { rate_hz: s.rate_hz, t_max_s: s.t_max_s, n_samples: s.n_samples(), live_rate_hz: rate };
         s.rate_hz = rate;
         return (s, Some(note));
     }
@@ -102,7 +167,7 @@ pub fn mc_steps(s: &Scenario, settings: &Settings) -> f64 {
 pub fn compute(settings: &Settings) -> Results {
     let start = Instant::now();
     let (s, note) = live_scenario(settings);
-    let mut notices: Vec<String> = note.into_iter().collect();
+    let mut notices: Vec<Notice> = note.into_iter().collect();
     let kinds = settings.enabled_kinds();
 
     let closed = closed_form_of(s.svme)
@@ -145,14 +210,13 @@ pub fn compute(settings: &Settings) -> Results {
         None
     };
     if steps > APP_MAX_MC_STEPS {
-        notices.push(format!(
-            "Monte Carlo capped: {} runs × {} samples × {} estimators exceeds {:.0e} steps; runs reduced to {}",
-            settings.mc_runs,
-            s.n_samples(),
-            kinds.len(),
-            APP_MAX_MC_STEPS,
-            capped_runs(&s, settings)
-        ));
+        notices.push(Notice::McCapped {
+            runs: settings.mc_runs,
+            n_samples: s.n_samples(),
+            estimators: kinds.len(),
+            max_steps: APP_MAX_MC_STEPS,
+            capped_runs: capped_runs(&s, settings),
+        });
     }
     Results {
         scenario: s,

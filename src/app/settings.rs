@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::i18n::Lang;
+use super::paper_view::PaperPage;
 use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam};
 use crate::estimate::EstimatorKind;
 use crate::model::{Calibration, Scenario};
@@ -19,6 +20,8 @@ pub enum View {
     Sweep,
     /// A radar's plan view: range and azimuth channels, tracks and error ellipses.
     Plan,
+    /// The paper: equations printed and corrected, Fig. 3 and the conclusion computed live.
+    Paper,
 }
 
 /// What the plan view shows.
@@ -110,6 +113,8 @@ pub struct Settings {
     pub radar: RadarSettings,
     /// The interface language.
     pub lang: Lang,
+    /// The page of the Paper view.
+    pub paper_page: PaperPage,
 }
 
 impl Default for Settings {
@@ -131,6 +136,7 @@ impl Default for Settings {
             sweep: SweepSettings::default(),
             radar: RadarSettings::default(),
             lang: Lang::En,
+            paper_page: PaperPage::Equations,
         }
     }
 }

@@ -16,7 +16,8 @@ pub fn colour(kind: EstimatorKind) -> Color32 {
     }
 }
 
-/// Short legend name of an estimator.
+/// Short legend name of an estimator, in English (the key of its translation: draw it through
+/// `i18n::t`).
 pub fn short(kind: EstimatorKind) -> &'static str {
     match kind {
         EstimatorKind::FixedSample => "fixed sample",

@@ -5,11 +5,12 @@
 use egui::{Color32, ComboBox, DragValue, Ui};
 use egui_plot::{Corner, HLine, Heatmap, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points};
 
+use super::i18n::{fill, scenario_error, t};
 use super::settings::{Settings, SweepSettings};
 use super::style;
 use super::sweep_runner::SweepRunner;
 use crate::analysis::contour::contour_lines;
-use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepResult, SweepSpec};
+use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepError, SweepJob, SweepParam, SweepResult, SweepSpec};
 use crate::estimate::EstimatorKind;
 use crate::model::Scenario;
 
@@ -17,14 +18,17 @@ use crate::model::Scenario;
 const MAX_LEVELS: usize = 8;
 
 /// The sweep's state between frames: the running job, the last result, its contours.
+/// Errors are kept as they came and put into words when drawn, in the current language.
 #[derive(Default)]
 pub struct SweepState {
     runner: SweepRunner,
     result: Option<SweepResult>,
     started_for: Option<SweepSpec>,
     generation: u64,
-    error: Option<String>,
-    notice: Option<String>,
+    /// Why the sweep could not start.
+    error: Option<SweepError>,
+    /// Why some grid points stay blank.
+    notice: Option<SweepError>,
     contours: Option<(String, u64, Vec<Contour>)>,
     grid: Option<Grid>,
     result_generation: u64,
@@ -105,12 +109,12 @@ impl SweepState {
                 Ok(job) => {
                     self.error = None;
                     // Grid points outside the scenario's ranges stay blank; say why.
-                    self.notice = key.validate().err().map(|e| format!("blank grid points: {e}"));
+                    self.notice = key.validate().err();
                     self.generation += 1;
                     self.started_at = Some(web_time::Instant::now());
                     self.runner.start(job, self.generation);
                 }
-                Err(e) => self.error = Some(e.to_string()),
+                Err(e) => self.error = Some(e),
             }
         }
         if let Some((generation, result)) = self.runner.poll(8.0) {
@@ -173,8 +177,10 @@ pub fn parse_levels(text: &str) -> (Vec<f64>, Vec<String>) {
     for token in text.split([',', ';', ' ']).map(str::trim).filter(|t| !t.is_empty()) {
         match token.parse::<f64>() {
             Ok(v) if v.is_finite() && levels.len() < MAX_LEVELS => levels.push(v),
-            Ok(v) if v.is_finite() => bad.push(format!("'{token}': at most {MAX_LEVELS} levels")),
-            _ => bad.push(format!("'{token}' is not a number")),
+            Ok(v) if v.is_finite() => {
+                bad.push(fill("'{token}': at most {max} levels", &[("token", &token), ("max", &MAX_LEVELS)]));
+            }
+            _ => bad.push(fill("'{token}' is not a number", &[("token", &token)])),
         }
     }
     (levels, bad)
@@ -187,29 +193,35 @@ pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, re
     ui.horizontal_wrapped(|ui| {
         if state.runner.is_running() {
             let (done, total) = state.runner.progress();
-            ui.label("Computing:");
+            ui.label(t("Computing:"));
             ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(200.0).show_percentage());
-            ui.label(format!("{done} / {total} grid points"));
-            if ui.button("Cancel").clicked() {
+            ui.label(fill("{done} / {total} grid points", &[("done", &done), ("total", &total)]));
+            if ui.button(t("Cancel")).clicked() {
                 state.runner.cancel();
             }
         } else if let Some(r) = &state.result {
-            ui.label(format!("{} × {} grid points in {:.0} ms", r.xs.len(), r.ys.len(), state.compute_ms));
+            let ms = format!("{:.0}", state.compute_ms);
+            ui.label(fill(
+                "{nx} × {ny} grid points in {ms} ms",
+                &[("nx", &r.xs.len()), ("ny", &r.ys.len()), ("ms", &ms)],
+            ));
         }
         if let Some(e) = &state.error {
-            ui.colored_label(ui.visuals().error_fg_color, format!("⚠ Not computed: {e}"));
+            let text = fill("⚠ Not computed: {error}", &[("error", &sweep_error_text(e))]);
+            ui.colored_label(ui.visuals().error_fg_color, text);
         }
-        if let Some(n) = &state.notice {
-            ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {n}"));
+        if let Some(e) = &state.notice {
+            let text = fill("⚠ blank grid points: {reason}", &[("reason", &sweep_error_text(e))]);
+            ui.colored_label(ui.visuals().warn_fg_color, text);
         }
         for b in &levels_bad {
-            ui.colored_label(ui.visuals().error_fg_color, format!("⚠ Contour levels: {b}"));
+            ui.colored_label(ui.visuals().error_fg_color, fill("⚠ Contour levels: {problem}", &[("problem", b)]));
         }
     });
-    ui.weak("Each grid point is the exact end-of-tracking value (no Monte Carlo). Click a grid point to load that scenario; the ring marks the current one.");
+    ui.weak(t("Each grid point is the exact end-of-tracking value (no Monte Carlo). Click a grid point to load that scenario; the ring marks the current one."));
     state.refresh_grid(settings.sweep.log_colour);
     let (Some(result), Some(grid)) = (state.result.as_ref(), state.grid.as_ref()) else {
-        ui.label("No sweep yet.");
+        ui.label(t("No sweep yet."));
         return None;
     };
     let contours = state.contours.as_ref().map_or(&[][..], |(_, _, c)| c.as_slice());
@@ -220,31 +232,31 @@ fn axis_ui(ui: &mut Ui, name: &str, axis: &mut SweepAxis) {
     ui.horizontal(|ui| {
         let label = ui.label(format!("{name}:"));
         ComboBox::from_id_salt(("sweep-param", name))
-            .selected_text(axis.param.label())
+            .selected_text(t(axis.param.label()))
             .show_ui(ui, |ui| {
                 for p in SweepParam::ALL {
                     let was = axis.param;
-                    if ui.selectable_value(&mut axis.param, p, p.label()).changed() && was != p {
+                    if ui.selectable_value(&mut axis.param, p, t(p.label())).changed() && was != p {
                         *axis = default_axis(p);
                     }
                 }
             })
             .response
             .labelled_by(label.id);
-        let from = ui.label("from");
+        let from = ui.label(t("from"));
         ui.add(value_field(&mut axis.lo)).labelled_by(from.id);
-        let to = ui.label("to");
+        let to = ui.label(t("to"));
         ui.add(value_field(&mut axis.hi)).labelled_by(to.id);
-        let scale = ui.label("scale");
+        let scale = ui.label(t("scale"));
         ComboBox::from_id_salt(("sweep-scale", name))
-            .selected_text(if axis.scale == AxisScale::Log { "log" } else { "linear" })
+            .selected_text(t(if axis.scale == AxisScale::Log { "log" } else { "linear" }))
             .show_ui(ui, |ui| {
-                ui.selectable_value(&mut axis.scale, AxisScale::Linear, "linear");
-                ui.selectable_value(&mut axis.scale, AxisScale::Log, "log");
+                ui.selectable_value(&mut axis.scale, AxisScale::Linear, t("linear"));
+                ui.selectable_value(&mut axis.scale, AxisScale::Log, t("log"));
             })
             .response
             .labelled_by(scale.id);
-        let points = ui.label("points");
+        let points = ui.label(t("points"));
         ui.add(DragValue::new(&mut axis.n).range(2..=400)).labelled_by(points.id);
     });
 }
@@ -274,44 +286,124 @@ fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings) {
     axis_ui(ui, "x", &mut sw.x);
     axis_ui(ui, "y", &mut sw.y);
     ui.horizontal_wrapped(|ui| {
-        let label = ui.label("Metric");
+        let label = ui.label(t("Metric"));
         ComboBox::from_id_salt("sweep-metric")
-            .selected_text(sw.metric.label())
+            .selected_text(t(sw.metric.label()))
             .width(300.0)
             .show_ui(ui, |ui| {
                 for m in Metric::ALL {
-                    ui.selectable_value(&mut sw.metric, m, m.label());
+                    ui.selectable_value(&mut sw.metric, m, t(m.label()));
                 }
             })
             .response
             .labelled_by(label.id);
-        let est = ui.label("of");
+        let est = ui.label(t("of"));
         ui.add_enabled_ui(!sw.metric.is_comparison(), |ui| {
             ComboBox::from_id_salt("sweep-estimator")
-                .selected_text(style::short(sw.estimator))
+                .selected_text(t(style::short(sw.estimator)))
                 .show_ui(ui, |ui| {
                     for k in EstimatorKind::ALL {
-                        ui.selectable_value(&mut sw.estimator, k, k.label());
+                        ui.selectable_value(&mut sw.estimator, k, t(k.label()));
                     }
                 })
                 .response
                 .labelled_by(est.id)
-                .on_disabled_hover_text(
+                .on_disabled_hover_text(t(
                     "The comparison metrics always compare the plain and the bias-augmented Kalman filters",
-                );
+                ));
         });
-        let lv = ui.label(format!("Contour levels ({})", unit_text(sw.metric)));
+        let lv = ui.label(fill("Contour levels ({unit})", &[("unit", &unit_text(sw.metric))]));
         ui.add(egui::TextEdit::singleline(&mut sw.levels).desired_width(120.0))
             .labelled_by(lv.id)
-            .on_hover_text("Numbers separated by commas, in the metric's unit");
-        ui.checkbox(&mut sw.log_colour, "Log colour scale");
+            .on_hover_text(t("Numbers separated by commas, in the metric's unit"));
+        ui.checkbox(&mut sw.log_colour, t("Log colour scale"));
     });
 }
 
+/// The metric's unit in the current language, or "no unit".
 fn unit_text(m: Metric) -> &'static str {
     match m.unit() {
-        "" => "no unit",
-        u => u,
+        "" => t("no unit"),
+        u => t(u),
+    }
+}
+
+/// The metric's unit in the current language, empty for a plain number.
+fn unit_of(m: Metric) -> &'static str {
+    match m.unit() {
+        "" => "",
+        u => t(u),
+    }
+}
+
+/// Core messages of a sweep axis (built with `format!` in `analysis::sweep`), as
+/// templates: a message that matches one is shown through the table, holes kept.
+const AXIS_MESSAGES: [&str; 6] = [
+    "the range must be finite numbers",
+    "range {lo}..{hi}: lo must be below hi",
+    "range {lo}..{hi}: a log axis needs lo > 0",
+    "{n} points: must be between 2 and {max}",
+    "{nx} × {ny} points: at most {max} grid points",
+    "sweeps {param} like x: choose two different parameters",
+];
+
+/// The values of a template's `{name}` holes in `text`, if `text` has the template's form.
+/// A hole takes the shortest text up to the literal after it (the last hole: the rest).
+fn match_template<'a, 'b>(template: &'a str, text: &'b str) -> Option<Vec<(&'a str, &'b str)>> {
+    let mut holes = Vec::new();
+    let (mut tpl, mut rest) = (template, text);
+    while let Some(open) = tpl.find('{') {
+        rest = rest.strip_prefix(&tpl[..open])?;
+        let close = open + tpl[open..].find('}')?;
+        let name = &tpl[open + 1..close];
+        tpl = &tpl[close + 1..];
+        let next = &tpl[..tpl.find('{').unwrap_or(tpl.len())];
+        let end = if next.len() == tpl.len() {
+            // The last literal ends the text.
+            rest.strip_suffix(next)?.len()
+        } else if next.is_empty() {
+            return None; // two holes side by side: ambiguous
+        } else {
+            rest.find(next)?
+        };
+        if end == 0 {
+            return None;
+        }
+        holes.push((name, &rest[..end]));
+        rest = &rest[end..];
+    }
+    (rest == tpl).then_some(holes)
+}
+
+/// A core axis message in the current language (unknown messages as they are).
+fn axis_message(message: &str) -> String {
+    for template in AXIS_MESSAGES {
+        if let Some(holes) = match_template(template, message) {
+            // A parameter's code name is shown as its label.
+            let shown: Vec<(&str, String)> = holes
+                .iter()
+                .map(|&(name, value)| {
+                    match SweepParam::ALL.into_iter().find(|p| name == "param" && p.name() == value) {
+                        Some(p) => (name, t(p.label()).to_owned()),
+                        None => (name, value.to_owned()),
+                    }
+                })
+                .collect();
+            let values: Vec<(&str, &dyn std::fmt::Display)> =
+                shown.iter().map(|(name, value)| (*name, value as &dyn std::fmt::Display)).collect();
+            return fill(template, &values);
+        }
+    }
+    // Unknown here: looked up as it is (and recorded as missing in Ukrainian).
+    t(message).to_owned()
+}
+
+/// A sweep error in the current language: axis names, grid points and fields keep their
+/// code names.
+fn sweep_error_text(e: &SweepError) -> String {
+    match e {
+        SweepError::Axis { axis, message } => format!("{axis}: {}", axis_message(message)),
+        SweepError::Cell { at, error } => fill("at {at}: {error}", &[("at", at), ("error", &scenario_error(error))]),
     }
 }
 
@@ -365,13 +457,13 @@ fn draw(
     let (log, coords, c_lo, c_hi) = (grid.log, &grid.coords, grid.lo, grid.hi);
     let map = move |c: f64| if c.is_finite() { viridis((c - c_lo) / (c_hi - c_lo)) } else { Color32::from_gray(110) };
     let metric = spec.metric;
-    let unit = metric.unit();
+    let unit = unit_of(metric);
     let (x_axis, y_axis) = (spec.x, spec.y);
     let label_of = |a: &SweepAxis| {
         if a.scale == AxisScale::Log {
-            format!("{} — log scale", a.param.label())
+            fill("{label} — log scale", &[("label", &t(a.param.label()))])
         } else {
-            a.param.label().to_owned()
+            t(a.param.label()).to_owned()
         }
     };
     let cell_at = |p: PlotPoint| -> Option<(usize, usize)> {
@@ -385,11 +477,11 @@ fn draw(
         let head = if name.is_empty() { String::new() } else { format!("{name}\n") };
         Some(format!(
             "{head}{} = {}\n{} = {}\n{} = {} {unit}",
-            x_axis.param.label(),
+            t(x_axis.param.label()),
             style::format_value(r.xs[ix]),
-            y_axis.param.label(),
+            t(y_axis.param.label()),
             style::format_value(r.ys[iy]),
-            metric.name(),
+            t(metric.name()),
             style::format_value(r.get(ix, iy)),
         ))
     };
@@ -438,7 +530,7 @@ fn draw(
             let ink = if dark { Color32::WHITE } else { Color32::BLACK };
             let styles = [LineStyle::Solid, LineStyle::dashed_loose(), LineStyle::dotted_loose()];
             for (i, c) in contours.iter().enumerate() {
-                let name = format!("{} = {} {unit}", metric.name(), style::format_value(c.level));
+                let name = format!("{} = {} {unit}", t(metric.name()), style::format_value(c.level));
                 for line in &c.lines {
                     let pts: Vec<[f64; 2]> = line.clone();
                     pu.add(
@@ -451,13 +543,17 @@ fn draw(
                 if c.lines.is_empty() {
                     // Keep the level in the legend even where the map never reaches it.
                     pu.add(
-                        Line::new(format!("{name} (not reached)"), PlotPoints::from(Vec::<[f64; 2]>::new())).color(ink),
+                        Line::new(
+                            fill("{name} (not reached)", &[("name", &name)]),
+                            PlotPoints::from(Vec::<[f64; 2]>::new()),
+                        )
+                        .color(ink),
                     );
                 }
             }
             if marker.iter().all(|v| v.is_finite()) {
                 pu.add(
-                    Points::new("current scenario", vec![marker])
+                    Points::new(t("current scenario"), vec![marker])
                         .shape(MarkerShape::Circle)
                         .filled(false)
                         .radius(8.0)
@@ -483,7 +579,12 @@ fn colour_bar(ui: &mut Ui, metric: Metric, log: bool, lo: f64, hi: f64, contours
     let fmt = move |m: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
         if log { style::format_pow10(m.value) } else { style::format_value(m.value) }
     };
-    let title = if log { format!("{} — log scale", metric.label()) } else { metric.label().to_owned() };
+    let title = if log {
+        fill("{label} — log scale", &[("label", &t(metric.label()))])
+    } else {
+        t(metric.label()).to_owned()
+    };
+    let unit = unit_of(metric);
     let mut bar = Plot::new("sweep-colour-bar");
     if log {
         bar = bar.y_grid_spacer(style::log_grid);
@@ -505,7 +606,7 @@ fn colour_bar(ui: &mut Ui, metric: Metric, log: bool, lo: f64, hi: f64, contours
         .label_formatter(move |hp| {
             let (_, p) = style::hovered(hp);
             let v = if log { 10f64.powf(p.y) } else { p.y };
-            Some(format!("{} {}", style::format_value(v), metric.unit()))
+            Some(format!("{} {unit}", style::format_value(v)))
         })
         .show(ui, |pu| {
             let map = move |c: f64| viridis((c - lo) / (hi - lo));

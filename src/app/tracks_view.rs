@@ -5,10 +5,12 @@
 use egui::{Id, Ui};
 use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, Points, VLine};
 
+use super::i18n::{fill, t};
 use super::results::Results;
 use super::series::TrackSeries;
 use super::settings::Settings;
 use super::style;
+use super::tour::{self, Target};
 use crate::estimate::EstimatorKind;
 
 /// Cursor state that is not saved.
@@ -32,15 +34,19 @@ pub fn tracks_ui(
     let n = res.track.t_s.len();
     let t_end = res.track.t_s.last().copied().unwrap_or(0.0);
     ui.horizontal(|ui| {
-        let label = if play.playing { "■ Pause" } else { "▶ Play" };
-        if ui.button(label).on_hover_text("Watch the filters track, sample by sample (whole track in 12 s)").clicked() {
+        let label = if play.playing { t("■ Pause") } else { t("▶ Play") };
+        if ui
+            .button(label)
+            .on_hover_text(t("Watch the filters track, sample by sample (whole track in 12 s)"))
+            .clicked()
+        {
             if !play.playing && st.cursor_s >= t_end {
                 st.cursor_s = 0.0;
             }
             play.playing = !play.playing;
         }
-        ui.add(egui::Slider::new(&mut st.cursor_s, 0.0..=t_end.max(1e-9)).text("Time cursor (s)"))
-            .on_hover_text("Drag to move through the track");
+        ui.add(egui::Slider::new(&mut st.cursor_s, 0.0..=t_end.max(1e-9)).text(t("Time cursor (s)")))
+            .on_hover_text(t("Drag to move through the track"));
     });
     if play.playing {
         st.cursor_s += dt_s * t_end / 12.0;
@@ -64,9 +70,9 @@ pub fn tracks_ui(
         .height(h_top)
         .legend(legend())
         .link_axis(link, [true, false])
-        .x_axis_label("time t (s)")
-        .y_axis_label("coordinate U (u)")
-        .label_formatter(|h| hover(h, "u"));
+        .x_axis_label(t("time t (s)"))
+        .y_axis_label(t("coordinate U (u)"))
+        .label_formatter(hover);
     if reset_view {
         top = top.reset();
     }
@@ -77,18 +83,21 @@ pub fn tracks_ui(
                 let col = style::colour(est.kind).gamma_multiply(0.15);
                 let pts = positions(&res.track.t_s, &est.values, n);
                 pu.line(
-                    Line::new("other Monte Carlo runs", PlotPoints::from(pts)).color(col).width(1.0).allow_hover(false),
+                    Line::new(t("other Monte Carlo runs"), PlotPoints::from(pts))
+                        .color(col)
+                        .width(1.0)
+                        .allow_hover(false),
                 );
             }
         }
         pu.add(
-            Points::new("measurements z", PlotPoints::Borrowed(&ser.measurements))
+            Points::new(t("measurements z"), PlotPoints::Borrowed(&ser.measurements))
                 .color(style::MEASUREMENT)
                 .radius(1.2),
         );
-        pu.line(Line::new("truth U(t)", PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
+        pu.line(Line::new(t("truth U(t)"), PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
         pu.line(
-            Line::new("truth + SVME", PlotPoints::Borrowed(&ser.biased))
+            Line::new(t("truth + SVME"), PlotPoints::Borrowed(&ser.biased))
                 .color(style::SVME)
                 .width(2.0)
                 .style(LineStyle::dashed_loose()),
@@ -99,51 +108,51 @@ pub fn tracks_ui(
                 // The line fitted over [0, t_k].
                 if let Some(&[u, v]) = est.values.get(k - 1) {
                     let line = vec![[0.0, u - v * t_k], [t_k, u]];
-                    pu.line(Line::new(style::short(est.kind), PlotPoints::from(line)).color(col).width(2.5));
+                    pu.line(Line::new(t(style::short(est.kind)), PlotPoints::from(line)).color(col).width(2.5));
                 }
             } else {
                 let pts = positions(&res.track.t_s, &est.values, k + 1);
-                pu.line(Line::new(style::short(est.kind), PlotPoints::from(pts)).color(col).width(2.0));
+                pu.line(Line::new(t(style::short(est.kind)), PlotPoints::from(pts)).color(col).width(2.0));
             }
         }
         pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
 
     ui.label(
-        egui::RichText::new(
+        egui::RichText::new(t(
             "Position error of this run (estimate − truth), with ±1σ and ±2σ bands of the exact total covariance",
-        )
+        ))
         .strong(),
     );
-    ui.weak("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator.");
+    ui.weak(t("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator."));
     let mut bottom = Plot::new("track-errors")
         .legend(legend())
         .link_axis(link, [true, false])
-        .x_axis_label("time t (s)")
-        .y_axis_label("position error (u)")
-        .label_formatter(|h| hover(h, "u"));
+        .x_axis_label(t("time t (s)"))
+        .y_axis_label(t("position error (u)"))
+        .label_formatter(hover);
     if reset_view {
         bottom = bottom.reset();
     }
-    bottom.show(ui, |pu| {
+    let shown = bottom.show(ui, |pu| {
         pu.line(
-            Line::new("SVME ΔU(t)", PlotPoints::Borrowed(&ser.svme))
+            Line::new(t("SVME ΔU(t)"), PlotPoints::Borrowed(&ser.svme))
                 .color(style::SVME)
                 .style(LineStyle::dashed_loose()),
         );
         for (est, curves) in res.estimates.iter().zip(&res.curves) {
             let col = style::colour(est.kind);
             let step = (curves.points.len() / 1500).max(1);
-            let (mut t, mut s1, mut s1n, mut s2, mut s2n) = (vec![], vec![], vec![], vec![], vec![]);
+            let (mut times, mut s1, mut s1n, mut s2, mut s2n) = (vec![], vec![], vec![], vec![], vec![]);
             for p in curves.points.iter().step_by(step) {
                 let sd = p.total_psin().p11.max(0.0).sqrt();
-                t.push(p.t_s);
+                times.push(p.t_s);
                 s1.push(sd);
                 s1n.push(-sd);
                 s2.push(2.0 * sd);
                 s2n.push(-2.0 * sd);
             }
-            let name = style::short(est.kind);
+            let name = t(style::short(est.kind));
             let errs: Vec<[f64; 2]> = est
                 .values
                 .iter()
@@ -154,11 +163,12 @@ pub fn tracks_ui(
             pu.line(Line::new(name, PlotPoints::from(errs)).color(col).width(1.5));
             // Every item of an estimator shares its name, so one legend entry toggles them all
             // (the line first: the legend takes its colour from the first item).
-            pu.add(FilledArea::new(name, &t, &s2n, &s2).fill_color(col.gamma_multiply(0.06)));
-            pu.add(FilledArea::new(name, &t, &s1n, &s1).fill_color(col.gamma_multiply(0.12)));
+            pu.add(FilledArea::new(name, &times, &s2n, &s2).fill_color(col.gamma_multiply(0.06)));
+            pu.add(FilledArea::new(name, &times, &s1n, &s1).fill_color(col.gamma_multiply(0.12)));
         }
         pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
+    tour::outline(ui, Target::TrackErrors, shown.response.rect);
 }
 
 /// `[t, Û]` of the estimates up to sample `upto` (exclusive), decimated.
@@ -172,14 +182,14 @@ fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
     let s = &res.scenario;
     let truth = res.track.truth.get(k).copied().unwrap_or(0.0);
     egui::Grid::new("readout").striped(true).show(ui, |ui| {
-        ui.strong(format!("at t = {:.3} s", s.t_s(k)));
-        ui.strong("Û (u)");
-        ui.strong("error (u)");
-        ui.strong("±1σ exact (u)");
-        ui.strong("U̇̂ (u/s)");
-        ui.strong("error (u/s)");
+        ui.strong(fill("at t = {t} s", &[("t", &format!("{:.3}", s.t_s(k)))]));
+        ui.strong(t("Û (u)"));
+        ui.strong(t("error (u)"));
+        ui.strong(t("±1σ exact (u)"));
+        ui.strong(t("U̇̂ (u/s)"));
+        ui.strong(t("error (u/s)"));
         ui.end_row();
-        ui.label("truth");
+        ui.label(t("truth"));
         ui.label(format!("{truth:.4}"));
         ui.label("");
         ui.label("");
@@ -188,7 +198,7 @@ fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
         for (est, curves) in res.estimates.iter().zip(&res.curves) {
             let Some(&[u, v]) = est.values.get(k - 1) else { continue };
             let sd = curves.points.get(k - 1).map_or(0.0, |p| p.total_psin().p11.max(0.0).sqrt());
-            ui.colored_label(style::colour(est.kind), style::short(est.kind));
+            ui.colored_label(style::colour(est.kind), t(style::short(est.kind)));
             ui.label(format!("{u:.4}"));
             ui.label(format!("{:+.4}", u - truth));
             ui.label(format!("{sd:.4}"));
@@ -199,9 +209,13 @@ fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
     });
 }
 
-fn hover(h: &egui_plot::HoverPosition<'_>, unit: &str) -> Option<String> {
+/// The hover readout of both plots (both in u against time).
+fn hover(h: &egui_plot::HoverPosition<'_>) -> Option<String> {
     let (name, p) = style::hovered(h);
-    Some(format!("{name}\nt = {:.3} s\n{:.4} {unit}", p.x, p.y))
+    Some(fill(
+        "{name}\nt = {t} s\n{y} u",
+        &[("name", &name), ("t", &format!("{:.3}", p.x)), ("y", &format!("{:.4}", p.y))],
+    ))
 }
 
 /// The legend of both plots.

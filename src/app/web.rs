@@ -102,14 +102,25 @@ impl SvmeApp {
             app.bench_mode = true;
             return app;
         }
+        let saved = load_local();
         if frag.is_empty() {
-            return Self::from_saved(load_local());
+            return Self::from_saved(saved);
         }
+        // A link without `lang=` keeps the language this browser remembers.
+        let remembered =
+            saved.and_then(|text| Settings::from_json(&text).ok()).map_or_else(Default::default, |s| s.lang);
+        let has_lang = frag.split('&').any(|p| p.starts_with("lang="));
         match link::from_fragment(&frag) {
-            Ok(settings) => Self::new(settings),
+            Ok(mut settings) => {
+                if !has_lang {
+                    settings.lang = remembered;
+                }
+                Self::new(settings)
+            }
             Err(e) => {
-                let mut app = Self::new(Settings::default());
-                app.messages.push(format!("Link not loaded ({e}): defaults shown"));
+                let mut app = Self::new(Settings { lang: remembered, ..Settings::default() });
+                super::i18n::set_lang(remembered);
+                app.messages.push(super::i18n::fill("Link not loaded ({e}): defaults shown", &[("e", &e)]));
                 app
             }
         }

@@ -1,4 +1,186 @@
 //! Ukrainian translations: see `super` for how the tables are used.
+//!
+//! The sweep and radar-plan views, the sweep parameters and metrics they show, the core
+//! sweep-axis messages, and the valid ranges of the scenario and radar-scenario checks.
+//!
+//! Keys shared with the other tables are kept there only: `"Tn (s)"`, `"σ_am (u)"`,
+//! `"u"`, `"u/s"`, `"truth"`, the estimator and SVME-model names (`uk_views`); `"Cancel"`
+//! (`uk_main`).
 
 /// (English, Ukrainian) pairs.
-pub static UK: &[(&str, &str)] = &[];
+pub static UK: &[(&str, &str)] = &[
+    // sweep_view.rs: status and notices
+    ("Computing:", "Обчислення:"),
+    ("{done} / {total} grid points", "точок сітки: {done} / {total}"),
+    ("{nx} × {ny} grid points in {ms} ms", "сітка {nx} × {ny} за {ms} мс"),
+    ("⚠ Not computed: {error}", "⚠ Не обчислено: {error}"),
+    ("⚠ blank grid points: {reason}", "⚠ порожні точки сітки: {reason}"),
+    ("⚠ Contour levels: {problem}", "⚠ Рівні ізоліній: {problem}"),
+    ("'{token}': at most {max} levels", "'{token}': не більше {max} рівнів"),
+    ("'{token}' is not a number", "'{token}' — не число"),
+    ("at {at}: {error}", "у точці {at}: {error}"),
+    (
+        "Each grid point is the exact end-of-tracking value (no Monte Carlo). Click a grid point to load that scenario; the ring marks the current one.",
+        "Кожна точка сітки — точне значення в кінці супроводу (без Монте-Карло). Клацніть точку сітки, щоб завантажити її сценарій; кільце позначає поточний.",
+    ),
+    ("No sweep yet.", "Простір параметрів ще не обчислено."),
+    // sweep_view.rs: controls
+    ("from", "від"),
+    ("to", "до"),
+    ("scale", "шкала"),
+    ("linear", "лін."),
+    ("log", "лог."),
+    ("points", "точок"),
+    ("Metric", "Показник"),
+    ("of", "для"),
+    (
+        "The comparison metrics always compare the plain and the bias-augmented Kalman filters",
+        "Показники порівняння завжди порівнюють звичайний фільтр Калмана з фільтром Калмана з оцінюванням ПВПЗ",
+    ),
+    ("Contour levels ({unit})", "Рівні ізоліній ({unit})"),
+    (
+        "Numbers separated by commas, in the metric's unit",
+        "Числа через кому (десятковий роздільник — крапка), в одиницях показника",
+    ),
+    ("Log colour scale", "Логарифмічна шкала кольорів"),
+    ("no unit", "без одиниць"),
+    ("×", "×"),
+    // sweep_view.rs: plot
+    ("{label} — log scale", "{label} — логарифмічна шкала"),
+    ("{name} (not reached)", "{name} (не досягається)"),
+    ("current scenario", "поточний сценарій"),
+    // SweepParam::label (src/analysis/sweep.rs); "Tn (s)", "σ_am (u)" in uk_views
+    ("rate (Hz)", "темп зондування (Гц)"),
+    ("σ_n (u)", "σ_n (u)"),
+    ("tracking time (s)", "час супроводу (с)"),
+    ("q (u²/s³)", "q (u²/с³)"),
+    ("n_max (samples)", "n_max (вимірювань)"),
+    ("calibration rate (Hz)", "темп калібрування (Гц)"),
+    ("calibration σ (u)", "σ калібрування (u)"),
+    // Metric::label (src/analysis/sweep.rs); Metric::unit: "u", "u/s" in uk_views, "×" above
+    ("RMS position error from the SVME (u)", "СКВ похибки координати від ПВПЗ (u)"),
+    ("RMS position error from the noise (u)", "СКВ похибки координати від шуму (u)"),
+    ("RMS total position error (u)", "СКВ сумарної похибки координати (u)"),
+    ("RMS velocity error from the SVME (u/s)", "СКВ похибки швидкості від ПВПЗ (u/с)"),
+    ("RMS velocity error from the noise (u/s)", "СКВ похибки швидкості від шуму (u/с)"),
+    ("RMS total velocity error (u/s)", "СКВ сумарної похибки швидкості (u/с)"),
+    ("position RMS: plain Kalman ÷ bias-augmented (×)", "СКВ координати: фільтр Калмана ÷ з оцінюванням ПВПЗ (×)"),
+    ("velocity RMS: plain Kalman ÷ bias-augmented (×)", "СКВ швидкості: фільтр Калмана ÷ з оцінюванням ПВПЗ (×)"),
+    ("mean NEES (2 = honest covariance)", "середній NEES (2 — узгоджена коваріація)"),
+    // Metric::name (src/analysis/sweep.rs): the legend and hover readout of the sweep
+    ("svme_rms_pos", "СКВ ПВПЗ, координата"),
+    ("noise_rms_pos", "СКВ шуму, координата"),
+    ("total_rms_pos", "СКВ сумарна, координата"),
+    ("svme_rms_vel", "СКВ ПВПЗ, швидкість"),
+    ("noise_rms_vel", "СКВ шуму, швидкість"),
+    ("total_rms_vel", "СКВ сумарна, швидкість"),
+    ("augmented_gain_pos", "виграш, координата"),
+    ("augmented_gain_vel", "виграш, швидкість"),
+    ("mean_nees", "середній NEES"),
+    // SweepAxis::check, SweepSpec::validate / check_grid (src/analysis/sweep.rs), as templates
+    ("the range must be finite numbers", "межі діапазону мають бути скінченними числами"),
+    ("range {lo}..{hi}: lo must be below hi", "діапазон {lo}..{hi}: нижня межа має бути меншою за верхню"),
+    ("range {lo}..{hi}: a log axis needs lo > 0", "діапазон {lo}..{hi}: для логарифмічної осі нижня межа має бути > 0"),
+    ("{n} points: must be between 2 and {max}", "кількість точок {n}: має бути від 2 до {max}"),
+    ("{nx} × {ny} points: at most {max} grid points", "сітка {nx} × {ny}: не більше {max} точок"),
+    ("sweeps {param} like x: choose two different parameters", "змінює {param}, як і x: оберіть два різні параметри"),
+    // plan_view.rs: controls
+    ("Target", "Ціль"),
+    ("start east (km)", "початок: схід (км)"),
+    ("north (km)", "північ (км)"),
+    ("heading (° from north)", "курс (° від півночі)"),
+    ("speed (m/s)", "швидкість (м/с)"),
+    ("revisit rate (Hz)", "темп огляду (Гц)"),
+    ("Range", "Дальність"),
+    ("Azimuth", "Азимут"),
+    ("m", "м"),
+    ("mrad", "мрад"),
+    ("SVME", "ПВПЗ"),
+    ("σ_am ({unit})", "σ_ам ({unit})"),
+    ("σ_n ({unit})", "σ_n ({unit})"),
+    ("Ellipses of", "Еліпси похибок для"),
+    ("cursor (s)", "курсор (с)"),
+    ("Monte Carlo runs", "Реалізації Монте-Карло"),
+    ("Range channel in Error components", "Канал дальності — у вкладку «Складові похибок»"),
+    ("The range channel as the paper's coordinate U (m)", "Канал дальності як координата U статті (м)"),
+    ("Azimuth channel in Error components", "Канал азимута — у вкладку «Складові похибок»"),
+    ("The azimuth channel as the paper's coordinate U (mrad)", "Канал азимута як координата U статті (мрад)"),
+    // plan_view.rs: notices and readouts
+    (
+        "rate_hz × t_max_s = {n} revisits: the plan view computes at most {max} (svme-lab plan computes any size)",
+        "rate_hz × t_max_s = {n} (кількість оглядів): план РЛС обчислює не більше {max} (CLI обчислює будь-яку кількість)",
+    ),
+    (
+        "⚠ scatter capped at {runs} runs ({n} revisits each)",
+        "⚠ розсіювання обмежено: реалізацій — {runs}, оглядів у кожній — {n}",
+    ),
+    ("No plan yet.", "План ще не обчислено."),
+    (
+        "At t = {t} s, {estimator}: exact total σx {sx} m, σy {sy} m, ρ {rho}",
+        "На момент t = {t} с, {estimator}: точні сумарні σx {sx} м, σy {sy} м, ρ {rho}",
+    ),
+    (
+        "Monte Carlo ({n} runs): σx {sx} m, σy {sy} m, ρ {rho}",
+        "Монте-Карло (реалізацій: {n}): σx {sx} м, σy {sy} м, ρ {rho}",
+    ),
+    ("mean − centre ({dx}, {dy}) m", "середнє − центр ({dx}, {dy}) м"),
+    ("dynamic error (centre − truth) ({dx}, {dy}) m", "динамічна похибка (центр − істина) ({dx}, {dy}) м"),
+    (
+        "Ellipses: linearised exact covariance around the noise-free estimate (solid: total; pink dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor.",
+        "Еліпси похибок: лінеаризована точна коваріація навколо оцінки без шуму (суцільні — сумарна; рожеві штрихові — ПВПЗ; сірі пунктирні — шумова складова; по 1σ і 2σ); точки — оцінки Монте-Карло на момент курсора.",
+    ),
+    // plan_view.rs: overview plot
+    ("east (km)", "схід (км)"),
+    ("{name}\neast {x} km\nnorth {y} km", "{name}\nсхід {x} км\nпівніч {y} км"),
+    ("radar", "РЛС"),
+    ("true track", "істинна траєкторія"),
+    ("measured plots", "виміряні відмітки"),
+    ("Monte Carlo tracks", "траєкторії Монте-Карло"),
+    ("cursor (truth)", "курсор (істина)"),
+    // plan_view.rs: zoom plot ("truth" in uk_views)
+    ("east − centre (m)", "схід − центр (м)"),
+    ("north − centre (m)", "північ − центр (м)"),
+    ("{name}\neast − centre {x} m\nnorth − centre {y} m", "{name}\nсхід − центр {x} м\nпівніч − центр {y} м"),
+    ("Monte Carlo estimates", "оцінки Монте-Карло"),
+    ("total 1σ", "сумарна 1σ"),
+    ("total 2σ", "сумарна 2σ"),
+    ("SVME 1σ", "ПВПЗ 1σ"),
+    ("SVME 2σ", "ПВПЗ 2σ"),
+    ("noise 1σ", "шумова 1σ"),
+    ("noise 2σ", "шумова 2σ"),
+    ("noise-free estimate (centre)", "оцінка без шуму (центр)"),
+    // ScenarioError::range (src/model/scenario.rs)
+    ("must be between 0.001 s and 1e7 s", "має бути від 0.001 с до 1e7 с"),
+    ("must be between 0 and 1e9 u", "має бути від 0 до 1e9 u"),
+    ("must be between 0.001 Hz and 1e5 Hz", "має бути від 0.001 Гц до 1e5 Гц"),
+    ("must be > 0 s and ≤ 1e8 s", "має бути > 0 с і ≤ 1e8 с"),
+    ("must be a finite number with |u0| ≤ 1e12 u", "має бути скінченним числом, |u0| ≤ 1e12 u"),
+    ("must be a finite number with |u_dot| ≤ 1e9 u/s", "має бути скінченним числом, |u_dot| ≤ 1e9 u/с"),
+    (
+        "must span at least two samples (t_max_s ≥ 1 / rate_hz)",
+        "має охоплювати щонайменше два вимірювання (t_max_s ≥ 1 / rate_hz)",
+    ),
+    ("t_max_s × rate_hz must be below 2,000,000 samples", "t_max_s × rate_hz має бути менше 2 000 000 вимірювань"),
+    (
+        "must be ≤ 1e6 × sigma_n (≤ 1e6 when sigma_n = 0): beyond that the filters' covariances exceed double precision",
+        "має бути ≤ 1e6 × sigma_n (≤ 1e6, якщо sigma_n = 0): за цією межею коваріації фільтрів виходять за межі подвійної точності",
+    ),
+    ("must be a whole number between 2 and 1e9 samples", "має бути цілим числом від 2 до 1e9 вимірювань"),
+    ("must be between 0 and 1e12 u²/s³", "має бути від 0 до 1e12 u²/с³"),
+    ("must be between 0.0001 Hz and 1e5 Hz", "має бути від 0.0001 Гц до 1e5 Гц"),
+    ("must be > 0, ≥ sigma_am / 1e6 and ≤ 1e9 u", "має бути > 0, ≥ sigma_am / 1e6 і ≤ 1e9 u"),
+    (
+        "calibration.rate_hz × t_max_s must be below 2,000,000 measurements",
+        "calibration.rate_hz × t_max_s має бути менше 2 000 000 вимірювань",
+    ),
+    // ScenarioError::range (src/radar/mod.rs)
+    ("must be a finite number with |x0| ≤ 1e7 m", "має бути скінченним числом, |x0| ≤ 1e7 м"),
+    ("must be a finite number with |y0| ≤ 1e7 m", "має бути скінченним числом, |y0| ≤ 1e7 м"),
+    ("must be between −360° and 360°", "має бути від −360° до 360°"),
+    ("must be between 0 and 1e4 m/s", "має бути від 0 до 1e4 м/с"),
+    ("must be between 0 and 1e6 (m or mrad)", "має бути від 0 до 1e6 (м або мрад)"),
+    (
+        "the course passes within 100 m of the radar during tracking: choose another start or heading",
+        "під час супроводу курс проходить ближче ніж за 100 м від РЛС: оберіть інший початок або курс",
+    ),
+];

@@ -1,0 +1,365 @@
+//! The Paper view: the paper's equations as printed and as corrected (from
+//! `paper::errata`, the source of `docs/errata.md` too), and its Fig. 3 with the
+//! conclusion's figures computed live for the current `Tn` and sample rate.
+
+use egui::{Color32, RichText, Ui};
+use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoint, PlotPoints};
+use serde::{Deserialize, Serialize};
+
+use super::i18n::{Lang, fill, lang, t};
+use super::settings::Settings;
+use super::style;
+use super::tour::{self, Target};
+use crate::analysis::closed_form::sine_corrected;
+use crate::analysis::conclusions::{
+    Conclusions, PAPER_LATE_RATE, PAPER_LATE_S, PAPER_MAX_POSITION, PAPER_MAX_RATE, tn_for_rate_claim_s,
+};
+use crate::analysis::exact::exact_curves;
+use crate::estimate::EstimatorKind;
+use crate::model::{Scenario, SvmeModel};
+use crate::paper::errata::EQUATIONS;
+
+/// Samples of the Fig. 3 curves at most (the rate is lowered beyond, with a note).
+const MAX_FIG3_SAMPLES: usize = 20_000;
+
+/// Points of the continuous curves (t/Tn steps of 1/4000: the maxima to ~1e-7).
+const CONTINUOUS_POINTS: usize = 4000;
+
+/// Which page of the Paper view is shown.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PaperPage {
+    /// Equations 1–13 and the ψn lines, printed beside corrected.
+    #[default]
+    Equations,
+    /// Fig. 3 and the conclusion's figures.
+    Figure,
+}
+
+/// The Fig. 3 scenario: the current `Tn` and rate, sine SVME, fixed sample, `t ≤ Tn`.
+pub fn fig3_scenario(current: &Scenario) -> Scenario {
+    let mut s = current.clone();
+    s.svme = SvmeModel::Sine;
+    s.t_max_s = s.tn_s;
+    s.sigma_am = 1.0;
+    s.sigma_n = 0.0;
+    s.estimators.calibration = None;
+    if s.n_samples() > MAX_FIG3_SAMPLES {
+        s.rate_hz = (MAX_FIG3_SAMPLES - 1) as f64 / s.t_max_s;
+    }
+    s
+}
+
+/// The three curves of Fig. 3 at the samples of a scenario, per unit `ΔUmax`, over `t/Tn`:
+/// 1. rate error `ΔU̇0/ΔUmax` (1/s), 2. current coordinate `ΔÛn/ΔUmax`, 3. mixed moment
+///    `10·ΔÛ0·ΔU̇0/ΔUmax²` (1/s).
+#[derive(Clone, Debug, Default)]
+pub struct Fig3 {
+    /// The scenario the curves are of.
+    pub scenario: Option<Scenario>,
+    /// Discrete fixed-sample curves 1, 2, 3 (points `(t/Tn, value)`).
+    pub discrete: [Vec<PlotPoint>; 3],
+    /// The paper's continuous curves (corrected forms).
+    pub continuous: [Vec<PlotPoint>; 3],
+    /// The conclusion's figures from the discrete curves.
+    pub conclusions: Option<Conclusions>,
+    /// The same from the continuous formulas (the paper's limit of an infinite rate).
+    pub continuous_conclusions: Option<Conclusions>,
+    /// Range of the mixed moment (curve 3), 1/s.
+    pub mixed_range: [f64; 2],
+}
+
+impl Fig3 {
+    /// Computes the figure for a valid scenario (see [`fig3_scenario`]).
+    pub fn compute(s: &Scenario) -> Self {
+        let curves = exact_curves(s, EstimatorKind::FixedSample);
+        let tn = s.tn_s;
+        let mut fig = Self { scenario: Some(s.clone()), ..Self::default() };
+        let mut mixed = [f64::INFINITY, f64::NEG_INFINITY];
+        for p in &curves.points {
+            let x = p.t_s / tn;
+            let m = 10.0 * p.e0 * p.v;
+            mixed = [mixed[0].min(m), mixed[1].max(m)];
+            for (curve, y) in fig.discrete.iter_mut().zip([p.v, p.en, m]) {
+                curve.push(PlotPoint::new(x, y));
+            }
+        }
+        // The continuous curves on a fixed grid, from just above 0 (the forms are series there).
+        let mut closed = Vec::with_capacity(CONTINUOUS_POINTS);
+        for i in 1..=CONTINUOUS_POINTS {
+            let t_s = tn * i as f64 / CONTINUOUS_POINTS as f64;
+            let c = sine_corrected(t_s, tn);
+            for (curve, y) in fig.continuous.iter_mut().zip([c.v, c.en, 10.0 * c.e0 * c.v]) {
+                curve.push(PlotPoint::new(t_s / tn, y));
+            }
+            closed.push((t_s, c.en, c.v));
+        }
+        fig.continuous_conclusions = Conclusions::from_points(tn, closed);
+        fig.conclusions = Conclusions::from_points(tn, curves.points.iter().map(|p| (p.t_s, p.en, p.v)));
+        fig.mixed_range = mixed;
+        fig
+    }
+}
+
+/// The Paper view's cached figure.
+#[derive(Default)]
+pub struct PaperState {
+    fig3: Fig3,
+}
+
+impl PaperState {
+    /// Recomputes Fig. 3 when `Tn` or the rate changed; a scenario that does not validate
+    /// keeps the last figure.
+    pub fn update(&mut self, settings: &Settings) {
+        let s = fig3_scenario(&settings.scenario);
+        if self.fig3.scenario.as_ref() == Some(&s) || s.validate().is_err() {
+            return;
+        }
+        self.fig3 = Fig3::compute(&s);
+    }
+
+    /// The current figure.
+    pub fn fig3(&self) -> &Fig3 {
+        &self.fig3
+    }
+}
+
+/// Draws the view.
+pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, reset_view: bool) {
+    ui.horizontal(|ui| {
+        ui.selectable_value(&mut settings.paper_page, PaperPage::Equations, t("Equations and errata"))
+            .on_hover_text(t("Equations 1–13 and the ψn lines: as printed, as corrected, what was wrong"));
+        ui.selectable_value(&mut settings.paper_page, PaperPage::Figure, t("Fig. 3 and the conclusion")).on_hover_text(
+            t("The three curves of Fig. 3 and the conclusion's figures, computed for the current Tn and rate"),
+        );
+    });
+    ui.weak(t("I.O. Kovalenko, A.I. Kovalenko, O.M. Mykhailutin, S.M. Pyskunov, “The influence of measurement errors on the estimates of target trajectory parameters”. Every correction is derived in docs/errata.md."));
+    ui.separator();
+    match settings.paper_page {
+        PaperPage::Equations => equations_ui(ui),
+        PaperPage::Figure => figure_ui(ui, &state.fig3, reset_view),
+    }
+}
+
+fn equations_ui(ui: &mut Ui) {
+    let uk = lang() == Lang::Uk;
+    ui.label(t("Symbols: error = estimate − truth; ΔUₘₐₓ is the random SVME amplitude, E[ΔUₘₐₓ²] = σₐₘ²; Tₙ the correlation interval = tracking interval; ω = 2π/Tₙ; t, tₙ the tracking time; index 0: at the start (t = 0), n: now."));
+    let (ok_col, wrong_col) = verdict_colours(ui.visuals().dark_mode);
+    let wrong_count = EQUATIONS.iter().filter(|e| !e.is_correct()).count();
+    ui.label(fill(
+        "{wrong} of {all} items are misprinted; each correction below is derived in docs/errata.md.",
+        &[("wrong", &wrong_count), ("all", &EQUATIONS.len())],
+    ));
+    egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
+        for e in EQUATIONS {
+            egui::Frame::group(ui.style()).show(ui, |ui| {
+                ui.set_width(ui.available_width());
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(e.label.get(uk)).strong().size(15.0));
+                    if e.is_correct() {
+                        ui.colored_label(ok_col, t("✔ correct as printed"));
+                    } else {
+                        ui.colored_label(wrong_col, t("✘ misprinted: corrected"));
+                    }
+                });
+                ui.columns(2, |cols| {
+                    if let [left, right] = cols {
+                        left.weak(t("As printed"));
+                        left.label(RichText::new(e.printed).size(15.0));
+                        right.weak(t("As corrected"));
+                        match e.corrected {
+                            Some(c) => right.label(RichText::new(c).size(15.0).color(ok_col)),
+                            None => right.label(RichText::new(t("(as printed)")).italics()),
+                        };
+                    }
+                });
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(RichText::new(t("What was wrong:")).strong());
+                    ui.label(e.wrong.get(uk));
+                });
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(RichText::new(t("Meaning:")).strong());
+                    ui.label(e.meaning.get(uk));
+                });
+            });
+        }
+    });
+}
+
+/// Names of the three curves, in English (drawn through `t`).
+const CURVE_NAMES: [&str; 3] =
+    ["1: rate error ΔU̇₀/ΔUₘₐₓ (1/s)", "2: current coordinate ΔÛₙ/ΔUₘₐₓ", "3: mixed moment 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/s)"];
+
+fn figure_ui(ui: &mut Ui, fig: &Fig3, reset_view: bool) {
+    let Some(s) = &fig.scenario else {
+        ui.label(t("Fig. 3 needs a valid scenario."));
+        return;
+    };
+    ui.label(fill(
+        "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed: the paper's continuous formulas (corrected).",
+        &[("tn", &style::format_value(s.tn_s)), ("rate", &style::format_value(s.rate_hz))],
+    ));
+    ui.weak(t("The paper prints curve 1 “normalised by ΔUmax” and curve 3 without units: the conclusion's numbers fit rates in ΔUmax per second with Tn of about 50 s, so curves 1 and 3 are in 1/s here."));
+    let colours = [style::colour(EstimatorKind::FixedSample), style::colour(EstimatorKind::Recursive), style::SVME];
+    let avail = ui.available_size();
+    let plot_h = (avail.y * 0.5).clamp(160.0, 420.0);
+    let x_label = t("t / Tn");
+    let y_label = t("per unit ΔUmax (curves 1 and 3: 1/s)");
+    let mut plot = Plot::new("fig3")
+        .height(plot_h)
+        .legend(style::legend(Corner::RightTop))
+        .x_axis_label(x_label)
+        .y_axis_label(y_label)
+        .label_formatter(move |h| {
+            let (name, p) = style::hovered(h);
+            Some(format!("{name}\nt / Tn = {:.4}\n{:.5}", p.x, p.y))
+        });
+    if reset_view {
+        plot = plot.reset();
+    }
+    let shown = plot.show(ui, |pu| {
+        for ((name, col), (discrete, continuous)) in
+            CURVE_NAMES.iter().zip(colours).zip(fig.discrete.iter().zip(&fig.continuous))
+        {
+            let name = t(name);
+            pu.line(
+                Line::new(name, PlotPoints::Borrowed(continuous))
+                    .color(col)
+                    .width(1.5)
+                    .style(LineStyle::dashed_loose()),
+            );
+            pu.line(Line::new(name, PlotPoints::Borrowed(discrete)).color(col).width(2.5));
+        }
+    });
+    tour::outline(ui, Target::Fig3, shown.response.rect);
+    if let Some(c) = &fig.conclusions {
+        conclusions_ui(ui, c, fig.continuous_conclusions.as_ref(), fig.mixed_range);
+    }
+}
+
+/// How a claim of the conclusion fares on the current curves.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    Holds,
+    Fails,
+    NotApplicable,
+    /// Not a bound: a remark on the figure.
+    Remark,
+}
+
+/// One claim of the conclusion with what the curves say about it.
+struct Claim {
+    paper: String,
+    now: String,
+    verdict: Verdict,
+    why: String,
+}
+
+/// The conclusion's claims checked on the discrete curves `c` (and the continuous `cc`).
+fn claims(c: &Conclusions, cc: Option<&Conclusions>, mixed: [f64; 2]) -> Vec<Claim> {
+    let tn = c.tn_s;
+    let (en_max, en_at) = c.max_abs_en;
+    let (v_max, v_at) = c.max_abs_v;
+    let verdict = |ok: bool| if ok { Verdict::Holds } else { Verdict::Fails };
+    let continuous = |v: Option<f64>| match v {
+        Some(v) => fill("(continuous formula: {v})", &[("v", &format!("{v:.4}"))]),
+        None => String::new(),
+    };
+    let mut out = vec![
+        Claim {
+            paper: fill("coordinate error ≤ {v}·ΔUmax", &[("v", &PAPER_MAX_POSITION)]),
+            now: format!(
+                "{} {}",
+                fill(
+                    "max |ΔÛn|/ΔUmax = {v} at t = {at}·Tn",
+                    &[("v", &format!("{en_max:.4}")), ("at", &format!("{:.3}", en_at / tn))],
+                ),
+                continuous(cc.map(|k| k.max_abs_en.0)),
+            ),
+            verdict: verdict(c.position_claim_holds()),
+            why: t("Holds to the two digits printed (curve 2, the current coordinate).").to_owned(),
+        },
+        Claim {
+            paper: fill("rate error ≤ {v}·ΔUmax/Tn (as printed)", &[("v", &PAPER_MAX_RATE)]),
+            now: fill(
+                "max |ΔU̇0|·Tn/ΔUmax = {v} at t = {at}·Tn",
+                &[("v", &format!("{:.4}", v_max * tn)), ("at", &format!("{:.3}", v_at / tn))],
+            ),
+            verdict: verdict(c.rate_claim_holds_per_tn()),
+            why: t("In units of ΔUmax/Tn the rate error starts at 2π for any Tn: the bound cannot hold as printed.")
+                .to_owned(),
+        },
+        Claim {
+            paper: fill("rate error ≤ {v}·ΔUmax per second", &[("v", &PAPER_MAX_RATE)]),
+            now: fill("max |ΔU̇0|/ΔUmax = {v} 1/s", &[("v", &format!("{v_max:.4}"))]),
+            verdict: verdict(c.rate_claim_holds_per_second()),
+            why: fill(
+                "Read per second it holds exactly when Tn ≥ 2π/0.13 = {tn} s (now Tn = {now} s).",
+                &[("tn", &format!("{:.2}", tn_for_rate_claim_s())), ("now", &style::format_value(tn))],
+            ),
+        },
+    ];
+    let late_paper = fill(
+        "after {s} s of tracking, rate error < {v}·ΔUmax per second",
+        &[("s", &PAPER_LATE_S), ("v", &PAPER_LATE_RATE)],
+    );
+    out.push(match (c.max_abs_v_late, c.late_claim_holds_per_second()) {
+        (Some(late), Some(ok)) => Claim {
+            paper: late_paper,
+            now: fill("max |ΔU̇0|/ΔUmax for t ≥ 40 s = {v} 1/s", &[("v", &format!("{late:.4}"))]),
+            verdict: verdict(ok),
+            why: t("Holds for every Tn ≥ 40 s, but the bound is never tight (at most 0.054 1/s, at Tn = 45 s).")
+                .to_owned(),
+        },
+        _ => Claim {
+            paper: late_paper,
+            now: t("tracking ends before 40 s").to_owned(),
+            verdict: Verdict::NotApplicable,
+            why: t("Set Tn ≥ 40 s: the figure tracks over one Tn.").to_owned(),
+        },
+    });
+    out.push(Claim {
+        paper: t("curve 3 drawn without units").to_owned(),
+        now: fill(
+            "10·ΔÛ0·ΔU̇0/ΔUmax² from {lo} to {hi} 1/s",
+            &[("lo", &format!("{:.3}", mixed[0])), ("hi", &format!("{:.3}", mixed[1]))],
+        ),
+        verdict: Verdict::Remark,
+        why: t("Its unit is 1/s; on the scale of curves 1 and 2 only for Tn of some tens of seconds.").to_owned(),
+    });
+    out
+}
+
+fn conclusions_ui(ui: &mut Ui, c: &Conclusions, cc: Option<&Conclusions>, mixed: [f64; 2]) {
+    ui.add_space(6.0);
+    ui.label(RichText::new(t("The conclusion, checked on these curves")).strong().size(15.0));
+    let dark = ui.visuals().dark_mode;
+    let (ok, bad) = verdict_colours(dark);
+    for claim in claims(c, cc, mixed) {
+        egui::Frame::group(ui.style()).show(ui, |ui| {
+            ui.set_width(ui.available_width());
+            ui.horizontal_wrapped(|ui| {
+                let (text, col) = match claim.verdict {
+                    Verdict::Holds => (t("✔ holds"), ok),
+                    Verdict::Fails => (t("✘ does not hold"), bad),
+                    Verdict::NotApplicable => (t("not applicable"), ui.visuals().weak_text_color()),
+                    Verdict::Remark => (t("remark"), ui.visuals().weak_text_color()),
+                };
+                ui.label(RichText::new(text).strong().color(col));
+                ui.label(RichText::new(t("The paper says:")).weak());
+                ui.label(RichText::new(&claim.paper).strong());
+                ui.label(RichText::new(t("Computed now:")).weak());
+                ui.label(&claim.now);
+            });
+            ui.label(&claim.why);
+        });
+    }
+}
+
+/// Colours of "holds"/"correct" and "does not hold"/"misprinted".
+fn verdict_colours(dark: bool) -> (Color32, Color32) {
+    if dark {
+        (Color32::from_rgb(0x81, 0xc7, 0x84), Color32::from_rgb(0xff, 0x8a, 0x65))
+    } else {
+        (Color32::from_rgb(0x2e, 0x7d, 0x32), Color32::from_rgb(0xc0, 0x39, 0x2b))
+    }
+}
