@@ -369,7 +369,7 @@ pub fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec, UsageError> {
     let base = args.scenario.scenario()?;
     let axis = |flag: &str, text: &str| {
         SweepAxis::parse(text).map_err(|e| match e {
-            SweepError::Axis { message, .. } => usage(format!("{flag} '{text}': {message}")),
+            SweepError::Axis { problem, .. } => usage(format!("{flag} '{text}': {problem}")),
             other => usage(format!("{flag}: {other}")),
         })
     };
@@ -381,13 +381,13 @@ pub fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec, UsageError> {
     let estimator = estimator_of(&args.estimator, "--estimator")?;
     let spec = SweepSpec { base, x, y, metric, estimator, t_max_follows_tn: args.scenario.t_max.is_none() };
     spec.validate().map_err(|e| match e {
-        SweepError::Axis { axis, message } => {
+        SweepError::Axis { axis, problem } => {
             let flag = match axis.as_str() {
                 "x" => "--x",
                 "y" => "--y",
                 _ => "--x × --y",
             };
-            usage(format!("{flag}: {message}"))
+            usage(format!("{flag}: {problem}"))
         }
         SweepError::Cell { at, error } => {
             usage(format!("sweep point {at}: {} = {}: {}", flag_of(error.field), error.value, error.range))

@@ -67,9 +67,24 @@ fn variants(lang: Lang) -> Vec<Settings> {
     let mut bad = Settings { view: View::Errors, ..base.clone() };
     bad.scenario.tn_s = -1.0;
     out.push(bad);
-    let mut bad_sweep = Settings { view: View::Sweep, ..base };
+    let mut bad_sweep = Settings { view: View::Sweep, ..base.clone() };
     bad_sweep.sweep.levels = "1, x".to_owned();
-    out.push(bad_sweep);
+    out.push(bad_sweep.clone());
+    for (lo, hi, n) in
+        [(700.0, 600.0, 40), (-1.0, 600.0, 40), (10.0, 600.0, 1), (10.0, 600.0, 1000), (f64::NAN, 1.0, 4)]
+    {
+        let mut s = bad_sweep.clone();
+        (s.sweep.x.lo, s.sweep.x.hi, s.sweep.x.n) = (lo, hi, n);
+        s.sweep.y.n = 1000;
+        out.push(s);
+    }
+    // A course through the radar, and too many revisits.
+    let mut bad_plan = Settings { view: View::Plan, ..base.clone() };
+    bad_plan.radar.scenario.heading_deg = 216.87;
+    out.push(bad_plan);
+    let mut long_plan = Settings { view: View::Plan, ..base };
+    long_plan.radar.scenario.t_max_s = 1e5;
+    out.push(long_plan);
     out
 }
 

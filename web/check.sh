@@ -2,7 +2,8 @@
 # Browser test for CI: builds web/dist, serves it on a free 127.0.0.1 port and
 # checks the app in headless Debian Chromium (software WebGL):
 #   default page renders (screenshot not blank) and starts (DOM), a link loads its
-#   scenario, a bad link falls back to defaults, no panic in the console, #bench,
+#   scenario, a bad link falls back to defaults, a Ukrainian link opens in Ukrainian,
+#   no panic in the console, #bench,
 #   the wasm32 build computes the same bits as the native one (#selftest against
 #   `svme-lab digest`), and the service worker serves the app with the server stopped.
 # Screenshots and logs go to $SVME_CHECK_OUT (default /tmp/svme-lab-check).
@@ -123,6 +124,17 @@ if [[ "$t" == *"sine, Tn 60 s"* ]]; then
     pass "(c) invalid link #v1&tn=-5 gives defaults: '$t'"
 else
     fail "(c) invalid link #v1&tn=-5: title '$t', want 'sine, Tn 60 s'"
+fi
+
+# (i) a link in Ukrainian opens the Paper view in Ukrainian (title and screenshot).
+t=$(title_of uk "${base}#v1&lang=uk&view=paper&tn=50")
+chrome --virtual-time-budget="$budget" --screenshot="$out/paper-uk.png" "${base}#v1&lang=uk&view=paper&tn=50" \
+    >"$out/paper-uk-shot.out" 2>&1 || true
+if [[ "$t" == *"Tn 50 с"* && "$t" == *"Гц"* ]] && [[ -s "$out/paper-uk.png" ]] &&
+    python3 web/pngcheck.py "$out/paper-uk.png" 1000 0.85; then
+    pass "(i) Ukrainian link #v1&lang=uk&view=paper&tn=50: '$t' ($out/paper-uk.png)"
+else
+    fail "(i) Ukrainian link: title '$t', want 'Tn 50 с' and 'Гц', and a screenshot that is not blank ($out/paper-uk.png)"
 fi
 
 # (h) size budget of the shipped .wasm: 4 MB raw, 1.5 MB gzip -9 (decimal megabytes).

@@ -162,12 +162,12 @@ pub struct SweepAxis {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SweepError {
     /// An axis description is malformed or out of range.
-    #[error("{axis}: {message}")]
+    #[error("{axis}: {problem}")]
     Axis {
         /// Which axis (`x` or `y`) or the axis text.
         axis: String,
         /// What is wrong, with the valid form or range.
-        message: String,
+        problem: AxisProblem,
     },
     /// A grid point gives an invalid scenario.
     #[error("at {at}: {error}")]
@@ -179,10 +179,60 @@ pub enum SweepError {
     },
 }
 
+/// What is wrong with a sweep axis or grid. The texts (`Display`) give the valid form or
+/// range; the app words them in its own language from the fields.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum AxisProblem {
+    /// The axis text is malformed (parsing only): the explanation.
+    #[error("{0}")]
+    Form(String),
+    /// An end of the range is not a finite number.
+    #[error("the range must be finite numbers")]
+    NotFinite,
+    /// `lo ≥ hi`.
+    #[error("range {lo}..{hi}: lo must be below hi")]
+    Reversed {
+        /// Start of the range.
+        lo: f64,
+        /// End of the range.
+        hi: f64,
+    },
+    /// A log axis that starts at or below zero.
+    #[error("range {lo}..{hi}: a log axis needs lo > 0")]
+    LogNonPositive {
+        /// Start of the range.
+        lo: f64,
+        /// End of the range.
+        hi: f64,
+    },
+    /// Too few or too many points on an axis.
+    #[error("{n} points: must be between 2 and {max}")]
+    Points {
+        /// The points asked for.
+        n: usize,
+        /// The most allowed.
+        max: usize,
+    },
+    /// Too many grid points in all.
+    #[error("{nx} × {ny} points: at most {max} grid points")]
+    TooManyCells {
+        /// Points on x.
+        nx: usize,
+        /// Points on y.
+        ny: usize,
+        /// The most allowed.
+        max: usize,
+    },
+    /// Both axes sweep the same parameter.
+    #[error("sweeps {} like x: choose two different parameters", .0.name())]
+    SameParam(SweepParam),
+}
+
 impl SweepAxis {
     /// Parses `name:lo..hi:scale:n`, e.g. `tn:10..600:log:40` (`scale` is `lin` or `log`).
     pub fn parse(spec: &str) -> Result<Self, SweepError> {
-        let bad = |message: String| SweepError::Axis { axis: format!("'{spec}'"), message };
+        let axis_text = format!("'{spec}'");
+        let bad = |message: String| SweepError::Axis { axis: axis_text.clone(), problem: AxisProblem::Form(message) };
         let form = "expected name:lo..hi:lin|log:n, e.g. tn:10..600:log:40";
         let parts: Vec<&str> = spec.trim().split(':').collect();
         let [name, range, scale, n] = parts.as_slice() else {
@@ -201,23 +251,24 @@ impl SweepAxis {
         };
         let n = n.trim().parse::<usize>().map_err(|_| bad(format!("point count '{n}' is not a whole number")))?;
         let axis = Self { param, lo, hi, scale, n };
-        axis.check().map_err(bad)?;
+        axis.check().map_err(|problem| SweepError::Axis { axis: axis_text.clone(), problem })?;
         Ok(axis)
     }
 
     /// Checks the range and count (not whether each value makes a valid scenario).
-    pub fn check(&self) -> Result<(), String> {
-        if !(self.lo.is_finite() && self.hi.is_finite()) {
-            return Err("the range must be finite numbers".to_owned());
+    pub fn check(&self) -> Result<(), AxisProblem> {
+        let (lo, hi) = (self.lo, self.hi);
+        if !(lo.is_finite() && hi.is_finite()) {
+            return Err(AxisProblem::NotFinite);
         }
-        if self.lo >= self.hi {
-            return Err(format!("range {}..{}: lo must be below hi", self.lo, self.hi));
+        if lo >= hi {
+            return Err(AxisProblem::Reversed { lo, hi });
         }
-        if self.scale == AxisScale::Log && self.lo <= 0.0 {
-            return Err(format!("range {}..{}: a log axis needs lo > 0", self.lo, self.hi));
+        if self.scale == AxisScale::Log && lo <= 0.0 {
+            return Err(AxisProblem::LogNonPositive { lo, hi });
         }
         if self.n < 2 || self.n > MAX_AXIS_POINTS {
-            return Err(format!("{} points: must be between 2 and {MAX_AXIS_POINTS}", self.n));
+            return Err(AxisProblem::Points { n: self.n, max: MAX_AXIS_POINTS });
         }
         Ok(())
     }
@@ -427,10 +478,7 @@ impl SweepSpec {
     pub fn validate(&self) -> Result<(), SweepError> {
         self.check_grid()?;
         if self.x.param == self.y.param {
-            return Err(SweepError::Axis {
-                axis: "y".to_owned(),
-                message: format!("sweeps {} like x: choose two different parameters", self.y.param.name()),
-            });
+            return Err(SweepError::Axis { axis: "y".to_owned(), problem: AxisProblem::SameParam(self.y.param) });
         }
         let (xs, ys) = (self.x.values(), self.y.values());
         for &y in &ys {
@@ -444,12 +492,12 @@ impl SweepSpec {
     /// Checks both axes and the grid size (not the scenarios at the grid points).
     pub fn check_grid(&self) -> Result<(), SweepError> {
         for (name, axis) in [("x", &self.x), ("y", &self.y)] {
-            axis.check().map_err(|message| SweepError::Axis { axis: name.to_owned(), message })?;
+            axis.check().map_err(|problem| SweepError::Axis { axis: name.to_owned(), problem })?;
         }
         if self.x.n * self.y.n > MAX_CELLS {
             return Err(SweepError::Axis {
                 axis: "x × y".to_owned(),
-                message: format!("{} × {} points: at most {MAX_CELLS} grid points", self.x.n, self.y.n),
+                problem: AxisProblem::TooManyCells { nx: self.x.n, ny: self.y.n, max: MAX_CELLS },
             });
         }
         Ok(())

@@ -144,7 +144,10 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
 /// The page title for these settings, e.g. `SVME Lab — sine, Tn 60 s, σ_am 1, 10 Hz`.
 pub fn title(st: &Settings) -> String {
     let s = &st.scenario;
-    format!("SVME Lab — {}, Tn {} s, σ_am {}, {} Hz", s.svme.name(), s.tn_s, s.sigma_am, s.rate_hz)
+    fill(
+        "SVME Lab — {shape}, Tn {tn} s, σ_am {sam}, {rate} Hz",
+        &[("shape", &s.svme.name()), ("tn", &s.tn_s), ("sam", &s.sigma_am), ("rate", &s.rate_hz)],
+    )
 }
 
 #[cfg(test)]
@@ -191,5 +194,9 @@ mod tests {
     #[test]
     fn title_names_the_scenario() {
         assert_eq!(title(&Settings::default()), "SVME Lab — sine, Tn 60 s, σ_am 1, 10 Hz");
+        crate::app::i18n::set_lang(Lang::Uk);
+        let uk = title(&Settings::default());
+        crate::app::i18n::set_lang(Lang::En);
+        assert_eq!(uk, "SVME Lab — sine, Tn 60 с, σ_ам 1, 10 Гц");
     }
 }

@@ -487,8 +487,17 @@ fn series_key(s: &Settings) -> Settings {
 }
 
 impl eframe::App for SvmeApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let lang = self.settings.lang;
         self.ui_root(ui);
+        // A language switch is written at once, not at the next autosave (an idle app
+        // draws no frames, so eframe's periodic save may not come before a kill).
+        if self.settings.lang != lang {
+            if let Some(storage) = frame.storage_mut() {
+                self.save(storage);
+                storage.flush();
+            }
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

@@ -195,7 +195,7 @@ fn figure_ui(ui: &mut Ui, fig: &Fig3, reset_view: bool) {
         return;
     };
     ui.label(fill(
-        "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed: the paper's continuous formulas (corrected).",
+        "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed white/black: the paper's continuous formulas (corrected).",
         &[("tn", &style::format_value(s.tn_s)), ("rate", &style::format_value(s.rate_hz))],
     ));
     ui.weak(t("The paper prints curve 1 “normalised by ΔUmax” and curve 3 without units: the conclusion's numbers fit rates in ΔUmax per second with Tn of about 50 s, so curves 1 and 3 are in 1/s here."));
@@ -216,18 +216,19 @@ fn figure_ui(ui: &mut Ui, fig: &Fig3, reset_view: bool) {
     if reset_view {
         plot = plot.reset();
     }
+    let ink = style::ink(ui.visuals().dark_mode);
     let shown = plot.show(ui, |pu| {
         for ((name, col), (discrete, continuous)) in
             CURVE_NAMES.iter().zip(colours).zip(fig.discrete.iter().zip(&fig.continuous))
         {
-            let name = t(name);
+            pu.line(Line::new(t(name), PlotPoints::Borrowed(discrete)).color(col).width(2.5));
+            // On top, thin: the continuous limit shows through where the rate makes a difference.
             pu.line(
-                Line::new(name, PlotPoints::Borrowed(continuous))
-                    .color(col)
-                    .width(1.5)
-                    .style(LineStyle::dashed_loose()),
+                Line::new(t("paper's formulas (continuous, corrected)"), PlotPoints::Borrowed(continuous))
+                    .color(ink)
+                    .width(1.2)
+                    .style(LineStyle::dashed_dense()),
             );
-            pu.line(Line::new(name, PlotPoints::Borrowed(discrete)).color(col).width(2.5));
         }
     });
     tour::outline(ui, Target::Fig3, shown.response.rect);

@@ -10,7 +10,9 @@ use super::settings::{Settings, SweepSettings};
 use super::style;
 use super::sweep_runner::SweepRunner;
 use crate::analysis::contour::contour_lines;
-use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepError, SweepJob, SweepParam, SweepResult, SweepSpec};
+use crate::analysis::sweep::{
+    AxisProblem, AxisScale, Metric, SweepAxis, SweepError, SweepJob, SweepParam, SweepResult, SweepSpec,
+};
 use crate::estimate::EstimatorKind;
 use crate::model::Scenario;
 
@@ -336,73 +338,30 @@ fn unit_of(m: Metric) -> &'static str {
     }
 }
 
-/// Core messages of a sweep axis (built with `format!` in `analysis::sweep`), as
-/// templates: a message that matches one is shown through the table, holes kept.
-const AXIS_MESSAGES: [&str; 6] = [
-    "the range must be finite numbers",
-    "range {lo}..{hi}: lo must be below hi",
-    "range {lo}..{hi}: a log axis needs lo > 0",
-    "{n} points: must be between 2 and {max}",
-    "{nx} × {ny} points: at most {max} grid points",
-    "sweeps {param} like x: choose two different parameters",
-];
-
-/// The values of a template's `{name}` holes in `text`, if `text` has the template's form.
-/// A hole takes the shortest text up to the literal after it (the last hole: the rest).
-fn match_template<'a, 'b>(template: &'a str, text: &'b str) -> Option<Vec<(&'a str, &'b str)>> {
-    let mut holes = Vec::new();
-    let (mut tpl, mut rest) = (template, text);
-    while let Some(open) = tpl.find('{') {
-        rest = rest.strip_prefix(&tpl[..open])?;
-        let close = open + tpl[open..].find('}')?;
-        let name = &tpl[open + 1..close];
-        tpl = &tpl[close + 1..];
-        let next = &tpl[..tpl.find('{').unwrap_or(tpl.len())];
-        let end = if next.len() == tpl.len() {
-            // The last literal ends the text.
-            rest.strip_suffix(next)?.len()
-        } else if next.is_empty() {
-            return None; // two holes side by side: ambiguous
-        } else {
-            rest.find(next)?
-        };
-        if end == 0 {
-            return None;
+/// An axis problem in the current language (a parameter is named by its label).
+fn axis_problem(p: &AxisProblem) -> String {
+    match p {
+        AxisProblem::Form(text) => t(text).to_owned(),
+        AxisProblem::NotFinite => t("the range must be finite numbers").to_owned(),
+        AxisProblem::Reversed { lo, hi } => fill("range {lo}..{hi}: lo must be below hi", &[("lo", lo), ("hi", hi)]),
+        AxisProblem::LogNonPositive { lo, hi } => {
+            fill("range {lo}..{hi}: a log axis needs lo > 0", &[("lo", lo), ("hi", hi)])
         }
-        holes.push((name, &rest[..end]));
-        rest = &rest[end..];
-    }
-    (rest == tpl).then_some(holes)
-}
-
-/// A core axis message in the current language (unknown messages as they are).
-fn axis_message(message: &str) -> String {
-    for template in AXIS_MESSAGES {
-        if let Some(holes) = match_template(template, message) {
-            // A parameter's code name is shown as its label.
-            let shown: Vec<(&str, String)> = holes
-                .iter()
-                .map(|&(name, value)| {
-                    match SweepParam::ALL.into_iter().find(|p| name == "param" && p.name() == value) {
-                        Some(p) => (name, t(p.label()).to_owned()),
-                        None => (name, value.to_owned()),
-                    }
-                })
-                .collect();
-            let values: Vec<(&str, &dyn std::fmt::Display)> =
-                shown.iter().map(|(name, value)| (*name, value as &dyn std::fmt::Display)).collect();
-            return fill(template, &values);
+        AxisProblem::Points { n, max } => fill("{n} points: must be between 2 and {max}", &[("n", n), ("max", max)]),
+        AxisProblem::TooManyCells { nx, ny, max } => {
+            fill("{nx} × {ny} points: at most {max} grid points", &[("nx", nx), ("ny", ny), ("max", max)])
+        }
+        AxisProblem::SameParam(param) => {
+            fill("sweeps {param} like x: choose two different parameters", &[("param", &t(param.label()))])
         }
     }
-    // Unknown here: looked up as it is (and recorded as missing in Ukrainian).
-    t(message).to_owned()
 }
 
 /// A sweep error in the current language: axis names, grid points and fields keep their
 /// code names.
 fn sweep_error_text(e: &SweepError) -> String {
     match e {
-        SweepError::Axis { axis, message } => format!("{axis}: {}", axis_message(message)),
+        SweepError::Axis { axis, problem } => format!("{axis}: {}", axis_problem(problem)),
         SweepError::Cell { at, error } => fill("at {at}: {error}", &[("at", at), ("error", &scenario_error(error))]),
     }
 }

@@ -195,10 +195,12 @@ impl Tour {
             .open(&mut open)
             .collapsible(false)
             .resizable(false)
-            .default_width(380.0)
-            .anchor(egui::Align2::RIGHT_BOTTOM, [-16.0, -40.0])
+            .default_width(300.0)
+            .max_width(300.0)
+            // Over the lower side panel: the plots it points at stay in view.
+            .anchor(egui::Align2::LEFT_BOTTOM, [4.0, -36.0])
             .show(ctx, |ui| {
-                ui.set_max_width(380.0);
+                ui.set_max_width(300.0);
                 ui.label(egui::RichText::new(t(step.title)).strong().size(16.0));
                 ui.label(t(step.text));
                 ui.add_space(4.0);
@@ -207,7 +209,7 @@ impl Tour {
                     ui.label(t(step.look));
                 });
                 ui.add_space(4.0);
-                ui.horizontal(|ui| {
+                ui.horizontal_wrapped(|ui| {
                     if ui.add_enabled(i > 0, egui::Button::new(t("◀ Back"))).clicked() {
                         go_to = Some(i - 1);
                     }

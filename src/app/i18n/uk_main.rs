@@ -95,6 +95,7 @@ pub static UK: &[(&str, &str)] = &[
     ),
     ("lang = '{value}': en or uk", "lang = '{value}': en або uk"),
     ("unknown key '{key}'", "невідомий ключ '{key}'"),
+    ("SVME Lab — {shape}, Tn {tn} s, σ_am {sam}, {rate} Hz", "SVME Lab — {shape}, Tn {tn} с, σ_ам {sam}, {rate} Гц"),
     ("Link not loaded ({e}): defaults shown", "Посилання не завантажено ({e}): показано типові налаштування"),
     // The tour's window.
     ("Look at:", "Дивіться:"),

@@ -34,8 +34,8 @@ pub static UK: &[(&str, &str)] = &[
     ("Meaning:", "Зміст:"),
     ("Fig. 3 needs a valid scenario.", "Для рис. 3 потрібен коректний сценарій."),
     (
-        "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed: the paper's continuous formulas (corrected).",
-        "Синусоїдальна ПВПЗ, фіксована вибірка, 0 < t ≤ Tn, на одиницю ΔUmax, при Tn = {tn} с і {rate} Гц (Tn і темп — з бічної панелі). Суцільні: дискретний розв'язок МНК за фактичними відліками; штрихові: неперервні формули статті (виправлені).",
+        "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed white/black: the paper's continuous formulas (corrected).",
+        "Синусоїдальна ПВПЗ, фіксована вибірка, 0 < t ≤ Tn, на одиницю ΔUmax, при Tn = {tn} с і {rate} Гц (Tn і темп — з бічної панелі). Суцільні: дискретний розв'язок МНК за фактичними відліками; штрихові білі/чорні: неперервні формули статті (виправлені).",
     ),
     (
         "The paper prints curve 1 “normalised by ΔUmax” and curve 3 without units: the conclusion's numbers fit rates in ΔUmax per second with Tn of about 50 s, so curves 1 and 3 are in 1/s here.",
@@ -44,6 +44,7 @@ pub static UK: &[(&str, &str)] = &[
     ("1: rate error ΔU̇₀/ΔUₘₐₓ (1/s)", "1: похибка швидкості ΔU̇₀/ΔUₘₐₓ (1/с)"),
     ("2: current coordinate ΔÛₙ/ΔUₘₐₓ", "2: поточна координата ΔÛₙ/ΔUₘₐₓ"),
     ("3: mixed moment 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/s)", "3: змішаний момент 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/с)"),
+    ("paper's formulas (continuous, corrected)", "формули статті (неперервні, виправлені)"),
     ("per unit ΔUmax (curves 1 and 3: 1/s)", "на одиницю ΔUmax (криві 1 і 3: 1/с)"),
     ("✔ holds", "✔ виконується"),
     ("✘ does not hold", "✘ не виконується"),
