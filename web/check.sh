@@ -126,12 +126,13 @@ else
     fail "(c) invalid link #v1&tn=-5: title '$t', want 'sine, Tn 60 s'"
 fi
 
-# (i) a link in Ukrainian opens the Paper view in Ukrainian (title and screenshot).
+# (i) a link in Ukrainian opens the Paper view in Ukrainian (title and screenshot; the
+# page is mostly text on a plain background, hence the looser colour share).
 t=$(title_of uk "${base}#v1&lang=uk&view=paper&tn=50")
 chrome --virtual-time-budget="$budget" --screenshot="$out/paper-uk.png" "${base}#v1&lang=uk&view=paper&tn=50" \
     >"$out/paper-uk-shot.out" 2>&1 || true
 if [[ "$t" == *"Tn 50 с"* && "$t" == *"Гц"* ]] && [[ -s "$out/paper-uk.png" ]] &&
-    python3 web/pngcheck.py "$out/paper-uk.png" 1000 0.85; then
+    python3 web/pngcheck.py "$out/paper-uk.png" 1000 0.95; then
     pass "(i) Ukrainian link #v1&lang=uk&view=paper&tn=50: '$t' ($out/paper-uk.png)"
 else
     fail "(i) Ukrainian link: title '$t', want 'Tn 50 с' and 'Гц', and a screenshot that is not blank ($out/paper-uk.png)"

@@ -327,7 +327,9 @@ impl SvmeApp {
                 .response
                 .on_hover_text(t("Interface language"));
             ui.separator();
-            ui.label(t("error = estimate − truth · u = unit of the coordinate"));
+            ui.label(t("error = estimate − truth")).on_hover_text(t(
+                "Sign convention of every error, curve and CSV column; u is the unit of the coordinate (m, mrad, …)",
+            ));
         });
     }
 

@@ -142,7 +142,7 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, reset_
 
 fn equations_ui(ui: &mut Ui) {
     let uk = lang() == Lang::Uk;
-    ui.label(t("Symbols: error = estimate − truth; ΔUₘₐₓ is the random SVME amplitude, E[ΔUₘₐₓ²] = σₐₘ²; Tₙ the correlation interval = tracking interval; ω = 2π/Tₙ; t, tₙ the tracking time; index 0: at the start (t = 0), n: now."));
+    ui.label(t("Symbols: error = estimate − truth; ΔUₘₐₓ is the random SVME amplitude, M[ΔUₘₐₓ²] = σₐₘ² (M: expectation); Tₙ the correlation interval = tracking interval; ω = 2π/Tₙ; t, tₙ the tracking time; index 0: at the start (t = 0), n: now."));
     let (ok_col, wrong_col) = verdict_colours(ui.visuals().dark_mode);
     let wrong_count = EQUATIONS.iter().filter(|e| !e.is_correct()).count();
     ui.label(fill(

@@ -37,7 +37,11 @@ pub static UK: &[(&str, &str)] = &[
     ("Copy link", "Копіювати посилання"),
     ("A link that opens exactly this scenario", "Посилання, що відкриває саме цей сценарій"),
     ("Link copied", "Посилання скопійовано"),
-    ("error = estimate − truth · u = unit of the coordinate", "похибка = оцінка − істина · u — од. координати"),
+    ("error = estimate − truth", "похибка = оцінка − істина"),
+    (
+        "Sign convention of every error, curve and CSV column; u is the unit of the coordinate (m, mrad, …)",
+        "Знак кожної похибки, кривої та стовпця CSV; u — одиниця координати (м, мрад, …)",
+    ),
     // Status bar.
     ("computed in {compute} ms · frame {frame} ms", "обчислено за {compute} мс · кадр {frame} мс"),
     ("{n} samples at {rate} Hz", "{n} відліків при {rate} Гц"),

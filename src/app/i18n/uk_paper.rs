@@ -18,8 +18,8 @@ pub static UK: &[(&str, &str)] = &[
         "І.О. Коваленко, А.І. Коваленко, О.М. Михайлутін, С.М. Пискунов, «Вплив похибок вимірювань на оцінки параметрів траєкторій цілей». Кожне виправлення виведено в docs/errata.md.",
     ),
     (
-        "Symbols: error = estimate − truth; ΔUₘₐₓ is the random SVME amplitude, E[ΔUₘₐₓ²] = σₐₘ²; Tₙ the correlation interval = tracking interval; ω = 2π/Tₙ; t, tₙ the tracking time; index 0: at the start (t = 0), n: now.",
-        "Позначення: похибка = оцінка − істина; ΔUₘₐₓ — випадкова амплітуда ПВПЗ, M[ΔUₘₐₓ²] = σₐₘ²; Tₙ — інтервал кореляції, що дорівнює інтервалу супроводу; ω = 2π/Tₙ; t, tₙ — час супроводу; індекс 0 — на момент t = 0, n — поточний момент.",
+        "Symbols: error = estimate − truth; ΔUₘₐₓ is the random SVME amplitude, M[ΔUₘₐₓ²] = σₐₘ² (M: expectation); Tₙ the correlation interval = tracking interval; ω = 2π/Tₙ; t, tₙ the tracking time; index 0: at the start (t = 0), n: now.",
+        "Позначення: похибка = оцінка − істина; ΔUₘₐₓ — випадкова амплітуда ПВПЗ, M[ΔUₘₐₓ²] = σₐₘ² (M — математичне сподівання); Tₙ — інтервал кореляції, що дорівнює інтервалу супроводу; ω = 2π/Tₙ; t, tₙ — час супроводу; індекс 0 — на момент t = 0, n — поточний момент.",
     ),
     (
         "{wrong} of {all} items are misprinted; each correction below is derived in docs/errata.md.",
