@@ -2,7 +2,8 @@
 //! `paper::errata`, the source of `docs/errata.md` too), and its Fig. 3 with the
 //! conclusion's figures computed live for the current `Tn` and sample rate.
 
-use egui::{Color32, RichText, Ui};
+use egui::text::{LayoutJob, TextFormat};
+use egui::{Color32, FontId, RichText, Stroke, Ui};
 use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoint, PlotPoints};
 use serde::{Deserialize, Serialize};
 
@@ -17,6 +18,7 @@ use crate::analysis::conclusions::{
 use crate::analysis::exact::exact_curves;
 use crate::estimate::EstimatorKind;
 use crate::model::{Scenario, SvmeModel};
+use crate::paper::diff::{Run, diff};
 use crate::paper::errata::EQUATIONS;
 
 /// Samples of the Fig. 3 curves at most (the rate is lowered beyond, with a note).
@@ -146,7 +148,7 @@ fn equations_ui(ui: &mut Ui) {
     let (ok_col, wrong_col) = verdict_colours(ui.visuals().dark_mode);
     let wrong_count = EQUATIONS.iter().filter(|e| !e.is_correct()).count();
     ui.label(fill(
-        "{wrong} of {all} items are misprinted; each correction below is derived in docs/errata.md.",
+        "{wrong} of {all} items are misprinted; what each correction changes is underlined, and derived in docs/errata.md.",
         &[("wrong", &wrong_count), ("all", &EQUATIONS.len())],
     ));
     egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
@@ -161,15 +163,23 @@ fn equations_ui(ui: &mut Ui) {
                         ui.colored_label(wrong_col, t("✘ misprinted: corrected"));
                     }
                 });
+                let text_col = ui.visuals().text_color();
                 ui.columns(2, |cols| {
                     if let [left, right] = cols {
                         left.weak(t("As printed"));
-                        left.label(RichText::new(e.printed).size(15.0));
                         right.weak(t("As corrected"));
                         match e.corrected {
-                            Some(c) => right.label(RichText::new(c).size(15.0).color(ok_col)),
-                            None => right.label(RichText::new(t("(as printed)")).italics()),
-                        };
+                            Some(c) => {
+                                // What the correction changed, coloured on both sides.
+                                let (printed, corrected) = diff(e.printed, c);
+                                left.label(formula(&printed, text_col, wrong_col));
+                                right.label(formula(&corrected, text_col, ok_col));
+                            }
+                            None => {
+                                left.label(RichText::new(e.printed).size(FORMULA_SIZE));
+                                right.label(RichText::new(t("(as printed)")).italics());
+                            }
+                        }
                     }
                 });
                 ui.horizontal_wrapped(|ui| {
@@ -183,6 +193,25 @@ fn equations_ui(ui: &mut Ui) {
             });
         }
     });
+}
+
+/// Text size of the equations.
+const FORMULA_SIZE: f32 = 15.0;
+
+/// A formula with its changed runs in `changed_col`, underlined on a tint; the rest in `col`.
+fn formula(runs: &[Run], col: Color32, changed_col: Color32) -> LayoutJob {
+    let mut job = LayoutJob::default();
+    for run in runs {
+        let format = TextFormat {
+            font_id: FontId::proportional(FORMULA_SIZE),
+            color: if run.changed { changed_col } else { col },
+            underline: if run.changed { Stroke::new(1.5, changed_col) } else { Stroke::NONE },
+            background: if run.changed { changed_col.gamma_multiply(0.2) } else { Color32::TRANSPARENT },
+            ..TextFormat::default()
+        };
+        job.append(&run.text, 0.0, format);
+    }
+    job
 }
 
 /// Names of the three curves, in English (drawn through `t`).

@@ -2,4 +2,5 @@
 //! languages. One source for the app's Paper view and for `docs/errata.md`, whose
 //! equation section is generated from it (`svme-lab errata`) and checked by a test.
 
+pub mod diff;
 pub mod errata;

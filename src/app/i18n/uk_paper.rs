@@ -22,8 +22,8 @@ pub static UK: &[(&str, &str)] = &[
         "Позначення: похибка = оцінка − істина; ΔUₘₐₓ — випадкова амплітуда ПВПЗ, M[ΔUₘₐₓ²] = σₐₘ² (M — математичне сподівання); Tₙ — інтервал кореляції, що дорівнює інтервалу супроводу; ω = 2π/Tₙ; t, tₙ — час супроводу; індекс 0 — на момент t = 0, n — поточний момент.",
     ),
     (
-        "{wrong} of {all} items are misprinted; each correction below is derived in docs/errata.md.",
-        "Хибно надруковано {wrong} з {all} виразів; кожне виправлення нижче виведено в docs/errata.md.",
+        "{wrong} of {all} items are misprinted; what each correction changes is underlined, and derived in docs/errata.md.",
+        "Хибно надруковано {wrong} з {all} виразів; те, що змінює кожне виправлення, підкреслено й виведено в docs/errata.md.",
     ),
     ("✔ correct as printed", "✔ надруковано правильно"),
     ("✘ misprinted: corrected", "✘ надруковано хибно: виправлено"),
