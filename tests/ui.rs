@@ -294,3 +294,59 @@ fn plan_view_refuses_too_many_revisits_and_keeps_the_last_plan() {
     assert!(h.query_by_label_contains("at most 20000").is_some());
     assert_eq!(h.state().plan.plan().map(|p| p.t_s.len()), Some(before));
 }
+
+#[test]
+fn the_guided_tour_sets_up_each_step_and_closes() {
+    use svme_lab::app::tour::STEPS;
+    use svme_lab::model::SvmeModel;
+    let mut h = harness(Settings::default());
+    h.get_by_label("Guided tour").click();
+    h.run_steps(3);
+    assert_eq!(h.state().tour.step, Some(0));
+    assert_eq!(h.state().settings.scenario.svme, SvmeModel::Linear);
+    assert_eq!(h.state().settings.view, View::Tracks);
+    let _ = h.get_by_label(STEPS[0].title);
+    for (i, step) in STEPS.iter().enumerate().skip(1) {
+        h.get_by_label("Next ▶").click();
+        h.run_steps(3);
+        assert_eq!(h.state().tour.step, Some(i));
+        let _ = h.get_by_label(step.title);
+    }
+    assert_eq!(h.state().settings.view, View::Paper);
+    h.get_by_label("◀ Back").click();
+    h.run_steps(3);
+    assert_eq!(h.state().tour.step, Some(STEPS.len() - 2));
+    // Changing the scenario by hand, then "Set up again", restores the step's.
+    h.state_mut().settings.scenario.rate_hz = 3.0;
+    h.get_by_label("Set up again").click();
+    h.run_steps(3);
+    assert_ne!(h.state().settings.scenario.rate_hz, 3.0);
+    h.get_by_label("Close window").click();
+    h.run_steps(3);
+    assert_eq!(h.state().tour.step, None);
+    assert!(h.query_by_label("Next ▶").is_none());
+}
+
+#[test]
+fn the_paper_view_follows_tn_and_its_verdicts_change_at_48_s() {
+    use svme_lab::app::paper_view::PaperPage;
+    let mut h = harness(Settings::default());
+    h.get_by_label("Paper").click();
+    h.run_steps(2);
+    h.get_by_label("Fig. 3 and the conclusion").click();
+    h.run_steps(2);
+    assert_eq!(h.state().settings.paper_page, PaperPage::Figure);
+    for (tn, holds) in [(40.0, false), (60.0, true)] {
+        h.get_by_role_and_label(egui::accesskit::Role::Slider, "Tn (s)").set_value_accesskit(tn);
+        h.run_steps(3);
+        let fig = h.state().paper.fig3();
+        assert_eq!(fig.scenario.as_ref().map(|s| s.tn_s), Some(tn));
+        let c = fig.continuous_conclusions.expect("conclusions");
+        // sup |v| = 2π/Tn ≤ 0.13 exactly when Tn ≥ 48.33 s.
+        assert_eq!(c.rate_claim_holds_per_second(), holds, "Tn = {tn}");
+        assert!((c.max_abs_v.0 - std::f64::consts::TAU / tn).abs() < 1e-3 / tn);
+    }
+    // At Tn = 60 s: 1.2 holds, 0.13/Tn does not, 0.13/s and 0.06 after 40 s hold.
+    assert_eq!(h.query_all_by_label("✘ does not hold").count(), 1);
+    assert_eq!(h.query_all_by_label("✔ holds").count(), 3);
+}
