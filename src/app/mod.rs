@@ -239,9 +239,9 @@ impl SvmeApp {
                     self.messages.push(fill(
                         "Loaded from the sweep: {x} = {x_value}, {y} = {y_value}",
                         &[
-                            ("x", &sw.x.param.name()),
+                            ("x", &t(sw.x.param.label())),
                             ("x_value", &style::format_value(sw.x.param.get(&s))),
-                            ("y", &sw.y.param.name()),
+                            ("y", &t(sw.y.param.label())),
                             ("y_value", &style::format_value(sw.y.param.get(&s))),
                         ],
                     ));
