@@ -13,7 +13,9 @@
 //! * [`analysis`]: the paper's closed forms (printed and corrected), exact discrete error
 //!   curves for every estimator, Monte Carlo with confidence limits and NEES.
 //! * [`radar`]: range and azimuth channels of a radar, the plan (x–y) picture with error ellipses.
-//! * `cli` (native): the headless `curves` and `mc` commands.
+//! * [`paper`]: the paper's equations 1–13 as printed and as corrected, in English and
+//!   Ukrainian: the source of the app's Paper view and of `docs/errata.md`'s equation section.
+//! * `cli` (native): the headless `curves`, `mc`, `sweep`, `plan`, `digest` and `errata` commands.
 //! * `app` (feature `gui`): the interactive desktop and browser app.
 //!
 //! The numerical core never depends on egui; the app lives behind the `gui` feature.
