@@ -34,6 +34,10 @@ fn variants(lang: Lang) -> Vec<Settings> {
     // Tracking shorter than 40 s: the conclusion table's other branch.
     let mut short = Settings { view: View::Paper, paper_page: PaperPage::Figure, ..base.clone() };
     short.scenario.tn_s = 20.0;
+    out.push(short.clone());
+    // One Tn shorter than two samples: the figure is refused with the reason.
+    short.scenario.tn_s = 1.0;
+    short.scenario.rate_hz = 0.5;
     out.push(short);
     for svme in SvmeModel::ALL {
         let mut s = Settings { view: View::Errors, ..base.clone() };

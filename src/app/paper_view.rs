@@ -7,7 +7,7 @@ use egui::{Color32, FontId, RichText, Stroke, Ui};
 use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoint, PlotPoints};
 use serde::{Deserialize, Serialize};
 
-use super::i18n::{Lang, fill, lang, t};
+use super::i18n::{Lang, fill, lang, scenario_error, t};
 use super::settings::Settings;
 use super::style;
 use super::tour::{self, Target};
@@ -17,7 +17,7 @@ use crate::analysis::conclusions::{
 };
 use crate::analysis::exact::exact_curves;
 use crate::estimate::EstimatorKind;
-use crate::model::{Scenario, SvmeModel};
+use crate::model::{Scenario, ScenarioError, SvmeModel};
 use crate::paper::diff::{Run, diff};
 use crate::paper::errata::EQUATIONS;
 
@@ -106,17 +106,26 @@ impl Fig3 {
 #[derive(Default)]
 pub struct PaperState {
     fig3: Fig3,
+    /// Why the current settings give no figure (the last good one stays).
+    problem: Option<ScenarioError>,
 }
 
 impl PaperState {
     /// Recomputes Fig. 3 when `Tn` or the rate changed; a scenario that does not validate
-    /// keeps the last figure.
+    /// keeps the last figure and is named.
     pub fn update(&mut self, settings: &Settings) {
         let s = fig3_scenario(&settings.scenario);
-        if self.fig3.scenario.as_ref() == Some(&s) || s.validate().is_err() {
+        if self.fig3.scenario.as_ref() == Some(&s) {
+            self.problem = None;
             return;
         }
-        self.fig3 = Fig3::compute(&s);
+        match s.validate() {
+            Ok(()) => {
+                self.problem = None;
+                self.fig3 = Fig3::compute(&s);
+            }
+            Err(e) => self.problem = Some(e),
+        }
     }
 
     /// The current figure.
@@ -138,7 +147,18 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, reset_
     ui.separator();
     match settings.paper_page {
         PaperPage::Equations => equations_ui(ui),
-        PaperPage::Figure => figure_ui(ui, &state.fig3, reset_view),
+        PaperPage::Figure => {
+            if let Some(e) = &state.problem {
+                ui.colored_label(
+                    ui.visuals().error_fg_color,
+                    fill(
+                        "⚠ Fig. 3 (sine SVME over one Tn) is not drawn for these settings: {e}",
+                        &[("e", &scenario_error(e))],
+                    ),
+                );
+            }
+            figure_ui(ui, &state.fig3, reset_view);
+        }
     }
 }
 
@@ -220,7 +240,7 @@ const CURVE_NAMES: [&str; 3] =
 
 fn figure_ui(ui: &mut Ui, fig: &Fig3, reset_view: bool) {
     let Some(s) = &fig.scenario else {
-        ui.label(t("Fig. 3 needs a valid scenario."));
+        ui.label(t("Fig. 3 needs a valid scenario: at least two samples within one Tn."));
         return;
     };
     ui.label(fill(

@@ -32,7 +32,14 @@ pub static UK: &[(&str, &str)] = &[
     ("(as printed)", "(як надруковано)"),
     ("What was wrong:", "Що було хибним:"),
     ("Meaning:", "Зміст:"),
-    ("Fig. 3 needs a valid scenario.", "Для рис. 3 потрібен коректний сценарій."),
+    (
+        "Fig. 3 needs a valid scenario: at least two samples within one Tn.",
+        "Для рис. 3 потрібен коректний сценарій: щонайменше два відліки протягом одного Tn.",
+    ),
+    (
+        "⚠ Fig. 3 (sine SVME over one Tn) is not drawn for these settings: {e}",
+        "⚠ Рис. 3 (синусоїдальна ПВПЗ на одному Tn) для цих налаштувань не побудовано: {e}",
+    ),
     (
         "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed white/black: the paper's continuous formulas (corrected).",
         "Синусоїдальна ПВПЗ, фіксована вибірка, 0 < t ≤ Tn, на одиницю ΔUmax, при Tn = {tn} с і {rate} Гц (Tn і темп — з бічної панелі). Суцільні: дискретний розв'язок МНК за фактичними відліками; штрихові білі/чорні: неперервні формули статті (виправлені).",
