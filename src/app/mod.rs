@@ -197,11 +197,10 @@ impl SvmeApp {
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
         egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
-                // Presets and "Reset to defaults" keep the language.
-                let lang = self.settings.lang;
+                let preferences = self.settings.preferences();
                 let actions = controls::controls_ui(ui, &mut self.settings);
                 if actions.reset || actions.preset.is_some() {
-                    self.settings.lang = lang;
+                    self.settings.restore(preferences);
                     self.reset_view = true;
                 }
                 ui.separator();

@@ -2,6 +2,8 @@
 //! `paper::errata`, the source of `docs/errata.md` too), and its Fig. 3 with the
 //! conclusion's figures computed live for the current `Tn` and sample rate.
 
+use std::sync::OnceLock;
+
 use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, FontId, RichText, Stroke, Ui};
 use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoint, PlotPoints};
@@ -172,7 +174,7 @@ fn equations_ui(ui: &mut Ui) {
         &[("wrong", &wrong_count), ("all", &EQUATIONS.len())],
     ));
     egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
-        for e in EQUATIONS {
+        for (e, change) in EQUATIONS.iter().zip(changes()) {
             egui::Frame::group(ui.style()).show(ui, |ui| {
                 ui.set_width(ui.available_width());
                 ui.horizontal(|ui| {
@@ -188,12 +190,11 @@ fn equations_ui(ui: &mut Ui) {
                     if let [left, right] = cols {
                         left.weak(t("As printed"));
                         right.weak(t("As corrected"));
-                        match e.corrected {
-                            Some(c) => {
+                        match change {
+                            Some((printed, corrected)) => {
                                 // What the correction changed, coloured on both sides.
-                                let (printed, corrected) = diff(e.printed, c);
-                                left.label(formula(&printed, text_col, wrong_col));
-                                right.label(formula(&corrected, text_col, ok_col));
+                                left.label(formula(printed, text_col, wrong_col));
+                                right.label(formula(corrected, text_col, ok_col));
                             }
                             None => {
                                 left.label(RichText::new(e.printed).size(FORMULA_SIZE));
@@ -213,6 +214,16 @@ fn equations_ui(ui: &mut Ui) {
             });
         }
     });
+}
+
+/// The printed and the corrected form of an equation as runs, changed or kept.
+type Change = (Vec<Run>, Vec<Run>);
+
+/// What each correction changed, in [`EQUATIONS`] order (`None`: printed correctly);
+/// computed once, the equations being constants.
+fn changes() -> &'static [Option<Change>] {
+    static CHANGES: OnceLock<Vec<Option<Change>>> = OnceLock::new();
+    CHANGES.get_or_init(|| EQUATIONS.iter().map(|e| e.corrected.map(|c| diff(e.printed, c))).collect())
 }
 
 /// Text size of the equations.

@@ -4,7 +4,7 @@
 //! Left: the whole picture in km; right: the neighbourhood of the cursor in m.
 
 use egui::{ComboBox, DragValue, Slider, Ui};
-use egui_plot::{Corner, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
+use egui_plot::{Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points};
 
 use super::controls::model_label;
 use super::i18n::{fill, scenario_error, t};
@@ -41,6 +41,70 @@ pub struct PlanState {
     error: Option<PlanError>,
     /// The scatter was capped: the runs computed and the revisits of each.
     capped: Option<(usize, usize)>,
+    /// The plan's plot points.
+    series: PlanSeries,
+}
+
+/// The ellipses of the zoom, in drawing order: (legend name, which covariance, k σ).
+const ELLIPSES: [(&str, Part, f64); 6] = [
+    ("total 1σ", Part::Total, 1.0),
+    ("total 2σ", Part::Total, 2.0),
+    ("SVME 1σ", Part::Svme, 1.0),
+    ("SVME 2σ", Part::Svme, 2.0),
+    ("noise 1σ", Part::Noise, 1.0),
+    ("noise 2σ", Part::Noise, 2.0),
+];
+
+/// Which part of the error an ellipse shows.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Part {
+    Total,
+    Svme,
+    Noise,
+}
+
+/// The plan's plot points, built once per plan: km for the overview, m from the
+/// ellipses' centre for the zoom.
+#[derive(Default)]
+struct PlanSeries {
+    truth: Vec<PlotPoint>,
+    plots: Vec<PlotPoint>,
+    faded: Vec<Vec<PlotPoint>>,
+    tracks: Vec<(EstimatorKind, Vec<PlotPoint>)>,
+    cursor: Vec<PlotPoint>,
+    scatter: Vec<PlotPoint>,
+    truth_from_centre: Vec<PlotPoint>,
+    /// In [`ELLIPSES`] order.
+    ellipses: Vec<Vec<PlotPoint>>,
+}
+
+impl PlanSeries {
+    fn of(p: &Plan) -> Self {
+        let km = |q: &[[f64; 2]]| q.iter().map(|q| PlotPoint::new(q[0] / 1e3, q[1] / 1e3)).collect::<Vec<_>>();
+        let e = &p.ellipse;
+        let rel = |q: &[f64; 2]| PlotPoint::new(q[0] - e.centre[0], q[1] - e.centre[1]);
+        let ellipses = ELLIPSES
+            .iter()
+            .map(|&(_, part, k)| {
+                let cov = match part {
+                    Part::Total => &e.total,
+                    Part::Svme => &e.svme,
+                    Part::Noise => &e.noise,
+                };
+                ellipse([0.0, 0.0], cov, k, 96).into_iter().map(|q| PlotPoint::new(q[0], q[1])).collect()
+            })
+            .collect();
+        Self {
+            truth: km(&p.truth),
+            plots: km(&p.plots),
+            faded: p.faded.iter().map(|f| km(f)).collect(),
+            tracks: p.tracks.iter().map(|(k, tr)| (*k, km(tr))).collect(),
+            cursor: km(&[e.truth]),
+            scatter: p.scatter.iter().map(rel).collect(),
+            truth_from_centre: vec![rel(&e.truth)],
+            ellipses,
+        }
+    }
 }
 
 impl PlanState {
@@ -65,6 +129,7 @@ impl PlanState {
         let kinds = [EstimatorKind::FixedSample, EstimatorKind::Recursive];
         let p = plan(&rs.scenario, &kinds, rs.ellipse_kind, rs.cursor_s, FADED, runs);
         self.scatter_stats = sample_cov(&p.scatter);
+        self.series = PlanSeries::of(&p);
         self.plan = Some(p);
     }
 
@@ -157,10 +222,6 @@ fn controls_ui(ui: &mut Ui, r: &mut RadarSettings) {
     });
 }
 
-fn km(p: &[[f64; 2]]) -> PlotPoints<'static> {
-    PlotPoints::from(p.iter().map(|q| [q[0] / 1e3, q[1] / 1e3]).collect::<Vec<_>>())
-}
-
 fn sd(p: &Sym2) -> (f64, f64, f64) {
     let (sx, sy) = (p.p11.max(0.0).sqrt(), p.p22.max(0.0).sqrt());
     (sx, sy, if sx > 0.0 && sy > 0.0 { p.p12 / (sx * sy) } else { 0.0 })
@@ -217,6 +278,7 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
         ui.label(t("No plan yet."));
         return None;
     };
+    let ser = &state.series;
     let e = &p.ellipse;
     let kind = settings.radar.ellipse_kind;
     let col = style::colour(kind);
@@ -286,16 +348,20 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
                     .radius(7.0)
                     .color(style::ink(dark)),
             );
-            pu.add(Line::new(t("true track"), km(&p.truth)).color(style::ink(dark)).width(1.5));
-            pu.add(Points::new(t("measured plots"), km(&p.plots)).color(style::MEASUREMENT).radius(1.5));
-            for track in &p.faded {
-                pu.add(Line::new(t("Monte Carlo tracks"), km(track)).color(col.gamma_multiply(0.25)));
+            pu.add(Line::new(t("true track"), PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
+            pu.add(
+                Points::new(t("measured plots"), PlotPoints::Borrowed(&ser.plots))
+                    .color(style::MEASUREMENT)
+                    .radius(1.5),
+            );
+            for track in &ser.faded {
+                pu.add(Line::new(t("Monte Carlo tracks"), PlotPoints::Borrowed(track)).color(col.gamma_multiply(0.25)));
             }
-            for (k, track) in &p.tracks {
-                pu.add(Line::new(t(style::short(*k)), km(track)).color(style::colour(*k)).width(2.0));
+            for (k, track) in &ser.tracks {
+                pu.add(Line::new(t(style::short(*k)), PlotPoints::Borrowed(track)).color(style::colour(*k)).width(2.0));
             }
             pu.add(
-                Points::new(t("cursor (truth)"), km(&[e.truth]))
+                Points::new(t("cursor (truth)"), PlotPoints::Borrowed(&ser.cursor))
                     .shape(MarkerShape::Cross)
                     .radius(6.0)
                     .color(style::ink(dark)),
@@ -303,7 +369,6 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
         });
         let (sx, sy, _) = sd(&e.total);
         let half = 3.0 * sx.max(sy).max(1e-3);
-        let rel = |q: &[f64; 2]| [q[0] - e.centre[0], q[1] - e.centre[1]];
         let mut zoom = Plot::new("plan-zoom")
             .width(w)
             .height(h)
@@ -325,22 +390,24 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             zoom = zoom.reset();
         }
         zoom.show(ui, |pu| {
-            let scatter: Vec<[f64; 2]> = p.scatter.iter().map(rel).collect();
-            pu.add(Points::new(t("Monte Carlo estimates"), scatter).color(col.gamma_multiply(0.6)).radius(1.8));
-            let draw =
-                |pu: &mut egui_plot::PlotUi<'_>, name: &str, cov: &Sym2, k: f64, c: egui::Color32, ls: LineStyle| {
-                    let pts = ellipse([0.0, 0.0], cov, k, 96);
-                    pu.add(Line::new(t(name), PlotPoints::from(pts)).color(c).style(ls).width(2.0));
+            pu.add(
+                Points::new(t("Monte Carlo estimates"), PlotPoints::Borrowed(&ser.scatter))
+                    .color(col.gamma_multiply(0.6))
+                    .radius(1.8),
+            );
+            for ((name, part, k), pts) in ELLIPSES.iter().zip(&ser.ellipses) {
+                let (c, ls) = match part {
+                    Part::Total => (col, LineStyle::Solid),
+                    Part::Svme => (style::SVME, LineStyle::dashed_loose()),
+                    Part::Noise => (style::MEASUREMENT, LineStyle::dotted_loose()),
                 };
-            draw(pu, "total 1σ", &e.total, 1.0, col, LineStyle::Solid);
-            draw(pu, "total 2σ", &e.total, 2.0, col.gamma_multiply(0.7), LineStyle::Solid);
-            draw(pu, "SVME 1σ", &e.svme, 1.0, style::SVME, LineStyle::dashed_loose());
-            draw(pu, "SVME 2σ", &e.svme, 2.0, style::SVME.gamma_multiply(0.6), LineStyle::dashed_loose());
-            draw(pu, "noise 1σ", &e.noise, 1.0, style::MEASUREMENT, LineStyle::dotted_loose());
-            draw(pu, "noise 2σ", &e.noise, 2.0, style::MEASUREMENT.gamma_multiply(0.6), LineStyle::dotted_loose());
+                // The 2σ ellipses fainter than the 1σ ones.
+                let c = if *k > 1.0 { c.gamma_multiply(if *part == Part::Total { 0.7 } else { 0.6 }) } else { c };
+                pu.add(Line::new(t(name), PlotPoints::Borrowed(pts)).color(c).style(ls).width(2.0));
+            }
             pu.add(Points::new(t("noise-free estimate (centre)"), vec![[0.0, 0.0]]).radius(4.0).color(col));
             pu.add(
-                Points::new(t("truth"), vec![rel(&e.truth)])
+                Points::new(t("truth"), PlotPoints::Borrowed(&ser.truth_from_centre))
                     .shape(MarkerShape::Cross)
                     .radius(6.0)
                     .color(style::ink(dark)),

@@ -14,8 +14,36 @@ pub struct Preset {
     pub apply: fn(&mut Settings),
 }
 
-fn only(kinds: &[EstimatorKind]) -> [bool; 6] {
+/// The `enabled` flags showing exactly these estimators.
+pub(crate) fn only(kinds: &[EstimatorKind]) -> [bool; 6] {
     EstimatorKind::ALL.map(|k| kinds.contains(&k))
+}
+
+/// "Linear drift": the fixed-sample, memory-limited and Kalman trackers on a linear SVME,
+/// in the tracks view.
+pub(crate) fn linear_drift(s: &mut Settings) {
+    *s = Settings {
+        scenario: Scenario { svme: SvmeModel::Linear, u0: 0.0, u_dot: 0.2, sigma_n: 0.3, ..Scenario::default() },
+        enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::MemoryLimited, EstimatorKind::Kalman]),
+        view: View::Tracks,
+        ..Settings::default()
+    };
+    s.scenario.estimators.q = 0.01;
+    s.scenario.estimators.n_max = 50;
+}
+
+/// "Bias-augmented filter": the plain recursive, bias-augmented and consider filters on a
+/// sine SVME with calibration measurements, in the error view.
+pub(crate) fn bias_augmented(s: &mut Settings) {
+    *s = Settings {
+        scenario: Scenario { u0: 0.0, u_dot: 0.2, sigma_n: 0.5, ..Scenario::default() },
+        enabled: only(&[EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider]),
+        view: View::Errors,
+        ..Settings::default()
+    };
+    let cal = Calibration { rate_hz: 0.2, sigma: 0.2 };
+    s.calibration = cal;
+    s.scenario.estimators.calibration = Some(cal);
 }
 
 /// The presets, in menu order.
@@ -37,37 +65,12 @@ pub const PRESETS: [Preset; 4] = [
     Preset {
         name: "Linear drift: the filter cannot see it",
         hint: "A linear SVME is itself a straight line: every line tracker returns it exactly, whatever its gains.",
-        apply: |s| {
-            *s = Settings {
-                scenario: Scenario {
-                    svme: SvmeModel::Linear,
-                    u0: 0.0,
-                    u_dot: 0.2,
-                    sigma_n: 0.3,
-                    ..Scenario::default()
-                },
-                enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::MemoryLimited, EstimatorKind::Kalman]),
-                view: View::Tracks,
-                ..Settings::default()
-            };
-            s.scenario.estimators.q = 0.01;
-            s.scenario.estimators.n_max = 50;
-        },
+        apply: linear_drift,
     },
     Preset {
         name: "Bias-augmented filter",
         hint: "The SVME processed inside the filter, with calibration measurements of a reference target.",
-        apply: |s| {
-            *s = Settings {
-                scenario: Scenario { u0: 0.0, u_dot: 0.2, sigma_n: 0.5, ..Scenario::default() },
-                enabled: only(&[EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider]),
-                view: View::Errors,
-                ..Settings::default()
-            };
-            let cal = Calibration { rate_hz: 0.2, sigma: 0.2 };
-            s.calibration = cal;
-            s.scenario.estimators.calibration = Some(cal);
-        },
+        apply: bias_augmented,
     },
     Preset {
         name: "Fast radar",

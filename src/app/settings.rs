@@ -141,7 +141,28 @@ impl Default for Settings {
     }
 }
 
+/// What a preset, "Reset to defaults" or a tour step keeps when it rebuilds the settings:
+/// the user's own choices, not the scenario's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Preferences {
+    /// The interface language.
+    pub lang: Lang,
+    /// The export folder.
+    pub export_dir: String,
+}
+
 impl Settings {
+    /// The user's preferences in these settings.
+    pub fn preferences(&self) -> Preferences {
+        Preferences { lang: self.lang, export_dir: self.export_dir.clone() }
+    }
+
+    /// Puts preferences back after the settings were rebuilt.
+    pub fn restore(&mut self, p: Preferences) {
+        self.lang = p.lang;
+        self.export_dir = p.export_dir;
+    }
+
     /// The enabled estimators, in display order.
     pub fn enabled_kinds(&self) -> Vec<EstimatorKind> {
         EstimatorKind::ALL.into_iter().zip(self.enabled).filter(|(_, on)| *on).map(|(k, _)| k).collect()

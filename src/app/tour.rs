@@ -7,9 +7,10 @@ use egui::{Color32, Rect, Stroke, Ui};
 
 use super::i18n::{fill, t};
 use super::paper_view::PaperPage;
+use super::presets::{self, only};
 use super::settings::{Settings, View};
 use crate::estimate::EstimatorKind;
-use crate::model::{Calibration, Scenario, SvmeModel};
+use crate::model::Scenario;
 
 /// A plot a tour step can point at.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,10 +41,6 @@ pub struct Step {
     pub apply: fn(&mut Settings),
 }
 
-fn only(kinds: &[EstimatorKind]) -> [bool; 6] {
-    EstimatorKind::ALL.map(|k| kinds.contains(&k))
-}
-
 /// Settings of the error view with these estimators and a scenario.
 fn errors_with(scenario: Scenario, kinds: &[EstimatorKind]) -> Settings {
     Settings { scenario, enabled: only(kinds), view: View::Errors, ..Settings::default() }
@@ -61,21 +58,8 @@ pub const STEPS: [Step; 7] = [
         look: "The errors of the highlighted run: the estimate error sits on the drift itself (pink), and more samples never remove it.",
         target: Target::TrackErrors,
         apply: |s| {
-            *s = Settings {
-                scenario: Scenario {
-                    svme: SvmeModel::Linear,
-                    u0: 0.0,
-                    u_dot: 0.2,
-                    sigma_n: 0.3,
-                    ..Scenario::default()
-                },
-                enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::MemoryLimited, EstimatorKind::Kalman]),
-                view: View::Tracks,
-                cursor_s: 45.0,
-                ..Settings::default()
-            };
-            s.scenario.estimators.q = 0.01;
-            s.scenario.estimators.n_max = 50;
+            presets::linear_drift(s);
+            s.cursor_s = 45.0;
         },
     },
     Step {
@@ -114,10 +98,8 @@ pub const STEPS: [Step; 7] = [
         look: "Current position error: purple (augmented) falls well below orange (recursive) once the track covers a good part of Tn.",
         target: Target::PositionNow,
         apply: |s| {
-            *s = errors_with(sine(10.0, 0.5), &[EstimatorKind::Recursive, EstimatorKind::Augmented]);
-            let cal = Calibration { rate_hz: 0.2, sigma: 0.2 };
-            s.calibration = cal;
-            s.scenario.estimators.calibration = Some(cal);
+            presets::bias_augmented(s);
+            s.enabled = only(&[EstimatorKind::Recursive, EstimatorKind::Augmented]);
         },
     },
     Step {
@@ -125,15 +107,7 @@ pub const STEPS: [Step; 7] = [
         text: "NEES compares each run's error with the estimator's own covariance; a consistent estimator of (U, U̇) has mean NEES 2, inside the grey χ² band. The plain recursive filter's covariance knows only the white noise, not the SVME. The augmented and the consider (Schmidt) filters account for it.",
         look: "Mean NEES (log scale): orange climbs far above the band, purple and brown stay in it.",
         target: Target::Nees,
-        apply: |s| {
-            *s = errors_with(
-                sine(10.0, 0.5),
-                &[EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider],
-            );
-            let cal = Calibration { rate_hz: 0.2, sigma: 0.2 };
-            s.calibration = cal;
-            s.scenario.estimators.calibration = Some(cal);
-        },
+        apply: presets::bias_augmented,
     },
     Step {
         title: "7. The paper's Fig. 3 and its conclusion",
@@ -164,15 +138,13 @@ thread_local! {
 }
 
 impl Tour {
-    /// Opens the tour at step `i` and sets it up; the interface language and the view
-    /// options not named by the step are kept.
+    /// Opens the tour at step `i` and sets it up; the user's preferences (language,
+    /// export folder) are kept.
     pub fn go(&mut self, i: usize, settings: &mut Settings) {
         let Some(step) = STEPS.get(i) else { return };
-        let lang = settings.lang;
-        let export_dir = settings.export_dir.clone();
+        let preferences = settings.preferences();
         (step.apply)(settings);
-        settings.lang = lang;
-        settings.export_dir = export_dir;
+        settings.restore(preferences);
         self.step = Some(i);
     }
 
