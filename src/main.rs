@@ -20,7 +20,14 @@ fn open_app() {
         options,
         Box::new(|cc| {
             svme_lab::app::fonts::install(&cc.egui_ctx);
-            Ok(Box::new(svme_lab::app::SvmeApp::from_storage(cc.storage)))
+            let mut app = svme_lab::app::SvmeApp::from_storage(cc.storage);
+            // eframe drops a store it cannot parse and hands over an empty one: say so.
+            let ours = cc.storage.and_then(|st| st.get_string(svme_lab::app::STORAGE_KEY));
+            let file = eframe::storage_dir("SVME Lab").map(|d| d.join("app.ron"));
+            if ours.is_none() && file.as_ref().is_some_and(|f| f.metadata().is_ok_and(|m| m.len() > 0)) {
+                app.notice_unreadable_store();
+            }
+            Ok(Box::new(app))
         }),
     );
     if let Err(e) = result {

@@ -139,7 +139,7 @@ fn a_bad_scenario_file_names_the_field_and_changes_nothing() {
     let before = app.settings.scenario.clone();
     app.open_scenario(&path);
     assert_eq!(app.settings.scenario, before);
-    assert!(app.messages.last().expect("message").contains("rate_hz"));
+    assert!(app.messages.last().expect("message").text().contains("rate_hz"));
     let good = dir.join("good.json");
     let mut s = before.clone();
     s.tn_s = 90.0;
@@ -163,7 +163,8 @@ impl eframe::Storage for BadStore {
 fn a_store_that_fails_to_load_gives_defaults_and_a_notice() {
     let app = SvmeApp::from_storage(Some(&BadStore));
     assert_eq!(app.settings, Settings::default());
-    assert!(app.messages.iter().any(|m| m.contains("defaults restored") && m.contains("tn_s")), "{:?}", app.messages);
+    let texts = app.messages.texts();
+    assert!(texts.iter().any(|m| m.contains("defaults restored") && m.contains("tn_s")), "{texts:?}");
 }
 
 /// The sweep runs on a worker thread: step the app until it delivers (a bound on the wait,
@@ -210,7 +211,7 @@ fn sweep_view_computes_and_a_click_loads_the_grid_point() {
     assert_ne!(before, after, "the click loaded a scenario");
     assert!(r.xs.contains(&after.tn_s) && r.ys.contains(&after.rate_hz), "a grid point: {after:?}");
     assert_eq!(after.t_max_s, after.tn_s, "tracking time follows Tn as in the base scenario");
-    assert!(h.state().messages.last().is_some_and(|m| m.starts_with("Loaded from the sweep")));
+    assert!(h.state().messages.last().is_some_and(|m| m.text().starts_with("Loaded from the sweep")));
     // Loading a grid point does not recompute the sweep.
     h.run_steps(2);
     assert!(!h.state().sweep.is_running());

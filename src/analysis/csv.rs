@@ -1,7 +1,8 @@
 //! CSV text of error curves and Monte Carlo statistics, shared by the CLI and the app.
 //!
 //! Numbers are written with Rust's shortest round-trip formatting, so a file parses back
-//! to the same `f64` values.
+//! to the same `f64` values; very small and very large magnitudes in exponent form
+//! (`3.009e-15`, not `0.000000000000003009`).
 
 use std::fmt::Write as _;
 
@@ -24,9 +25,19 @@ fn row(text: &mut String, values: &[f64]) {
         if i > 0 {
             text.push(',');
         }
-        let _ = write!(text, "{v}");
+        write_number(text, *v);
     }
     text.push('\n');
+}
+
+/// One number, shortest round-trip: plain between 1e-4 and 1e16, else in exponent form.
+pub fn write_number(text: &mut String, v: f64) {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&a) {
+        let _ = write!(text, "{v}");
+    } else {
+        let _ = write!(text, "{v:e}");
+    }
 }
 
 /// Exact curves: every `every`-th point (and the last).
@@ -125,3 +136,18 @@ pub fn sweep_csv(r: &super::sweep::SweepResult) -> String {
 /// `mc_track_<i>`, `centre`, `truth_at_cursor`, `ellipse_<total|svme|noise>_<1|2>sigma`, `mc_scatter`),
 /// time in s, east and north in m.
 pub const PLAN_HEADER: &str = "series,t,x_m,y_m";
+
+#[cfg(test)]
+mod tests {
+    use super::write_number;
+
+    #[test]
+    fn numbers_are_short_and_round_trip() {
+        for (v, want) in [(3.009e-15, "3.009e-15"), (0.25, "0.25"), (60.0, "60"), (-2.5e20, "-2.5e20"), (0.0, "0")] {
+            let mut s = String::new();
+            write_number(&mut s, v);
+            assert_eq!(s, want);
+            assert_eq!(s.parse::<f64>().expect("parses"), v);
+        }
+    }
+}

@@ -1,13 +1,14 @@
 //! The side panel: every scenario and estimator parameter, with units, range and a tooltip.
 
-use egui::{Slider, Ui};
+use egui::Ui;
 
 use super::i18n::t;
+use super::param;
 use super::presets::PRESETS;
-use super::settings::Settings;
+use super::settings::{Settings, View};
 use super::style;
 use crate::estimate::EstimatorKind;
-use crate::model::SvmeModel;
+use crate::model::{SvmeModel, ranges};
 
 /// What the user asked for besides changing the settings.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -46,7 +47,18 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
         actions.reset = true;
     }
     ui.separator();
+    let in_plan = st.view == View::Plan;
+    if in_plan {
+        ui.weak(t("The radar plan view uses its own settings (above its plots); these apply to the other views."));
+    }
+    ui.add_enabled_ui(!in_plan, |ui| scenario_ui(ui, st));
+    ui.add_enabled_ui(!in_plan, |ui| estimators_ui(ui, st));
+    ui.add_enabled_ui(!in_plan, |ui| monte_carlo_ui(ui, st));
+    actions
+}
 
+/// The scenario's parameters.
+fn scenario_ui(ui: &mut Ui, st: &mut Settings) {
     let sc = &mut st.scenario;
     // A fixed id: the label changes with the language.
     egui::ComboBox::new("svme-model", t("SVME model"))
@@ -58,41 +70,38 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
         })
         .response
         .on_hover_text(t("Shape of the slowly varying error ΔU(t) = ΔUmax·s(t), or a random Gauss–Markov process"));
-    ui.add(Slider::new(&mut sc.tn_s, 1.0..=36_000.0).logarithmic(true).text(t("Tn (s)"))).on_hover_text(t(
-        "SVME correlation interval Tn, 1 s to 10 h (the paper takes it equal to the tracking interval)",
-    ));
-    ui.add(Slider::new(&mut sc.sigma_am, 0.0..=100.0).logarithmic(true).smallest_positive(1e-3).text(t("σ_am (u)")))
-        .on_hover_text(t("RMS of the SVME amplitude ΔUmax, 0 to 100 u (u: the unit of the coordinate, e.g. m)"));
-    ui.add(Slider::new(&mut sc.rate_hz, 0.1..=1000.0).logarithmic(true).text(t("Sample rate (Hz)")))
-        .on_hover_text(t("Measurement (revisit) rate, 0.1 Hz to 1 kHz"));
-    ui.add(
-        Slider::new(&mut sc.sigma_n, 0.0..=100.0)
-            .logarithmic(true)
-            .smallest_positive(1e-3)
-            .text(t("White noise σ_n (u)")),
-    )
-    .on_hover_text(t("RMS of the fast white measurement noise, 0 to 100 u"));
-    ui.horizontal(|ui| {
-        ui.add(Slider::new(&mut sc.t_max_s, 0.1..=36_000.0).logarithmic(true).text(t("Tracking time (s)")))
-            .on_hover_text(t("Time of the last sample, 0.1 s to 10 h"));
-        if ui.small_button(t("= Tn")).on_hover_text(t("Track over one correlation interval, as in the paper")).clicked()
-        {
-            sc.t_max_s = sc.tn_s;
-        }
-    });
-    ui.horizontal(|ui| {
-        let label = ui.label(t("True start U0 (u)"));
-        ui.add(egui::DragValue::new(&mut sc.u0).speed(0.1).range(-1e6..=1e6))
-            .labelled_by(label.id)
-            .on_hover_text(t("True coordinate at t = 0, −1e6 … 1e6 u"));
-    });
-    ui.horizontal(|ui| {
-        let label = ui.label(t("True rate U̇ (u/s)"));
-        ui.add(egui::DragValue::new(&mut sc.u_dot).speed(0.01).range(-1e4..=1e4))
-            .labelled_by(label.id)
-            .on_hover_text(t("True rate of the coordinate, −1e4 … 1e4 u/s"));
-    });
+    param::number_ui(
+        ui,
+        &ranges::TN_S,
+        t("Tn (s)"),
+        t("SVME correlation interval Tn (the paper takes it equal to the tracking interval)"),
+        &mut sc.tn_s,
+    );
+    param::number_ui(
+        ui,
+        &ranges::SIGMA_AM,
+        t("σ_am (u)"),
+        t("RMS of the SVME amplitude ΔUmax (u: the unit of the coordinate, e.g. m)"),
+        &mut sc.sigma_am,
+    );
+    param::number_ui(ui, &ranges::RATE_HZ, t("Sample rate (Hz)"), t("Measurement (revisit) rate"), &mut sc.rate_hz);
+    param::number_ui(
+        ui,
+        &ranges::SIGMA_N,
+        t("White noise σ_n (u)"),
+        t("RMS of the fast white measurement noise"),
+        &mut sc.sigma_n,
+    );
+    param::number_ui(ui, &ranges::T_MAX_S, t("Tracking time (s)"), t("Time of the last sample"), &mut sc.t_max_s);
+    if ui.small_button(t("= Tn")).on_hover_text(t("Track over one correlation interval, as in the paper")).clicked() {
+        sc.t_max_s = sc.tn_s;
+    }
+    param::number_ui(ui, &ranges::U0, t("True start U0 (u)"), t("True coordinate at t = 0"), &mut sc.u0);
+    param::number_ui(ui, &ranges::U_DOT, t("True rate U̇ (u/s)"), t("True rate of the coordinate"), &mut sc.u_dot);
+}
 
+/// Which estimators are shown, and their settings.
+fn estimators_ui(ui: &mut Ui, st: &mut Settings) {
     ui.separator();
     ui.heading(t("Estimators"));
     for (i, kind) in EstimatorKind::ALL.into_iter().enumerate() {
@@ -105,12 +114,20 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
         });
     }
     let e = &mut st.scenario.estimators;
-    ui.add(Slider::new(&mut e.n_max, 2..=10_000).logarithmic(true).text(t("Memory n_max (samples)")))
-        .on_hover_text(t("Memory-limited filter: gains freeze after this many samples, 2 … 10 000"));
-    ui.add(
-        Slider::new(&mut e.q, 0.0..=100.0).logarithmic(true).smallest_positive(1e-6).text(t("Process noise q (u²/s³)")),
-    )
-    .on_hover_text(t("White-acceleration density of the Kalman, augmented and consider filters, 0 … 100 u²/s³"));
+    param::whole_ui(
+        ui,
+        &ranges::N_MAX,
+        t("Memory n_max (samples)"),
+        t("Memory-limited filter: gains freeze after this many samples"),
+        &mut e.n_max,
+    );
+    param::number_ui(
+        ui,
+        &ranges::Q,
+        t("Process noise q (u²/s³)"),
+        t("White-acceleration density of the Kalman, augmented and consider filters"),
+        &mut e.q,
+    );
     let mut cal_on = e.calibration.is_some();
     if ui
         .checkbox(&mut cal_on, t("Calibration measurements"))
@@ -120,17 +137,35 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
         e.calibration = cal_on.then_some(st.calibration);
     }
     if let Some(cal) = e.calibration.as_mut() {
-        ui.add(Slider::new(&mut cal.rate_hz, 0.001..=10.0).logarithmic(true).text(t("Calibration rate (Hz)")))
-            .on_hover_text(t("0.001 … 10 Hz"));
-        ui.add(Slider::new(&mut cal.sigma, 0.001..=10.0).logarithmic(true).text(t("Calibration noise (u)")))
-            .on_hover_text(t("RMS noise of a calibration measurement, 0.001 … 10 u"));
+        param::number_ui(
+            ui,
+            &ranges::CAL_RATE_HZ,
+            t("Calibration rate (Hz)"),
+            t("Calibration measurement rate"),
+            &mut cal.rate_hz,
+        );
+        param::number_ui(
+            ui,
+            &ranges::CAL_SIGMA,
+            t("Calibration noise (u)"),
+            t("RMS noise of a calibration measurement"),
+            &mut cal.sigma,
+        );
         st.calibration = *cal;
     }
+}
 
+/// The Monte Carlo's runs, seed and highlighted run.
+fn monte_carlo_ui(ui: &mut Ui, st: &mut Settings) {
     ui.separator();
     ui.heading(t("Monte Carlo"));
-    ui.add(Slider::new(&mut st.mc_runs, 0..=10_000).logarithmic(true).text(t("Runs")))
-        .on_hover_text(t("Simulated tracks for the statistics, 0 … 10 000 (large runs go to the background)"));
+    param::whole_ui(
+        ui,
+        &ranges::MC_RUNS,
+        t("Runs"),
+        t("Simulated tracks for the statistics (large runs go to the background)"),
+        &mut st.mc_runs,
+    );
     ui.horizontal(|ui| {
         let label = ui.label(t("Seed"));
         ui.add(egui::DragValue::new(&mut st.scenario.seed))
@@ -143,11 +178,10 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
     });
     ui.horizontal(|ui| {
         let label = ui.label(t("Highlighted run"));
-        ui.add(egui::DragValue::new(&mut st.highlighted_run).range(0..=1_000_000))
+        ui.add(egui::DragValue::new(&mut st.highlighted_run).range(0..=1_000_000).clamp_existing_to_range(false))
             .labelled_by(label.id)
             .on_hover_text(t("Which simulated track the tracks view shows"));
     });
-    actions
 }
 
 /// The English tooltip of an estimator (draw it through `t`).

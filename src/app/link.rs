@@ -7,6 +7,7 @@
 use super::i18n::{Lang, fill, scenario_error};
 use super::settings::{Settings, View};
 use crate::estimate::EstimatorKind;
+use crate::model::ranges::{self, quote};
 use crate::model::{Calibration, SvmeModel};
 
 /// The fragment (without `#`) that reproduces these settings.
@@ -50,11 +51,18 @@ fn num(key: &str, v: &str) -> Result<f64, String> {
     v.parse::<f64>()
         .ok()
         .filter(|x| x.is_finite())
-        .ok_or_else(|| fill("{key} = '{v}' is not a finite number", &[("key", &key), ("v", &v)]))
+        .ok_or_else(|| fill("{key} = '{v}' is not a finite number", &[("key", &quote(key)), ("v", &quote(v))]))
 }
 
 fn whole(key: &str, v: &str) -> Result<u64, String> {
-    v.parse::<u64>().map_err(|_| fill("{key} = '{v}' is not a whole number ≥ 0", &[("key", &key), ("v", &v)]))
+    v.parse::<u64>()
+        .map_err(|_| fill("{key} = '{v}' is not a whole number ≥ 0", &[("key", &quote(key)), ("v", &quote(v))]))
+}
+
+/// A whole number of the range table, parsed as what it is (never through a cast that
+/// wraps on a 32-bit target).
+fn whole_in(range: &ranges::ParamRange, v: &str) -> Result<u64, String> {
+    ranges::parse_whole(range, v).map_err(|e| scenario_error(&e))
 }
 
 /// Settings from a fragment (with or without `#`), checked like a saved scenario.
@@ -65,10 +73,10 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
         let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
         let sc = &mut st.scenario;
         match key {
-            "v1" | "bench" => {}
+            "v1" => {}
             "shape" => {
                 sc.svme = SvmeModel::from_name(value).ok_or_else(|| {
-                    fill("shape = '{value}': one of sine, linear, constant, gauss-markov", &[("value", &value)])
+                    fill("shape = '{value}': one of sine, linear, constant, gauss-markov", &[("value", &quote(value))])
                 })?
             }
             "tn" => sc.tn_s = num(key, value)?,
@@ -79,30 +87,27 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
             "u0" => sc.u0 = num(key, value)?,
             "udot" => sc.u_dot = num(key, value)?,
             "q" => sc.estimators.q = num(key, value)?,
-            "nmax" => sc.estimators.n_max = whole(key, value)? as usize,
+            "nmax" => {
+                let n = whole_in(&ranges::N_MAX, value)?;
+                sc.estimators.n_max = usize::try_from(n).map_err(|_| scenario_error(&ranges::N_MAX.error(n as f64)))?;
+            }
             "seed" => sc.seed = whole(key, value)?,
             "cal" => {
                 let (r, s) = value
                     .split_once(',')
-                    .ok_or_else(|| fill("cal = '{value}': rate,noise (Hz,u)", &[("value", &value)]))?;
+                    .ok_or_else(|| fill("cal = '{value}': rate,noise (Hz,u)", &[("value", &quote(value))]))?;
                 sc.estimators.calibration =
                     Some(Calibration { rate_hz: num("cal rate", r)?, sigma: num("cal noise", s)? });
             }
-            "runs" => {
-                let runs = whole(key, value)?;
-                if runs > 10_000 {
-                    return Err(fill("runs = {runs}: must be between 0 and 10,000", &[("runs", &runs)]));
-                }
-                st.mc_runs = runs as usize;
-            }
-            "run" => st.highlighted_run = whole(key, value)?,
+            "runs" => st.mc_runs = whole_in(&ranges::MC_RUNS, value)? as usize,
+            "run" => st.highlighted_run = whole_in(&ranges::HIGHLIGHTED_RUN, value)?,
             "est" => {
                 let mut enabled = [false; 6];
                 for name in value.split(',').filter(|n| !n.is_empty()) {
                     let kind = EstimatorKind::from_name(name).ok_or_else(|| {
                         fill(
                             "est: unknown estimator '{name}' (ls, recursive, memory, kalman, augmented, consider)",
-                            &[("name", &name)],
+                            &[("name", &quote(name))],
                         )
                     })?;
                     if let Some(i) = EstimatorKind::ALL.iter().position(|&k| k == kind) {
@@ -121,23 +126,23 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                     _ => {
                         return Err(fill(
                             "view = '{value}': tracks, errors, sweep, plan or paper",
-                            &[("value", &value)],
+                            &[("value", &quote(value))],
                         ));
                     }
                 }
             }
             "norm" => st.normalised = value == "1",
             "lang" => {
-                st.lang =
-                    Lang::from_code(value).ok_or_else(|| fill("lang = '{value}': en or uk", &[("value", &value)]))?
+                st.lang = Lang::from_code(value)
+                    .ok_or_else(|| fill("lang = '{value}': en or uk", &[("value", &quote(value))]))?
             }
-            _ => return Err(fill("unknown key '{key}'", &[("key", &key)])),
+            _ => return Err(fill("unknown key '{key}'", &[("key", &quote(key))])),
         }
     }
     if let Some(c) = st.scenario.estimators.calibration {
         st.calibration = c;
     }
-    st.scenario.validate().map_err(|e| scenario_error(&e))?;
+    st.validate().map_err(|e| scenario_error(&e))?;
     Ok(st)
 }
 
@@ -184,11 +189,30 @@ mod tests {
             ("#v1&colour=red", "colour"),
             ("#v1&tn=inf", "tn"),
             ("#v1&lang=fr", "lang"),
+            ("#v1&nmax=4294967298", "n_max"),
+            ("#v1&nmax=4294967297", "n_max"),
+            ("#v1&nmax=1e9", "n_max"),
+            ("#v1&runs=10001", "mc_runs"),
+            ("#benchmark", "benchmark"),
         ] {
             let err = from_fragment(frag).expect_err(frag);
             assert!(err.contains(field), "{frag}: '{err}' should name {field}");
         }
         assert_eq!(from_fragment("").expect("empty is the defaults"), Settings::default());
+        // A long bad value is quoted short, so the notice fits the status bar.
+        let long = format!("#v1&{}=1", "k".repeat(100_000));
+        assert!(from_fragment(&long).expect_err("unknown key").chars().count() < 120);
+    }
+
+    #[test]
+    fn values_valid_anywhere_are_taken_as_they_are() {
+        // Outside the sliders' spans but inside the range table: kept exactly, not clamped.
+        let st = from_fragment("#v1&tn=1e7&tmax=1e7&rate=0.001&sam=1e5&q=1e12&u0=1e12&nmax=1000000000")
+            .expect("valid everywhere");
+        let s = &st.scenario;
+        assert_eq!((s.tn_s, s.t_max_s, s.rate_hz, s.sigma_am, s.u0), (1e7, 1e7, 0.001, 1e5, 1e12));
+        assert_eq!((s.estimators.q, s.estimators.n_max), (1e12, 1_000_000_000));
+        assert_eq!(from_fragment("#v1&tn=0.001&tmax=0.001&rate=1e5").expect("valid").scenario.tn_s, 0.001);
     }
 
     #[test]

@@ -10,13 +10,15 @@ pub mod fonts;
 pub mod i18n;
 pub mod link;
 mod mc;
+pub mod messages;
 pub mod paper_view;
+mod param;
 pub mod plan_view;
 mod presets;
 pub mod results;
 pub mod series;
 pub mod settings;
-mod style;
+pub mod style;
 mod sweep_runner;
 pub mod sweep_view;
 pub mod tour;
@@ -27,15 +29,16 @@ mod web;
 use web_time::Instant;
 
 use self::i18n::{fill, t};
-use self::results::{Results, SYNC_MC_STEPS, capped_runs, compute, live_scenario, mc_steps};
+use self::messages::{Arg, Message};
+use self::results::{McShown, McStatus, Results, capped_runs, compute, live_scenario, sync_monte_carlo};
 use self::series::{ErrorSeries, Scale, TrackSeries};
 use self::settings::{Settings, View};
-use crate::analysis::monte_carlo::{McJob, McResult};
+use crate::analysis::monte_carlo::McJob;
 
 pub use self::presets::PRESETS;
 
 /// Key of the settings in eframe's storage.
-const STORAGE_KEY: &str = "svme-lab-settings";
+pub const STORAGE_KEY: &str = "svme-lab-settings";
 
 /// The app.
 pub struct SvmeApp {
@@ -43,13 +46,15 @@ pub struct SvmeApp {
     pub settings: Settings,
     /// Results of the last computation.
     pub results: Results,
-    /// Monte Carlo results for the current settings (same frame or background).
-    pub mc: Option<Vec<McResult>>,
-    /// Messages for the status bar (exports, loads, errors).
-    pub messages: Vec<String>,
+    /// The Monte Carlo the views show (same frame or background), and whether it is current.
+    pub mc: McShown,
+    /// Messages for the status bar (exports, loads, errors); they age.
+    pub messages: messages::Messages,
     computed_for: Option<Settings>,
     series_for: Option<(Settings, u64)>,
     error_series: ErrorSeries,
+    /// Counts rebuilds of the plotted series: a plot refits when it changes.
+    series_generation: u64,
     track_series: TrackSeries,
     generation: u64,
     runner: mc::McRunner,
@@ -82,11 +87,12 @@ impl SvmeApp {
         let mut app = Self {
             settings,
             results,
-            mc: None,
-            messages: Vec::new(),
+            mc: McShown::default(),
+            messages: messages::Messages::default(),
             computed_for: None,
             series_for: None,
             error_series: ErrorSeries::default(),
+            series_generation: 0,
             track_series: TrackSeries::default(),
             generation: 0,
             runner: mc::McRunner::default(),
@@ -126,8 +132,16 @@ impl SvmeApp {
             None => Settings::default(),
         };
         let mut app = Self::new(settings);
-        app.messages.extend(notice);
+        if let Some(n) = notice {
+            app.messages.push(messages::Message::error("{text}", vec![("text", messages::Arg::Plain(n))]));
+        }
         app
+    }
+
+    /// Says that the settings store exists but could not be read (truncated or garbage):
+    /// the defaults are in use.
+    pub fn notice_unreadable_store(&mut self) {
+        self.messages.push(Message::error("The saved settings could not be read; defaults restored", vec![]));
     }
 
     /// Recomputes when a setting that the results depend on changed.
@@ -135,7 +149,7 @@ impl SvmeApp {
         let key = compute_key(&self.settings);
         if self.computed_for.as_ref() != Some(&key) {
             let (live, _) = live_scenario(&self.settings);
-            if let Err(e) = live.validate() {
+            if let Err(e) = live.validate().and_then(|()| results::check_live(&live)) {
                 // Keep the last good results; say what is wrong.
                 self.invalid = Some(e);
                 return;
@@ -143,33 +157,46 @@ impl SvmeApp {
             self.invalid = None;
             self.results = compute(&self.settings);
             self.generation += 1;
-            self.mc = self.results.mc.clone();
             self.runner.cancel();
-            if self.mc.is_none() && self.settings.mc_runs > 0 && mc_steps(&live, &self.settings) > SYNC_MC_STEPS {
-                let runs = capped_runs(&live, &self.settings);
-                let every = (live.n_samples() / 400).max(1);
-                let jobs: Vec<McJob> = self
-                    .settings
-                    .enabled_kinds()
-                    .into_iter()
-                    .filter_map(|k| McJob::new(&live, k, runs, every).ok())
-                    .collect();
-                self.runner.start(mc::McBatch::new(jobs), self.generation);
-            }
+            self.restart_monte_carlo(&live);
             self.computed_for = Some(key);
         }
         let series_key = (series_key(&self.settings), self.generation);
         if self.series_for.as_ref() != Some(&series_key) {
-            self.error_series = series::error_series(&self.settings, &self.results, self.mc.as_deref());
+            self.error_series = series::error_series(&self.settings, &self.results, &self.mc);
             self.track_series = series::track_series(&self.results);
             self.series_for = Some(series_key);
+            self.series_generation += 1;
+        }
+    }
+
+    /// The Monte Carlo of new settings: in the frame when it is small, else in the
+    /// background, the last complete result staying on screen (marked stale) meanwhile.
+    fn restart_monte_carlo(&mut self, live: &crate::model::Scenario) {
+        if let Some(result) = sync_monte_carlo(live, &self.settings) {
+            self.mc = McShown { result: Some(result), computed_for: Some(live.clone()), status: McStatus::Current };
+            return;
+        }
+        let runs = capped_runs(live, &self.settings);
+        let every = (live.n_samples() / 400).max(1);
+        let jobs: Vec<McJob> = if self.settings.mc_runs == 0 {
+            Vec::new()
+        } else {
+            self.settings.enabled_kinds().into_iter().filter_map(|k| McJob::new(live, k, runs, every).ok()).collect()
+        };
+        if jobs.is_empty() {
+            self.mc = McShown::default();
+        } else {
+            self.runner.start(mc::McBatch::new(jobs), self.generation);
+            self.mc.status = McStatus::Updating;
         }
     }
 
     fn poll_monte_carlo(&mut self, ctx: &egui::Context) {
         if let Some((generation, res)) = self.runner.poll(8.0) {
             if generation == self.generation {
-                self.mc = Some(res);
+                let computed_for = Some(self.results.scenario.clone());
+                self.mc = McShown { result: Some(res), computed_for, status: McStatus::Current };
                 self.series_for = None;
             }
         }
@@ -178,88 +205,136 @@ impl SvmeApp {
         }
     }
 
-    /// The whole UI, inside a root `Ui` (called by eframe, and by the UI tests).
+    /// The whole UI, inside a root `Ui` (called by eframe, and by the UI tests): one update
+    /// step, then the drawing. What the drawing changes takes effect at the next update.
     pub fn ui_root(&mut self, ui: &mut egui::Ui) {
         let now = Instant::now();
-        i18n::set_lang(self.settings.lang);
         let dt_s = self.last_frame.map_or(0.0, |t| now.duration_since(t).as_secs_f64()).min(0.1);
         self.last_frame = Some(now);
-        self.poll_monte_carlo(ui.ctx());
-        self.drain_inbox();
-        #[cfg(not(target_arch = "wasm32"))]
-        self.handle_dropped_files(ui.ctx());
+        self.update(ui.ctx(), dt_s);
+        let before = self.settings.clone();
+        self.draw(ui);
+        if self.settings != before {
+            ui.ctx().request_repaint();
+        }
+        self.publish();
+        self.frame_ms = now.elapsed().as_secs_f64() * 1e3;
+    }
 
+    /// The update step, before any drawing: results, background work, view states.
+    fn update(&mut self, ctx: &egui::Context, dt_s: f64) {
+        i18n::set_lang(self.settings.lang);
+        self.poll_monte_carlo(ctx);
+        self.drain_inbox();
+        let now_s = ctx.input(|i| i.time);
+        if let Some(wait_s) = self.messages.age(now_s, &self.settings.scenario) {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait_s.max(0.05)));
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        self.handle_dropped_files(ctx);
+        self.recompute_if_needed();
+        self.advance_playback(dt_s, ctx);
+        match self.settings.view {
+            View::Sweep => self.sweep.update(&self.settings, ctx),
+            View::Plan => self.plan.update(&self.settings.radar),
+            View::Paper => self.paper.update(&self.settings),
+            View::Tracks | View::Errors => {}
+        }
+        self.tour.publish_target();
+    }
+
+    /// Moves the playing cursor (before drawing, so the field and the readout agree).
+    fn advance_playback(&mut self, dt_s: f64, ctx: &egui::Context) {
+        if !self.playback.playing {
+            return;
+        }
+        let t_end = self.results.track.t_s.last().copied().unwrap_or(0.0);
+        self.settings.cursor_s = (self.settings.cursor_s + dt_s * t_end / 12.0).min(t_end);
+        if self.settings.cursor_s >= t_end {
+            self.playback.playing = false;
+        }
+        ctx.request_repaint();
+    }
+
+    /// The drawing: panels and the current view.
+    fn draw(&mut self, ui: &mut egui::Ui) {
         if self.tour.window_ui(ui.ctx(), &mut self.settings) {
             self.reset_view = true;
         }
-        self.tour.publish_target();
         egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
         egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 let preferences = self.settings.preferences();
+                let view = self.settings.view;
                 let actions = controls::controls_ui(ui, &mut self.settings);
                 if actions.reset || actions.preset.is_some() {
                     self.settings.restore(preferences);
                     self.reset_view = true;
+                    if self.settings.view != view {
+                        self.messages.push(
+                            Message::new(
+                                "The preset switched to the {view} view",
+                                vec![("view", Arg::Key(view_name(self.settings.view)))],
+                            )
+                            .about(&self.settings.scenario),
+                        );
+                    }
                 }
                 ui.separator();
                 self.files_ui(ui);
             });
         });
-        self.recompute_if_needed();
-        if self.settings.view == View::Sweep {
-            self.sweep.update(&self.settings, ui.ctx());
-        }
-        if self.settings.view == View::Plan {
-            self.plan.update(&self.settings.radar);
-        }
-        if self.settings.view == View::Paper {
-            self.paper.update(&self.settings);
-        }
-        let reset_view = std::mem::take(&mut self.reset_view);
-        egui::CentralPanel::default().show(ui, |ui| match self.settings.view {
+        let reset = std::mem::take(&mut self.reset_view);
+        egui::CentralPanel::default().show(ui, |ui| self.view_ui(ui, reset));
+    }
+
+    /// The central view.
+    fn view_ui(&mut self, ui: &mut egui::Ui, reset: bool) {
+        let series_fit = style::Fit::of(self.series_generation, reset);
+        match self.settings.view {
             View::Tracks => tracks_view::tracks_ui(
                 ui,
                 &mut self.settings,
                 &self.results,
                 &self.track_series,
                 &mut self.playback,
-                dt_s,
-                reset_view,
+                series_fit,
             ),
             View::Errors => {
                 let sc = Scale::of(&self.settings, &self.results);
-                errors_view::errors_ui(ui, &mut self.settings, &self.error_series, sc, reset_view);
+                errors_view::errors_ui(ui, &mut self.settings, &self.error_series, sc, series_fit);
             }
             View::Sweep => {
-                if let Some(s) = sweep_view::sweep_ui(ui, &mut self.settings, &mut self.sweep, reset_view) {
+                let fit = style::Fit::of(self.sweep.results_received(), reset);
+                if let Some(s) = sweep_view::sweep_ui(ui, &mut self.settings, &mut self.sweep, fit) {
                     let sw = &self.settings.sweep;
-                    self.messages.push(fill(
+                    let m = Message::new(
                         "Loaded from the sweep: {x} = {x_value}, {y} = {y_value}",
-                        &[
-                            ("x", &t(sw.x.param.label())),
-                            ("x_value", &style::format_value(sw.x.param.get(&s))),
-                            ("y", &t(sw.y.param.label())),
-                            ("y_value", &style::format_value(sw.y.param.get(&s))),
+                        vec![
+                            ("x", Arg::Key(sw.x.param.label())),
+                            ("x_value", Arg::Plain(style::format_value(sw.x.param.get(&s)))),
+                            ("y", Arg::Key(sw.y.param.label())),
+                            ("y_value", Arg::Plain(style::format_value(sw.y.param.get(&s)))),
                         ],
-                    ));
+                    );
+                    self.messages.push(m.about(&s));
                     self.settings.scenario = s;
                 }
             }
-            View::Paper => paper_view::paper_ui(ui, &mut self.settings, &self.paper, reset_view),
+            View::Paper => {
+                let fit = style::Fit::of(self.paper.generation(), reset);
+                paper_view::paper_ui(ui, &mut self.settings, &self.paper, fit);
+            }
             View::Plan => {
-                if let Some(s) = plan_view::plan_ui(ui, &mut self.settings, &mut self.plan, reset_view) {
-                    self.messages.push(t("Opened a radar channel as the scenario (its unit u: m or mrad)").to_owned());
+                let fit = style::Fit::of(self.plan.generation(), reset);
+                if let Some(s) = plan_view::plan_ui(ui, &mut self.settings, &mut self.plan, fit) {
+                    let m = Message::new("Opened a radar channel as the scenario (its unit u: m or mrad)", vec![]);
+                    self.messages.push(m.about(&s));
                     self.settings.scenario = s;
-                    self.reset_view = true;
                 }
             }
-        });
-        // Display options changed in the view take effect next frame.
-        self.recompute_if_needed();
-        self.publish();
-        self.frame_ms = now.elapsed().as_secs_f64() * 1e3;
+        }
     }
 
     /// Keeps the page's URL fragment and title in step with the settings (browser only).
@@ -313,7 +388,7 @@ impl SvmeApp {
             #[cfg(target_arch = "wasm32")]
             if ui.button(t("Copy link")).on_hover_text(t("A link that opens exactly this scenario")).clicked() {
                 ui.ctx().copy_text(web::href());
-                self.messages.push(t("Link copied").to_owned());
+                self.messages.push(Message::new("Link copied", vec![]));
             }
             ui.separator();
             egui::ComboBox::from_id_salt("language")
@@ -353,11 +428,19 @@ impl SvmeApp {
                 );
                 if ui.button(t("Cancel")).clicked() {
                     self.runner.cancel();
-                    self.messages.push(t("Monte Carlo cancelled").to_owned());
+                    if self.mc.result.is_some() {
+                        self.mc.status = McStatus::Cancelled;
+                        self.series_for = None;
+                    }
+                    self.messages.push(Message::new("Monte Carlo cancelled", vec![]).about(&self.settings.scenario));
                 }
-            } else if let Some(mc) = &self.mc {
+            } else if let Some(mc) = &self.mc.result {
                 ui.separator();
                 ui.label(fill("Monte Carlo: {n} runs", &[("n", &mc.first().map_or(0, |m| m.runs))]));
+            }
+            if let Some(age) = self.mc_age() {
+                ui.separator();
+                ui.colored_label(ui.visuals().warn_fg_color, age);
             }
             if let Some(e) = &self.invalid {
                 ui.separator();
@@ -369,7 +452,11 @@ impl SvmeApp {
             }
             if let Some(m) = self.messages.last() {
                 ui.separator();
-                ui.label(m);
+                if m.is_error {
+                    ui.colored_label(ui.visuals().error_fg_color, m.text());
+                } else {
+                    ui.label(m.text());
+                }
             }
         });
     }
@@ -389,11 +476,16 @@ impl SvmeApp {
                     .clicked()
                 {
                     let dir = std::path::PathBuf::from(&self.settings.export_dir);
-                    let msg = match export::write_curves(&dir, &self.results, self.mc.as_deref()) {
-                        Ok(files) => {
-                            fill("Wrote {n} CSV files to {dir}", &[("n", &files.len()), ("dir", &dir.display())])
-                        }
-                        Err(e) => fill("Export failed: {e}", &[("e", &e)]),
+                    let mc = if self.mc.is_stale() { None } else { self.mc.result.as_deref() };
+                    let msg = match export::write_curves(&dir, &self.results, mc) {
+                        Ok(files) => Message::new(
+                            "Wrote {n} CSV files to {dir}",
+                            vec![
+                                ("n", Arg::Plain(files.len().to_string())),
+                                ("dir", Arg::Plain(dir.display().to_string())),
+                            ],
+                        ),
+                        Err(e) => Message::error("Export failed: {e}", vec![("e", Arg::Plain(e.to_string()))]),
                     };
                     self.messages.push(msg);
                 }
@@ -425,8 +517,8 @@ impl SvmeApp {
                 if ui.button(t("Save scenario")).clicked() {
                     let path = std::path::PathBuf::from(&self.scenario_path);
                     let msg = match export::write_scenario(&path, &self.settings.scenario) {
-                        Ok(()) => fill("Saved {path}", &[("path", &path.display())]),
-                        Err(e) => fill("Save failed: {e}", &[("e", &e)]),
+                        Ok(()) => Message::new("Saved {path}", vec![("path", Arg::Plain(path.display().to_string()))]),
+                        Err(e) => Message::error("Save failed: {e}", vec![("e", Arg::Plain(e.to_string()))]),
                     };
                     self.messages.push(msg);
                 }
@@ -447,9 +539,10 @@ impl SvmeApp {
             Ok(s) => {
                 self.settings.scenario = s;
                 self.reset_view = true;
-                self.messages.push(fill("Opened {path}", &[("path", &path.display())]));
+                self.messages
+                    .push(Message::new("Opened {path}", vec![("path", Arg::Plain(path.display().to_string()))]));
             }
-            Err(e) => self.messages.push(fill("Not loaded: {e}", &[("e", &e)])),
+            Err(e) => self.messages.push(Message::error("Not loaded: {e}", vec![("e", Arg::Plain(e.to_string()))])),
         }
     }
 
@@ -463,11 +556,43 @@ impl SvmeApp {
         }
     }
 
+    /// What the status bar says of a Monte Carlo result that is not of the current settings.
+    fn mc_age(&self) -> Option<String> {
+        if !self.mc.is_stale() {
+            return None;
+        }
+        let changed = match &self.mc.computed_for {
+            Some(old) => results::changed_fields(old, &self.results.scenario),
+            None => Vec::new(),
+        };
+        let changed: Vec<&str> = changed.into_iter().map(t).collect();
+        let what = if changed.is_empty() { t("earlier settings").to_owned() } else { changed.join(", ") };
+        Some(match self.mc.status {
+            McStatus::Cancelled => {
+                fill("Monte Carlo cancelled: the faded points are of before the change of {what}", &[("what", &what)])
+            }
+            _ => fill("Monte Carlo updating…: the faded points are of before the change of {what}", &[("what", &what)]),
+        })
+    }
+
     /// Messages from work finished elsewhere (the screenshot callback).
     fn drain_inbox(&mut self) {
         if let Ok(mut m) = self.inbox.lock() {
-            self.messages.append(&mut m);
+            for text in m.drain(..) {
+                self.messages.push_text(text);
+            }
         }
+    }
+}
+
+/// The English name of a view's tab (drawn through `t`).
+fn view_name(view: View) -> &'static str {
+    match view {
+        View::Tracks => "Tracks",
+        View::Errors => "Error components",
+        View::Sweep => "Sweep",
+        View::Plan => "Radar plan",
+        View::Paper => "Paper",
     }
 }
 
@@ -484,7 +609,7 @@ fn compute_key(s: &Settings) -> Settings {
 
 /// The settings that the plotted series depend on (besides the results).
 fn series_key(s: &Settings) -> Settings {
-    Settings { normalised: s.normalised, ..compute_key(s) }
+    Settings { normalised: s.normalised, lang: s.lang, ..compute_key(s) }
 }
 
 impl eframe::App for SvmeApp {

@@ -110,6 +110,8 @@ pub struct PaperState {
     fig3: Fig3,
     /// Why the current settings give no figure (the last good one stays).
     problem: Option<ScenarioError>,
+    /// Counts new figures: the plot refits when it changes.
+    generation: u64,
 }
 
 impl PaperState {
@@ -125,9 +127,15 @@ impl PaperState {
             Ok(()) => {
                 self.problem = None;
                 self.fig3 = Fig3::compute(&s);
+                self.generation += 1;
             }
             Err(e) => self.problem = Some(e),
         }
+    }
+
+    /// Counts the figures computed (the plot refits when it changes).
+    pub fn generation(&self) -> u64 {
+        self.generation
     }
 
     /// The current figure.
@@ -137,7 +145,7 @@ impl PaperState {
 }
 
 /// Draws the view.
-pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, reset_view: bool) {
+pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, fit: style::Fit) {
     ui.horizontal(|ui| {
         ui.selectable_value(&mut settings.paper_page, PaperPage::Equations, t("Equations and errata"))
             .on_hover_text(t("Equations 1–13 and the ψn lines: as printed, as corrected, what was wrong"));
@@ -159,7 +167,7 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, reset_
                     ),
                 );
             }
-            figure_ui(ui, &state.fig3, reset_view);
+            figure_ui(ui, &state.fig3, fit);
         }
     }
 }
@@ -249,7 +257,7 @@ fn formula(runs: &[Run], col: Color32, changed_col: Color32) -> LayoutJob {
 const CURVE_NAMES: [&str; 3] =
     ["1: rate error ΔU̇₀/ΔUₘₐₓ (1/s)", "2: current coordinate ΔÛₙ/ΔUₘₐₓ", "3: mixed moment 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/s)"];
 
-fn figure_ui(ui: &mut Ui, fig: &Fig3, reset_view: bool) {
+fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit) {
     let Some(s) = &fig.scenario else {
         ui.label(t("Fig. 3 needs a valid scenario: at least two samples within one Tn."));
         return;
@@ -264,7 +272,7 @@ fn figure_ui(ui: &mut Ui, fig: &Fig3, reset_view: bool) {
     let plot_h = (avail.y * 0.5).clamp(160.0, 420.0);
     let x_label = t("t / Tn");
     let y_label = t("per unit ΔUmax (curves 1 and 3: 1/s)");
-    let mut plot = Plot::new("fig3")
+    let mut plot = style::linear_grids(Plot::new("fig3"))
         .height(plot_h)
         .legend(style::legend(Corner::RightTop))
         .x_axis_label(x_label)
@@ -273,9 +281,7 @@ fn figure_ui(ui: &mut Ui, fig: &Fig3, reset_view: bool) {
             let (name, p) = style::hovered(h);
             Some(format!("{name}\nt / Tn = {:.4}\n{:.5}", p.x, p.y))
         });
-    if reset_view {
-        plot = plot.reset();
-    }
+    plot = fit.apply(ui, "fig3", plot);
     let ink = style::ink(ui.visuals().dark_mode);
     let shown = plot.show(ui, |pu| {
         for ((name, col), (discrete, continuous)) in

@@ -43,6 +43,8 @@ pub struct PlanState {
     capped: Option<(usize, usize)>,
     /// The plan's plot points.
     series: PlanSeries,
+    /// Counts new plans: the plots refit when it changes.
+    generation: u64,
 }
 
 /// The ellipses of the zoom, in drawing order: (legend name, which covariance, k σ).
@@ -108,6 +110,11 @@ impl PlanSeries {
 }
 
 impl PlanState {
+    /// Counts the plans computed (the plots refit when it changes).
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
     /// Recomputes when the radar settings changed; an invalid scenario keeps the last plan.
     pub fn update(&mut self, rs: &RadarSettings) {
         if self.computed_for.as_ref() == Some(rs) {
@@ -130,6 +137,7 @@ impl PlanState {
         let p = plan(&rs.scenario, &kinds, rs.ellipse_kind, rs.cursor_s, FADED, runs);
         self.scatter_stats = sample_cov(&p.scatter);
         self.series = PlanSeries::of(&p);
+        self.generation += 1;
         self.plan = Some(p);
     }
 
@@ -244,7 +252,7 @@ fn sample_cov(pts: &[[f64; 2]]) -> Option<([f64; 2], Sym2)> {
 }
 
 /// Draws the view; returns a scenario to open in the error view (a channel's).
-pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, reset_view: bool) -> Option<Scenario> {
+pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, fit: style::Fit) -> Option<Scenario> {
     controls_ui(ui, &mut settings.radar);
     let mut open = None;
     ui.horizontal_wrapped(|ui| {
@@ -324,10 +332,15 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
     let h = (avail.y - 8.0).max(240.0);
     let dark = ui.visuals().dark_mode;
     ui.horizontal(|ui| {
-        let mut overview = Plot::new("plan-overview")
+        // The track, not the empty space between it and a distant radar.
+        let [x0, x1, y0, y1] =
+            bounds_of(ser.truth.iter().chain(&ser.plots).chain(ser.tracks.iter().flat_map(|(_, t)| t)));
+        let mut overview = style::linear_grids(Plot::new("plan-overview"))
             .width(w)
             .height(h)
             .data_aspect(1.0)
+            .default_x_bounds(x0, x1)
+            .default_y_bounds(y0, y1)
             .legend(style::legend(Corner::LeftTop))
             .x_axis_label(t("east (km)"))
             .y_axis_label(t("north (km)"))
@@ -338,9 +351,7 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
                     &[("name", &name), ("x", &format!("{:.3}", p.x)), ("y", &format!("{:.3}", p.y))],
                 ))
             });
-        if reset_view {
-            overview = overview.reset();
-        }
+        overview = fit.apply(ui, "plan-overview", overview);
         overview.show(ui, |pu| {
             pu.add(
                 Points::new(t("radar"), vec![[0.0, 0.0]])
@@ -368,15 +379,17 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
             );
         });
         let (sx, sy, _) = sd(&e.total);
-        let half = 3.0 * sx.max(sy).max(1e-3);
-        let mut zoom = Plot::new("plan-zoom")
+        // Around the ellipses, and wide enough that the truth (off the centre by the
+        // dynamic error) is always inside.
+        let truth_off = ser.truth_from_centre.first().map_or(0.0, |p| p.x.abs().max(p.y.abs()));
+        let half = (3.0 * sx.max(sy)).max(1.15 * truth_off).max(1e-3);
+        let mut zoom = style::linear_grids(Plot::new("plan-zoom"))
             .width(w)
             .height(h)
             .data_aspect(1.0)
             .legend(style::legend(Corner::LeftTop))
             .x_axis_label(t("east − centre (m)"))
             .y_axis_label(t("north − centre (m)"))
-            // Around the ellipses; the truth may lie outside (the dynamic error, in the readout).
             .default_x_bounds(-half, half)
             .default_y_bounds(-half, half)
             .label_formatter(|h| {
@@ -386,9 +399,7 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
                     &[("name", &name), ("x", &format!("{:.2}", p.x)), ("y", &format!("{:.2}", p.y))],
                 ))
             });
-        if reset_view {
-            zoom = zoom.reset();
-        }
+        zoom = fit.apply(ui, "plan-zoom", zoom);
         zoom.show(ui, |pu| {
             pu.add(
                 Points::new(t("Monte Carlo estimates"), PlotPoints::Borrowed(&ser.scatter))
@@ -415,4 +426,17 @@ pub fn plan_ui(ui: &mut Ui, settings: &mut Settings, state: &mut PlanState, rese
         });
     });
     None
+}
+
+/// `[x_min, x_max, y_min, y_max]` of the points with an 8 % margin (a unit square if none).
+fn bounds_of<'a>(points: impl Iterator<Item = &'a PlotPoint>) -> [f64; 4] {
+    let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    for p in points.filter(|p| p.x.is_finite() && p.y.is_finite()) {
+        b = [b[0].min(p.x), b[1].max(p.x), b[2].min(p.y), b[3].max(p.y)];
+    }
+    if !b.iter().all(|v| v.is_finite()) {
+        return [-1.0, 1.0, -1.0, 1.0];
+    }
+    let m = 0.08 * (b[1] - b[0]).max(b[3] - b[2]).max(1e-3);
+    [b[0] - m, b[1] + m, b[2] - m, b[3] + m]
 }

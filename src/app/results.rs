@@ -48,8 +48,6 @@ pub struct Results {
     pub estimates: Vec<TrackEstimates>,
     /// Faded Monte Carlo tracks: position estimates of each enabled estimator.
     pub faded: Vec<Vec<TrackEstimates>>,
-    /// Monte Carlo results computed in the same frame (small runs), else `None`.
-    pub mc: Option<Vec<McResult>>,
     /// Time the computation took, ms.
     pub compute_ms: f64,
     /// Caps applied, for the status bar.
@@ -139,6 +137,21 @@ pub fn live_scenario(settings: &Settings) -> (Scenario, Option<Notice>) {
     (s, None)
 }
 
+/// Refuses what the live views cannot compute within a frame and that lowering the rate
+/// does not fix: more than [`LIVE_MAX_SAMPLES`] calibration measurements.
+pub fn check_live(s: &Scenario) -> Result<(), crate::model::ScenarioError> {
+    if let Some(cal) = s.estimators.calibration {
+        if cal.rate_hz * s.t_max_s > LIVE_MAX_SAMPLES as f64 {
+            return Err(crate::model::ScenarioError {
+                field: "calibration.rate_hz",
+                value: crate::model::ranges::short_number(cal.rate_hz),
+                range: "calibration.rate_hz × t_max_s must be at most 100,000 measurements in the live views (the CLI computes more)",
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Runs an estimator (its gains computed once: `design`, `None` for the fixed sample) on one track.
 pub fn estimate_track(kind: EstimatorKind, design: Option<&FilterDesign>, tr: &Track) -> TrackEstimates {
     let values = match design {
@@ -193,22 +206,6 @@ pub fn compute(settings: &Settings) -> Results {
         })
         .collect();
     let steps = mc_steps(&s, settings);
-    let mc = if settings.mc_runs > 0 && steps <= SYNC_MC_STEPS {
-        let every = (s.n_samples() / 400).max(1);
-        let res: Option<Vec<McResult>> = kinds
-            .iter()
-            .map(|&k| crate::analysis::monte_carlo::McJob::new(&s, k, settings.mc_runs, every).ok())
-            .map(|job| {
-                job.map(|mut j| {
-                    j.step(usize::MAX);
-                    j.result()
-                })
-            })
-            .collect();
-        res
-    } else {
-        None
-    };
     if steps > APP_MAX_MC_STEPS {
         notices.push(Notice::McCapped {
             runs: settings.mc_runs,
@@ -225,10 +222,78 @@ pub fn compute(settings: &Settings) -> Results {
         track,
         estimates,
         faded,
-        mc,
         compute_ms: start.elapsed().as_secs_f64() * 1e3,
         notices,
     }
+}
+
+/// The Monte Carlo of the enabled estimators when it is small enough for the frame
+/// ([`SYNC_MC_STEPS`]), else `None` (it goes to the background).
+pub fn sync_monte_carlo(s: &Scenario, settings: &Settings) -> Option<Vec<McResult>> {
+    if settings.mc_runs == 0 || mc_steps(s, settings) > SYNC_MC_STEPS {
+        return None;
+    }
+    let every = (s.n_samples() / 400).max(1);
+    settings
+        .enabled_kinds()
+        .into_iter()
+        .map(|k| {
+            let mut job = crate::analysis::monte_carlo::McJob::new(s, k, settings.mc_runs, every).ok()?;
+            job.step(usize::MAX);
+            Some(job.result())
+        })
+        .collect()
+}
+
+/// The Monte Carlo the views show, and whether it belongs to the current settings.
+#[derive(Clone, Debug, Default)]
+pub struct McShown {
+    /// The last complete result (of these settings or, when stale, of earlier ones).
+    pub result: Option<Vec<McResult>>,
+    /// The scenario the result was computed for.
+    pub computed_for: Option<Scenario>,
+    /// What is happening to it.
+    pub status: McStatus,
+}
+
+/// The state of the Monte Carlo the views show.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum McStatus {
+    /// The result belongs to the current settings (or there is none to show).
+    #[default]
+    Current,
+    /// A new run is under way; the result shown is of earlier settings.
+    Updating,
+    /// The new run was cancelled; the result shown is of earlier settings.
+    Cancelled,
+}
+
+impl McShown {
+    /// Whether the result shown is of earlier settings.
+    pub fn is_stale(&self) -> bool {
+        self.result.is_some() && self.status != McStatus::Current
+    }
+}
+
+/// The fields (by their labels) in which two scenarios differ: the "age" of a stale result.
+pub fn changed_fields(old: &Scenario, new: &Scenario) -> Vec<&'static str> {
+    let (a, b) = (&old.estimators, &new.estimators);
+    [
+        (old.svme != new.svme, "SVME model"),
+        (old.tn_s != new.tn_s, "Tn"),
+        (old.sigma_am != new.sigma_am, "σ_am"),
+        (old.rate_hz != new.rate_hz, "rate"),
+        (old.sigma_n != new.sigma_n, "σ_n"),
+        (old.t_max_s != new.t_max_s, "tracking time"),
+        (old.u0 != new.u0 || old.u_dot != new.u_dot, "true track"),
+        (a.n_max != b.n_max, "n_max"),
+        (a.q != b.q, "q"),
+        (a.calibration != b.calibration, "calibration"),
+        (old.seed != new.seed, "seed"),
+    ]
+    .into_iter()
+    .filter_map(|(differs, name)| differs.then_some(name))
+    .collect()
 }
 
 /// Runs the app will actually do: the setting, capped by [`APP_MAX_MC_STEPS`].

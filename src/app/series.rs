@@ -3,10 +3,9 @@
 
 use egui_plot::PlotPoint;
 
-use super::results::Results;
+use super::results::{McShown, Results};
 use super::settings::Settings;
 use crate::analysis::exact::CurvePoint;
-use crate::analysis::monte_carlo::McResult;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 
@@ -40,6 +39,9 @@ pub struct EstimatorSeries {
     pub vel: Components,
     /// Cross term (position at epoch 0 × velocity).
     pub cross: Components,
+    /// An earlier estimator whose curves this one's coincide with (to rounding): drawn
+    /// with markers on top and named "A = B" in the legend.
+    pub same_as: Option<EstimatorKind>,
 }
 
 /// Monte Carlo overlay of one estimator.
@@ -111,6 +113,9 @@ pub struct ErrorSeries {
     pub paper: [Vec<PlotPoint>; 4],
     /// Monte Carlo overlays.
     pub mc: Vec<McSeries>,
+    /// The Monte Carlo overlays are of earlier settings (a new run is under way or was
+    /// cancelled): drawn faded.
+    pub mc_stale: bool,
 }
 
 fn stride(n: usize) -> usize {
@@ -160,6 +165,27 @@ fn components(
     c
 }
 
+/// Whether two estimators' curves agree to rounding at every sample (relative 1e-7 of the
+/// largest value of each quantity): then one hides the other on screen.
+fn coincide(a: &[CurvePoint], b: &[CurvePoint]) -> bool {
+    if a.len() != b.len() || a.is_empty() {
+        return false;
+    }
+    let of = |p: &CurvePoint| {
+        let t = p.total_psin();
+        [p.en, p.v, p.e0, t.p11, t.p22, p.noise_psin.p11]
+    };
+    let mut scale = [0.0f64; 6];
+    for p in a {
+        for (s, v) in scale.iter_mut().zip(of(p)) {
+            *s = s.max(v.abs());
+        }
+    }
+    a.iter().zip(b).all(|(p, q)| {
+        of(p).iter().zip(of(q)).zip(scale).all(|((x, y), s)| (x - y).abs() <= 1e-7 * s + f64::MIN_POSITIVE)
+    })
+}
+
 /// `[min, max]` of the finite y values at x ≥ `x_from` (empty: `[+∞, −∞]`).
 pub fn range_after(points: &[PlotPoint], x_from: f64) -> [f64; 2] {
     points
@@ -169,7 +195,7 @@ pub fn range_after(points: &[PlotPoint], x_from: f64) -> [f64; 2] {
 }
 
 /// Builds the error view's series.
-pub fn error_series(settings: &Settings, results: &Results, mc: Option<&[McResult]>) -> ErrorSeries {
+pub fn error_series(settings: &Settings, results: &Results, mc: &McShown) -> ErrorSeries {
     let sc = Scale::of(settings, results);
     let s = &results.scenario;
     let sig = s.sigma_am;
@@ -184,9 +210,17 @@ pub fn error_series(settings: &Settings, results: &Results, mc: Option<&[McResul
                 posn: components(pts, sc, sig, |p| (p.en, p.svme_psin, p.noise_psin, 0)),
                 vel: components(pts, sc, sig, |p| (p.v, p.svme_psin, p.noise_psin, 1)),
                 cross: components(pts, sc, sig, |p| (0.0, p.svme_psi0, p.noise_psi0(), 2)),
+                same_as: None,
             }
         })
-        .collect();
+        .collect::<Vec<_>>();
+    let mut estimators = estimators;
+    for j in 1..results.curves.len() {
+        let same = (0..j).find(|&i| coincide(&results.curves[i].points, &results.curves[j].points));
+        if let (Some(i), Some(e)) = (same, estimators.get_mut(j)) {
+            e.same_as = Some(results.curves[i].kind);
+        }
+    }
     let mut paper: [Vec<PlotPoint>; 4] = Default::default();
     for &(t, cf) in &results.closed {
         let x = t / sc.t;
@@ -200,7 +234,10 @@ pub fn error_series(settings: &Settings, results: &Results, mc: Option<&[McResul
         paper[2].push(PlotPoint::new(x, v));
         paper[3].push(PlotPoint::new(x, cf.psi0.p12 * sig * sig * sc.cross));
     }
+    let mc_stale = mc.is_stale();
     let mc = mc
+        .result
+        .as_deref()
         .unwrap_or_default()
         .iter()
         .map(|r| {
@@ -223,7 +260,7 @@ pub fn error_series(settings: &Settings, results: &Results, mc: Option<&[McResul
             m
         })
         .collect();
-    ErrorSeries { estimators, paper, mc }
+    ErrorSeries { estimators, paper, mc, mc_stale }
 }
 
 /// Series of the tracks view.

@@ -4,9 +4,9 @@ use serde::{Deserialize, Serialize};
 
 use super::i18n::Lang;
 use super::paper_view::PaperPage;
-use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam};
+use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam, SweepSpec};
 use crate::estimate::EstimatorKind;
-use crate::model::{Calibration, Scenario};
+use crate::model::{Calibration, Scenario, ScenarioError, ranges};
 use crate::radar::RadarScenario;
 
 /// Which view fills the central area.
@@ -23,6 +23,9 @@ pub enum View {
     /// The paper: equations printed and corrected, Fig. 3 and the conclusion computed live.
     Paper,
 }
+
+/// Most Monte Carlo runs of the plan view's scatter.
+pub const RADAR_MAX_RUNS: usize = 5000;
 
 /// What the plan view shows.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -103,6 +106,8 @@ pub struct Settings {
     pub show_total: bool,
     /// Show the paper's continuous curve.
     pub show_paper: bool,
+    /// Estimators hidden in the error view (by a click on the legend).
+    pub hidden: Vec<EstimatorKind>,
     /// Time cursor of the tracks view, s.
     pub cursor_s: f64,
     /// Folder that exports are written to (desktop).
@@ -131,6 +136,7 @@ impl Default for Settings {
             show_noise: true,
             show_total: true,
             show_paper: true,
+            hidden: Vec::new(),
             cursor_s: 30.0,
             export_dir: ".".to_owned(),
             sweep: SweepSettings::default(),
@@ -173,11 +179,61 @@ impl Settings {
         EstimatorKind::ALL.iter().position(|&k| k == kind).and_then(|i| self.enabled.get(i).copied()).unwrap_or(false)
     }
 
-    /// Parses saved settings and checks the scenario in them.
+    /// Checks every field against the range table ([`crate::model::ranges`]) and the
+    /// radar's and the sweep's own checks: what a store or a link holds is taken as it is
+    /// or refused by name, never clamped.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        self.scenario.validate()?;
+        ranges::CAL_RATE_HZ.check(self.calibration.rate_hz)?;
+        ranges::CAL_SIGMA.check(self.calibration.sigma)?;
+        ranges::MC_RUNS.check(self.mc_runs as f64)?;
+        ranges::HIGHLIGHTED_RUN.check(self.highlighted_run as f64)?;
+        if !(self.cursor_s.is_finite() && self.cursor_s >= 0.0) {
+            return Err(ScenarioError {
+                field: "cursor_s",
+                value: ranges::short_number(self.cursor_s),
+                range: "must be ≥ 0 s",
+            });
+        }
+        let r = &self.radar;
+        r.scenario.validate()?;
+        if !(r.cursor_s.is_finite() && r.cursor_s > 0.0 && r.cursor_s <= r.scenario.t_max_s) {
+            return Err(ScenarioError {
+                field: "radar.cursor_s",
+                value: ranges::short_number(r.cursor_s),
+                range: "must be > 0 s and ≤ the radar's tracking time",
+            });
+        }
+        if r.runs > RADAR_MAX_RUNS {
+            return Err(ScenarioError {
+                field: "radar.runs",
+                value: r.runs.to_string(),
+                range: "must be a whole number between 0 and 5,000",
+            });
+        }
+        let spec = SweepSpec {
+            base: self.scenario.clone(),
+            x: self.sweep.x,
+            y: self.sweep.y,
+            metric: self.sweep.metric,
+            estimator: self.sweep.estimator,
+            t_max_follows_tn: false,
+        };
+        if let Err(e) = spec.check_grid() {
+            return Err(ScenarioError {
+                field: "sweep",
+                value: e.to_string(),
+                range: "must be a valid sweep (axes, points)",
+            });
+        }
+        Ok(())
+    }
+
+    /// Parses saved settings and checks every field in them ([`Self::validate`]).
     pub fn from_json(text: &str) -> Result<Self, String> {
         let de = &mut serde_json::Deserializer::from_str(text);
         let s: Self = serde_path_to_error::deserialize(de).map_err(|e| format!("{}: {}", e.path(), e.inner()))?;
-        s.scenario.validate().map_err(|e| e.to_string())?;
+        s.validate().map_err(|e| super::i18n::scenario_error(&e))?;
         Ok(s)
     }
 

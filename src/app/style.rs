@@ -101,3 +101,145 @@ pub fn log_grid(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     }
     marks
 }
+
+/// The egui id of a plot drawn through [`Fit::apply`] (e.g. `"nees"`, `"sweep-map"`).
+pub fn plot_id_of(plot_id: impl std::hash::Hash + std::fmt::Debug) -> egui::Id {
+    egui::Id::unique(("svme-plot", plot_id))
+}
+
+/// When a plot refits its data: after the data it shows changed (a new `generation`), or on
+/// "Reset view". Between data changes the user's zoom and pan stay.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Fit {
+    /// Changes whenever the view's plotted data (or the language of its labels) changes.
+    pub generation: u64,
+    /// "Reset view" was pressed.
+    pub reset: bool,
+}
+
+impl Fit {
+    /// The plot, told to refit when its data changed since it was last drawn.
+    pub fn apply<'a>(
+        self,
+        ui: &egui::Ui,
+        plot_id: impl std::hash::Hash + std::fmt::Debug,
+        plot: egui_plot::Plot<'a>,
+    ) -> egui_plot::Plot<'a> {
+        // A stable id, so that tests (and the fit memory) find the plot wherever it is drawn.
+        let id = plot_id_of(plot_id);
+        let plot = plot.id(id);
+        let key = id.with("fit");
+        let last = ui.data(|d| d.get_temp::<u64>(key));
+        ui.data_mut(|d| d.insert_temp(key, self.generation));
+        if self.reset || last != Some(self.generation) { plot.reset() } else { plot }
+    }
+
+    /// This fit for a view whose data changed `generation` times, in the current language.
+    pub fn of(generation: u64, reset: bool) -> Self {
+        // The language changes the labels' widths: refit then too.
+        let lang = super::i18n::lang() as u64;
+        Self { generation: generation.wrapping_mul(2).wrapping_add(lang), reset }
+    }
+}
+
+/// The 1-2-5 value at or below `v` (> 0).
+fn nice_floor(v: f64) -> f64 {
+    let p = 10f64.powf(v.log10().floor());
+    let m = v / p;
+    p * if m >= 5.0 {
+        5.0
+    } else if m >= 2.0 {
+        2.0
+    } else {
+        1.0
+    }
+}
+
+/// The 1-2-5 value at or above `v` (> 0).
+fn nice_ceil(v: f64) -> f64 {
+    let p = 10f64.powf(v.log10().floor());
+    let m = v / p;
+    p * if m <= 1.0 {
+        1.0
+    } else if m <= 2.0 {
+        2.0
+    } else if m <= 5.0 {
+        5.0
+    } else {
+        10.0
+    }
+}
+
+/// Grid marks of a linear axis on a 1-2-5 sequence, with at least three labelled ticks
+/// wherever the axis is long enough for them. egui_plot labels a mark only when its step
+/// spans more than its label spacing (60 px across, 20 px up), so `label_px` is a little
+/// more than that: 62 for an x axis, 22 for a y axis.
+pub fn nice_grid(label_px: f64) -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+    move |input: egui_plot::GridInput| {
+        let (a, b) = input.bounds;
+        let span = b - a;
+        // egui_plot's base step is the value spanned by its 8 px minimum grid spacing.
+        let per_px = input.base_step_size / 8.0;
+        if !(span.is_finite() && span > 0.0 && per_px.is_finite() && per_px > 0.0) {
+            return Vec::new();
+        }
+        let ticks = |step: f64| (b / step).floor() - (a / step).ceil() + 1.0;
+        // The largest 1-2-5 step with three ticks in range, if its labels fit; else the
+        // smallest whose labels fit (a very short axis).
+        let fits = label_px * per_px;
+        let mut label = nice_floor(span / 2.0);
+        while ticks(label) < 3.0 {
+            label = nice_floor(label * 0.99);
+        }
+        if label < fits {
+            label = nice_ceil(fits);
+        }
+        let minor = label / if (label / nice_floor(label) - 2.0).abs() < 1e-9 { 4.0 } else { 5.0 };
+        let first = (a / minor).ceil() as i64;
+        let last = (b / minor).floor() as i64;
+        if last - first > 2000 {
+            return Vec::new();
+        }
+        (first..=last)
+            .map(|k| {
+                let value = k as f64 * minor;
+                let on_label = ((value / label).round() * label - value).abs() <= 1e-9 * label;
+                let on_major =
+                    on_label && ((value / (label * 10.0)).round() * label * 10.0 - value).abs() <= 1e-9 * label;
+                let step_size = if on_major {
+                    label * 10.0
+                } else if on_label {
+                    label
+                } else {
+                    minor
+                };
+                // Snap to the step so that labels read 0.3, not 0.30000000000000004.
+                egui_plot::GridMark { value: (value / minor).round() * minor, step_size }
+            })
+            .collect()
+    }
+}
+
+/// A plot with 1-2-5 grids on both (linear) axes.
+pub fn linear_grids(plot: egui_plot::Plot<'_>) -> egui_plot::Plot<'_> {
+    plot.x_grid_spacer(nice_grid(62.0)).y_grid_spacer(nice_grid(22.0))
+}
+
+/// A short sample of a line pattern, for a legend drawn outside a plot.
+pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: Color32) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(30.0, 14.0), egui::Sense::hover());
+    let y = rect.center().y;
+    let (a, b) = (egui::pos2(rect.left(), y), egui::pos2(rect.right(), y));
+    let stroke = egui::Stroke::new(2.0, colour);
+    match pattern {
+        egui_plot::LineStyle::Solid => {
+            ui.painter().line_segment([a, b], stroke);
+        }
+        egui_plot::LineStyle::Dashed { length } => {
+            ui.painter().extend(egui::Shape::dashed_line(&[a, b], stroke, length, length * 0.6));
+        }
+        egui_plot::LineStyle::Dotted { spacing } => {
+            ui.painter().extend(egui::Shape::dotted_line(&[a, b], colour, spacing.max(3.0), 1.2));
+        }
+    }
+}

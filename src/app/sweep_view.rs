@@ -3,7 +3,7 @@
 //! marked, a hover readout, and a click that loads a grid point into the other views.
 
 use egui::{Color32, ComboBox, DragValue, Ui};
-use egui_plot::{Corner, HLine, Heatmap, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points};
+use egui_plot::{HLine, Heatmap, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points};
 
 use super::i18n::{fill, scenario_error, t};
 use super::settings::{Settings, SweepSettings};
@@ -36,6 +36,8 @@ pub struct SweepState {
     result_generation: u64,
     compute_ms: f64,
     started_at: Option<web_time::Instant>,
+    /// The last sweep started was cancelled: the map is of the one before.
+    cancelled: bool,
 }
 
 /// The last result in plot and colour coordinates, rebuilt only for a new result or a
@@ -101,6 +103,11 @@ fn key_of(spec: &SweepSpec) -> SweepSpec {
 }
 
 impl SweepState {
+    /// Counts the results received (the map refits when it changes).
+    pub fn results_received(&self) -> u64 {
+        self.result_generation
+    }
+
     /// Starts a sweep when its description changed, and collects finished results.
     pub fn update(&mut self, settings: &Settings, ctx: &egui::Context) {
         let key = key_of(&spec_of(settings));
@@ -114,6 +121,7 @@ impl SweepState {
                     self.notice = key.validate().err();
                     self.generation += 1;
                     self.started_at = Some(web_time::Instant::now());
+                    self.cancelled = false;
                     self.runner.start(job, self.generation);
                 }
                 Err(e) => self.error = Some(e),
@@ -189,7 +197,7 @@ pub fn parse_levels(text: &str) -> (Vec<f64>, Vec<String>) {
 }
 
 /// Draws the view; returns a scenario when the user clicked a grid point.
-pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, reset_view: bool) -> Option<Scenario> {
+pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, fit: style::Fit) -> Option<Scenario> {
     controls_ui(ui, &mut settings.sweep);
     let levels_bad = state.contours(&settings.sweep.levels).1;
     ui.horizontal_wrapped(|ui| {
@@ -200,7 +208,16 @@ pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, re
             ui.label(fill("{done} / {total} grid points", &[("done", &done), ("total", &total)]));
             if ui.button(t("Cancel")).clicked() {
                 state.runner.cancel();
+                state.cancelled = true;
             }
+            if state.result.is_some() {
+                ui.colored_label(ui.visuals().warn_fg_color, t("updating…: the map shown is of the previous sweep"));
+            }
+        } else if state.cancelled && state.result.is_some() {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                t("Sweep cancelled: the map shown is of the previous sweep settings"),
+            );
         } else if let Some(r) = &state.result {
             let ms = format!("{:.0}", state.compute_ms);
             ui.label(fill(
@@ -227,7 +244,7 @@ pub fn sweep_ui(ui: &mut Ui, settings: &mut Settings, state: &mut SweepState, re
         return None;
     };
     let contours = state.contours.as_ref().map_or(&[][..], |(_, _, c)| c.as_slice());
-    draw(ui, settings, result, grid, contours, reset_view)
+    draw(ui, settings, result, grid, contours, fit)
 }
 
 fn axis_ui(ui: &mut Ui, name: &str, axis: &mut SweepAxis) {
@@ -406,7 +423,7 @@ fn draw(
     r: &SweepResult,
     grid: &Grid,
     contours: &[Contour],
-    reset_view: bool,
+    fit: style::Fit,
 ) -> Option<Scenario> {
     let spec = &r.spec;
     let (nx, ny) = (r.xs.len(), r.ys.len());
@@ -462,22 +479,23 @@ fn draw(
         let mut plot = Plot::new("sweep-map")
             .width(plot_w)
             .height(plot_h)
-            .legend(style::legend(Corner::RightTop))
             .x_axis_label(label_of(&x_axis))
             .y_axis_label(label_of(&y_axis))
             .x_axis_formatter(axis_fmt(x_axis))
             .y_axis_formatter(axis_fmt(y_axis))
             .label_formatter(hover)
             .allow_double_click_reset(true);
-        if x_axis.scale == AxisScale::Log {
-            plot = plot.x_grid_spacer(style::log_grid);
-        }
-        if y_axis.scale == AxisScale::Log {
-            plot = plot.y_grid_spacer(style::log_grid);
-        }
-        if reset_view {
-            plot = plot.reset();
-        }
+        plot = if x_axis.scale == AxisScale::Log {
+            plot.x_grid_spacer(style::log_grid)
+        } else {
+            plot.x_grid_spacer(style::nice_grid(62.0))
+        };
+        plot = if y_axis.scale == AxisScale::Log {
+            plot.y_grid_spacer(style::log_grid)
+        } else {
+            plot.y_grid_spacer(style::nice_grid(22.0))
+        };
+        plot = fit.apply(ui, "sweep-map", plot);
         let resp = plot.show(ui, |pu| {
             let heat = Heatmap::new(coords.clone(), nx)
                 .at(PlotPoint::new(cx[0] - dx / 2.0, cy[0] - dy / 2.0))
@@ -486,27 +504,15 @@ fn draw(
                 .formatter(Box::new(|_| String::new()))
                 .custom_mapping(Box::new(map));
             pu.add(heat);
-            let ink = if dark { Color32::WHITE } else { Color32::BLACK };
-            let styles = [LineStyle::Solid, LineStyle::dashed_loose(), LineStyle::dotted_loose()];
             for (i, c) in contours.iter().enumerate() {
-                let name = format!("{} = {} {unit}", t(metric.name()), style::format_value(c.level));
+                let name = contour_name(metric, c.level, unit);
                 for line in &c.lines {
                     let pts: Vec<[f64; 2]> = line.clone();
                     pu.add(
                         Line::new(name.clone(), PlotPoints::from(pts))
                             .color(Color32::WHITE)
                             .width(2.5)
-                            .style(styles[i % styles.len()]),
-                    );
-                }
-                if c.lines.is_empty() {
-                    // Keep the level in the legend even where the map never reaches it.
-                    pu.add(
-                        Line::new(
-                            fill("{name} (not reached)", &[("name", &name)]),
-                            PlotPoints::from(Vec::<[f64; 2]>::new()),
-                        )
-                        .color(ink),
+                            .style(CONTOUR_STYLES[i % CONTOUR_STYLES.len()]),
                     );
                 }
             }
@@ -526,9 +532,50 @@ fn draw(
                 clicked = Some(spec.scenario_at(r.xs[ix], r.ys[iy]));
             }
         }
-        colour_bar(ui, metric, log, c_lo, c_hi, contours, bar_w, plot_h);
+        ui.vertical(|ui| {
+            let legend_h = 22.0 * contours.len() as f32;
+            colour_bar(ui, metric, log, c_lo, c_hi, contours, bar_w, plot_h - legend_h);
+            contour_legend_ui(ui, metric, unit, contours, dark);
+        });
     });
     clicked
+}
+
+/// The line styles of the contour levels, in order.
+const CONTOUR_STYLES: [LineStyle; 3] =
+    [LineStyle::Solid, LineStyle::Dashed { length: 10.0 }, LineStyle::Dotted { spacing: 8.0 }];
+
+/// A contour level's name: the metric's label, the level and its unit.
+fn contour_name(metric: Metric, level: f64, unit: &str) -> String {
+    format!("{} = {} {unit}", t(metric.label()), style::format_value(level)).trim_end().to_owned()
+}
+
+/// The contour levels' legend, outside the map: each level's line style and name (and
+/// whether the map reaches it).
+fn contour_legend_ui(ui: &mut Ui, metric: Metric, unit: &str, contours: &[Contour], dark: bool) {
+    let ink = if dark { Color32::WHITE } else { Color32::BLACK };
+    for (i, c) in contours.iter().enumerate() {
+        ui.horizontal(|ui| {
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(34.0, 14.0), egui::Sense::hover());
+            let y = rect.center().y;
+            let (a, b) = (egui::pos2(rect.left(), y), egui::pos2(rect.right(), y));
+            let stroke = egui::Stroke::new(2.0, ink);
+            match CONTOUR_STYLES[i % CONTOUR_STYLES.len()] {
+                LineStyle::Solid => {
+                    ui.painter().line_segment([a, b], stroke);
+                }
+                LineStyle::Dashed { length } => {
+                    ui.painter().extend(egui::Shape::dashed_line(&[a, b], stroke, length, length * 0.6));
+                }
+                LineStyle::Dotted { spacing } => {
+                    ui.painter().extend(egui::Shape::dotted_line(&[a, b], ink, spacing * 0.6, 1.3));
+                }
+            }
+            let name = contour_name(metric, c.level, unit);
+            let name = if c.lines.is_empty() { fill("{name} (not reached)", &[("name", &name)]) } else { name };
+            ui.small(name);
+        });
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -544,10 +591,9 @@ fn colour_bar(ui: &mut Ui, metric: Metric, log: bool, lo: f64, hi: f64, contours
         t(metric.label()).to_owned()
     };
     let unit = unit_of(metric);
-    let mut bar = Plot::new("sweep-colour-bar");
-    if log {
-        bar = bar.y_grid_spacer(style::log_grid);
-    }
+    // The bar cannot be zoomed: refit it every frame, so it always spans the map's range.
+    let mut bar = Plot::new("sweep-colour-bar").reset();
+    bar = if log { bar.y_grid_spacer(style::log_grid) } else { bar.y_grid_spacer(style::nice_grid(22.0)) };
     bar.width(w)
         .height(h)
         .show_x(false)

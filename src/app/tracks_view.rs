@@ -20,15 +20,14 @@ pub struct Playback {
     pub playing: bool,
 }
 
-/// Draws the view. `dt_s` is the time since the last frame (for playback).
+/// Draws the view (the app moves a playing cursor before drawing).
 pub fn tracks_ui(
     ui: &mut Ui,
     st: &mut Settings,
     res: &Results,
     ser: &TrackSeries,
     play: &mut Playback,
-    dt_s: f64,
-    reset_view: bool,
+    fit: style::Fit,
 ) {
     let s = &res.scenario;
     let n = res.track.t_s.len();
@@ -48,17 +47,10 @@ pub fn tracks_ui(
         ui.add(egui::Slider::new(&mut st.cursor_s, 0.0..=t_end.max(1e-9)).text(t("Time cursor (s)")))
             .on_hover_text(t("Drag to move through the track"));
     });
-    if play.playing {
-        st.cursor_s += dt_s * t_end / 12.0;
-        if st.cursor_s >= t_end {
-            st.cursor_s = t_end;
-            play.playing = false;
-        }
-        ui.ctx().request_repaint();
-    }
-    st.cursor_s = st.cursor_s.clamp(0.0, t_end);
-    // Sample at or before the cursor (estimates exist from sample 1).
-    let k = ((st.cursor_s * s.rate_hz + 1e-9).floor() as usize).clamp(1, n.saturating_sub(1).max(1));
+    // Sample at or before the cursor (estimates exist from sample 1); the cursor itself is
+    // kept as set (a cursor past a shortened track reads at its end).
+    let cursor_s = st.cursor_s.clamp(0.0, t_end);
+    let k = ((cursor_s * s.rate_hz + 1e-9).floor() as usize).clamp(1, n.saturating_sub(1).max(1));
     let t_k = s.t_s(k);
 
     readout_ui(ui, res, k);
@@ -66,16 +58,14 @@ pub fn tracks_ui(
     let avail = ui.available_size();
     let h_top = (avail.y * 0.55).max(150.0);
     let link = Id::unique("track-time-axis");
-    let mut top = Plot::new("tracks")
+    let mut top = style::linear_grids(Plot::new("tracks"))
         .height(h_top)
         .legend(legend())
         .link_axis(link, [true, false])
         .x_axis_label(t("time t (s)"))
         .y_axis_label(t("coordinate U (u)"))
         .label_formatter(hover);
-    if reset_view {
-        top = top.reset();
-    }
+    top = fit.apply(ui, "tracks", top);
     let dark = ui.visuals().dark_mode;
     top.show(ui, |pu| {
         for faded in &res.faded {
@@ -125,15 +115,13 @@ pub fn tracks_ui(
         .strong(),
     );
     ui.weak(t("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator."));
-    let mut bottom = Plot::new("track-errors")
+    let mut bottom = style::linear_grids(Plot::new("track-errors"))
         .legend(legend())
         .link_axis(link, [true, false])
         .x_axis_label(t("time t (s)"))
         .y_axis_label(t("position error (u)"))
         .label_formatter(hover);
-    if reset_view {
-        bottom = bottom.reset();
-    }
+    bottom = fit.apply(ui, "track-errors", bottom);
     let shown = bottom.show(ui, |pu| {
         pu.line(
             Line::new(t("SVME ΔU(t)"), PlotPoints::Borrowed(&ser.svme))

@@ -83,14 +83,16 @@ impl SvmeApp {
     /// localStorage.
     pub fn from_web() -> Self {
         let frag = fragment();
-        if frag.starts_with("bench") {
+        // Exact keys: `#benchmark` is a (bad) link, not the benchmark.
+        let key = frag.split('&').next().unwrap_or_default();
+        if key == "bench" {
             let mut app = Self::new(Settings::default());
             let median = bench();
-            app.messages.push(format!("Benchmark: full recompute median {median:.3} ms"));
+            app.messages.push_text(format!("Benchmark: full recompute median {median:.3} ms"));
             app.bench_mode = true;
             return app;
         }
-        if frag.starts_with("selftest") {
+        if key == "selftest" {
             // The same fingerprint as `svme-lab digest`, for web/check.sh to compare.
             let msg = format!("SVME Lab selftest {}", crate::analysis::digest::reference_digest());
             web_sys::console::log_1(&msg.clone().into());
@@ -98,7 +100,7 @@ impl SvmeApp {
                 doc.set_title(&msg);
             }
             let mut app = Self::new(Settings::default());
-            app.messages.push(msg);
+            app.messages.push_text(msg);
             app.bench_mode = true;
             return app;
         }
@@ -120,7 +122,10 @@ impl SvmeApp {
             Err(e) => {
                 let mut app = Self::new(Settings { lang: remembered, ..Settings::default() });
                 super::i18n::set_lang(remembered);
-                app.messages.push(super::i18n::fill("Link not loaded ({e}): defaults shown", &[("e", &e)]));
+                app.messages.push(super::messages::Message::error(
+                    "Link not loaded ({e}): defaults shown",
+                    vec![("e", super::messages::Arg::Plain(e))],
+                ));
                 app
             }
         }

@@ -1,6 +1,7 @@
 //! What is being measured: the scenario, the SVME models, the simulated measurements.
 
 pub mod random;
+pub mod ranges;
 pub mod scenario;
 pub mod svme;
 pub mod track;

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::ranges;
 use super::svme::SvmeModel;
 
 /// Largest number of samples a single track may have (keeps exact curves and a
@@ -109,37 +110,29 @@ pub struct ScenarioError {
     pub range: &'static str,
 }
 
-fn check(field: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ScenarioError> {
-    if value.is_finite() && ok { Ok(()) } else { Err(ScenarioError { field, value: format!("{value}"), range }) }
-}
-
 impl Scenario {
-    /// Checks every parameter; the first bad one is reported with its valid range.
+    /// Checks every parameter against [`ranges`] and the limits between them; the first bad
+    /// one is reported with its valid range.
     pub fn validate(&self) -> Result<(), ScenarioError> {
-        check("tn_s", self.tn_s, self.tn_s >= 1e-3 && self.tn_s <= 1e7, "must be between 0.001 s and 1e7 s")?;
-        check("sigma_am", self.sigma_am, (0.0..=1e9).contains(&self.sigma_am), "must be between 0 and 1e9 u")?;
-        check(
-            "rate_hz",
-            self.rate_hz,
-            self.rate_hz >= 1e-3 && self.rate_hz <= 1e5,
-            "must be between 0.001 Hz and 1e5 Hz",
-        )?;
-        check("sigma_n", self.sigma_n, (0.0..=1e9).contains(&self.sigma_n), "must be between 0 and 1e9 u")?;
-        check("t_max_s", self.t_max_s, self.t_max_s > 0.0 && self.t_max_s <= 1e8, "must be > 0 s and ≤ 1e8 s")?;
-        check("u0", self.u0, self.u0.abs() <= 1e12, "must be a finite number with |u0| ≤ 1e12 u")?;
-        check("u_dot", self.u_dot, self.u_dot.abs() <= 1e9, "must be a finite number with |u_dot| ≤ 1e9 u/s")?;
+        ranges::TN_S.check(self.tn_s)?;
+        ranges::SIGMA_AM.check(self.sigma_am)?;
+        ranges::RATE_HZ.check(self.rate_hz)?;
+        ranges::SIGMA_N.check(self.sigma_n)?;
+        ranges::T_MAX_S.check(self.t_max_s)?;
+        ranges::U0.check(self.u0)?;
+        ranges::U_DOT.check(self.u_dot)?;
         let samples = self.t_max_s * self.rate_hz;
         if samples < 1.0 - 1e-9 {
             return Err(ScenarioError {
                 field: "t_max_s",
-                value: format!("{}", self.t_max_s),
+                value: ranges::short_number(self.t_max_s),
                 range: "must span at least two samples (t_max_s ≥ 1 / rate_hz)",
             });
         }
         if samples + 1.0 > MAX_SAMPLES as f64 {
             return Err(ScenarioError {
                 field: "t_max_s",
-                value: format!("{}", self.t_max_s),
+                value: ranges::short_number(self.t_max_s),
                 range: "t_max_s × rate_hz must be below 2,000,000 samples",
             });
         }
@@ -149,36 +142,23 @@ impl Scenario {
         if self.sigma_am > MAX_SVME_TO_NOISE * noise_floor {
             return Err(ScenarioError {
                 field: "sigma_am",
-                value: format!("{}", self.sigma_am),
+                value: ranges::short_number(self.sigma_am),
                 range: "must be ≤ 1e6 × sigma_n (≤ 1e6 when sigma_n = 0): beyond that the filters' covariances exceed double precision",
             });
         }
         let e = &self.estimators;
-        if e.n_max < 2 || e.n_max > 1_000_000_000 {
-            return Err(ScenarioError {
-                field: "n_max",
-                value: e.n_max.to_string(),
-                range: "must be a whole number between 2 and 1e9 samples",
-            });
-        }
-        check("q", e.q, (0.0..=1e12).contains(&e.q), "must be between 0 and 1e12 u²/s³")?;
+        ranges::N_MAX.check(e.n_max as f64)?;
+        ranges::Q.check(e.q)?;
         if let Some(cal) = &e.calibration {
-            check(
-                "calibration.rate_hz",
-                cal.rate_hz,
-                cal.rate_hz >= 1e-4 && cal.rate_hz <= 1e5,
-                "must be between 0.0001 Hz and 1e5 Hz",
-            )?;
-            check(
-                "calibration.sigma",
-                cal.sigma,
-                cal.sigma > 0.0 && cal.sigma <= 1e9 && cal.sigma * MAX_SVME_TO_NOISE >= self.sigma_am,
-                "must be > 0, ≥ sigma_am / 1e6 and ≤ 1e9 u",
-            )?;
+            ranges::CAL_RATE_HZ.check(cal.rate_hz)?;
+            ranges::CAL_SIGMA.check(cal.sigma)?;
+            if cal.sigma * MAX_SVME_TO_NOISE < self.sigma_am {
+                return Err(ranges::CAL_SIGMA.error(cal.sigma));
+            }
             if cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {
                 return Err(ScenarioError {
                     field: "calibration.rate_hz",
-                    value: format!("{}", cal.rate_hz),
+                    value: ranges::short_number(cal.rate_hz),
                     range: "calibration.rate_hz × t_max_s must be below 2,000,000 measurements",
                 });
             }

@@ -263,8 +263,8 @@ pub const EQUATIONS: &[Equation] = &[
         printed: "ψₙ₁₁ = (Tₙ²σₐₘ²/(π²tₙ²))·(3Tₙ·sin ωtₙ/(2πtₙ) − 2cos ωtₙ − 1)²\nψₙ₂₂ = ψ₀₂₂\nψₙ₁₂ = (3Tₙ²σₐₘ²/(π²tₙ³))·(3Tₙ·sin ωtₙ/(2πtₙ) − 2cos ωtₙ − 1)·(Tₙ·sin ωtₙ/(πtₙ) − cos ωtₙ − 1)",
         corrected: None,
         wrong: b(
-            "Correct: they agree with the corrected ΔÛₙ line, so the printed line is a typesetting error.",
-            "Правильно: вони узгоджуються з виправленим рядком ΔÛₙ, отже надрукований рядок — друкарська помилка.",
+            "Nothing: these lines are right as printed. They match the corrected ΔÛₙ line above, not its misprinted form, which shows that the misprint is in that line alone.",
+            "Нічого: ці рядки надруковано правильно. Вони відповідають виправленому рядку ΔÛₙ вище, а не його надрукованому вигляду, тож помилка лише в тому рядку.",
         ),
         meaning: b(
             "Covariance of the current-coordinate and rate errors; at tₙ = Tₙ it gives exactly the printed eq. 12.",

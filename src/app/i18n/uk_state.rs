@@ -1,0 +1,99 @@
+//! Ukrainian translations of the parameter controls (typed fields, refusals), the
+//! status-bar messages and the plots' states (updating, cancelled): see `super`.
+
+/// (English, Ukrainian) pairs.
+pub static UK: &[(&str, &str)] = &[
+    // Parameter controls.
+    (
+        "SVME correlation interval Tn (the paper takes it equal to the tracking interval)",
+        "Інтервал кореляції ПВПЗ Tn (у статті він дорівнює інтервалу супроводу)",
+    ),
+    (
+        "RMS of the SVME amplitude ΔUmax (u: the unit of the coordinate, e.g. m)",
+        "СКВ амплітуди ПВПЗ ΔUmax (u — одиниця координати, напр. м)",
+    ),
+    ("Measurement (revisit) rate", "Темп зондування (оновлення вимірювань)"),
+    ("RMS of the fast white measurement noise", "СКВ швидкого білого шуму вимірювань"),
+    ("Time of the last sample", "Час останнього вимірювання"),
+    ("True coordinate at t = 0", "Істинна координата на момент t = 0"),
+    ("True rate of the coordinate", "Істинна швидкість зміни координати"),
+    (
+        "Memory-limited filter: gains freeze after this many samples",
+        "Фільтр з обмеженою пам'яттю: коефіцієнти підсилення фіксуються після стількох вимірювань",
+    ),
+    (
+        "White-acceleration density of the Kalman, augmented and consider filters",
+        "Спектральна щільність білого шуму прискорення у фільтрі Калмана, фільтрі з оцінюванням ПВПЗ і фільтрі Шмідта",
+    ),
+    ("Calibration measurement rate", "Темп калібрувальних вимірювань"),
+    ("RMS noise of a calibration measurement", "СКВ шуму калібрувального вимірювання"),
+    (
+        "Simulated tracks for the statistics (large runs go to the background)",
+        "Змодельовані траєкторії для статистики (великі обсяги обчислюються у фоні)",
+    ),
+    (
+        "{hint}\nValid: {range}. Type any value in the field; drag with Shift for fine steps.",
+        "{hint}\nДопустимо: {range}. Будь-яке значення можна ввести в поле; з Shift повзунок рухається точніше.",
+    ),
+    ("{label}: type a value ({range})", "{label}: введіть значення ({range})"),
+    ("{label} = '{value}': {range}", "{label} = '{value}': {range}"),
+    ("must be a whole number between 0 and 10,000", "має бути цілим числом від 0 до 10 000"),
+    ("must be a whole number between 0 and 1,000,000", "має бути цілим числом від 0 до 1 000 000"),
+    // Components named in the hover readouts.
+    ("total", "сумарна"),
+    ("noise part", "складова шуму"),
+    ("Monte Carlo RMS", "СКВ за Монте-Карло"),
+    // Stale and cancelled Monte Carlo.
+    (
+        "Monte Carlo: faded points and NEES are of earlier settings (see the status bar)",
+        "Монте-Карло: бліді точки та NEES — для попередніх налаштувань (див. рядок стану)",
+    ),
+    ("earlier settings", "попередніх налаштувань"),
+    (
+        "Monte Carlo cancelled: the faded points are of before the change of {what}",
+        "Монте-Карло скасовано: бліді точки — до зміни параметрів: {what}",
+    ),
+    (
+        "Monte Carlo updating…: the faded points are of before the change of {what}",
+        "Монте-Карло оновлюється…: бліді точки — до зміни параметрів: {what}",
+    ),
+    ("Tn", "Tn"),
+    ("σ_am", "σ_ам"),
+    ("rate", "темп"),
+    ("σ_n", "σ_n"),
+    ("tracking time", "час супроводу"),
+    ("n_max", "n_max"),
+    ("q", "q"),
+    ("calibration", "калібрування"),
+    ("seed", "зерно"),
+    ("{text}", "{text}"),
+    ("{a} = {b} (rings)", "{a} = {b} (кільця)"),
+    (
+        "Click to hide or show this estimator's curves in every plot",
+        "Клацніть, щоб сховати або показати криві цього алгоритму на всіх графіках",
+    ),
+    ("Monte Carlo RMS with its 95 % band", "СКВ за Монте-Карло з 95 % смугою"),
+    ("the paper's continuous formula (SVME part)", "неперервна формула статті (складова ПВПЗ)"),
+    (
+        "The saved settings could not be read; defaults restored",
+        "Збережені налаштування не вдалося прочитати; відновлено типові",
+    ),
+    (
+        "calibration.rate_hz × t_max_s must be at most 100,000 measurements in the live views (the CLI computes more)",
+        "calibration.rate_hz × t_max_s має бути не більше 100 000 вимірювань у живих виглядах (CLI обчислює більше)",
+    ),
+    ("must be ≥ 0 s", "має бути ≥ 0 с"),
+    ("must be > 0 s and ≤ the radar's tracking time", "має бути > 0 с і ≤ часу супроводу РЛС"),
+    ("must be a whole number between 0 and 5,000", "має бути цілим числом від 0 до 5 000"),
+    ("must be a valid sweep (axes, points)", "має бути допустимий розрахунок (осі, точки)"),
+    (
+        "The radar plan view uses its own settings (above its plots); these apply to the other views.",
+        "Вигляд «План РЛС» має власні налаштування (над графіками); ці стосуються інших виглядів.",
+    ),
+    ("updating…: the map shown is of the previous sweep", "оновлюється…: на карті — попередній розрахунок"),
+    (
+        "Sweep cancelled: the map shown is of the previous sweep settings",
+        "Розрахунок скасовано: на карті — результат попередніх налаштувань",
+    ),
+    ("The preset switched to the {view} view", "Набір перемкнув вигляд на «{view}»"),
+];
