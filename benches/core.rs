@@ -1,6 +1,6 @@
 //! Benchmarks of the numerical core: `cargo bench --no-default-features --bench core`.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use svme_lab::analysis::exact::exact_curves;
 use svme_lab::analysis::monte_carlo::McJob;
 use svme_lab::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepSpec};
@@ -72,19 +72,68 @@ fn sweeps(c: &mut Criterion) {
     g.finish();
 }
 
+/// Exact curves at 1 kHz over 60 s (60,000 samples, σ_n > 0), one estimator at a time:
+/// criterion's throughput is samples per second, so 1 / throughput is ns per sample.
+fn exact_per_sample(c: &mut Criterion) {
+    let s = Scenario { rate_hz: 1000.0, sigma_n: 0.3, ..Scenario::default() };
+    let mut g = c.benchmark_group("exact curves per sample, 60000 samples");
+    g.sample_size(20);
+    g.throughput(Throughput::Elements(s.n_samples() as u64));
+    for kind in EstimatorKind::ALL {
+        g.bench_function(kind.name(), |b| b.iter(|| std::hint::black_box(exact_curves(&s, kind))));
+    }
+    g.finish();
+}
+
 criterion_group!(benches, exact_default, monte_carlo, sweeps);
 
+/// Normal deviates, the bound of the Monte Carlo: the stream one deviate at a time, the
+/// block fill across 16 runs that the Monte Carlo uses, and `rand_distr`'s ziggurat on
+/// `rand`'s small generator for scale. Throughput in deviates per second.
 fn normals(c: &mut Criterion) {
-    c.bench_function("6,001,000 normal deviates", |b| {
+    use svme_lab::model::random::{NormalStream, fill_normals};
+    const N: usize = 6_001_000;
+    let mut g = c.benchmark_group("normal deviates");
+    g.sample_size(20);
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("6,001,000 normal deviates", |b| {
         b.iter(|| {
-            let mut rng = svme_lab::model::random::NormalStream::new(1, 0);
+            let mut rng = NormalStream::new(1, 0);
             let mut acc = 0.0;
-            for _ in 0..6_001_000 {
+            for _ in 0..N {
                 acc += rng.normal();
             }
             std::hint::black_box(acc)
         })
     });
+    // 5860 blocks of 64 rows × 16 runs: 6,000,640 deviates.
+    g.throughput(Throughput::Elements((N / 1024 * 1024) as u64));
+    g.bench_function("block fill, 16 runs side by side", |b| {
+        let mut block = vec![[0.0; 16]; 64];
+        b.iter(|| {
+            let mut rng: [NormalStream; 16] = std::array::from_fn(|l| NormalStream::new(1, l as u64));
+            let mut acc = 0.0;
+            for _ in 0..N / (16 * 64) {
+                fill_normals(&mut rng, 1.0, &mut block);
+                acc += block[63][15];
+            }
+            std::hint::black_box(acc)
+        })
+    });
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("rand_distr StandardNormal, SmallRng", |b| {
+        use rand::{Rng, SeedableRng};
+        b.iter(|| {
+            let mut rng = rand::rngs::SmallRng::seed_from_u64(1);
+            let mut acc = 0.0;
+            for _ in 0..N {
+                let x: f64 = rng.sample(rand_distr::StandardNormal);
+                acc += x;
+            }
+            std::hint::black_box(acc)
+        })
+    });
+    g.finish();
 }
-criterion_group!(extra, normals);
+criterion_group!(extra, normals, exact_per_sample);
 criterion_main!(benches, extra);

@@ -155,18 +155,86 @@ fn normal_stream_is_standard_normal() {
 
 #[test]
 fn normal_stream_matches_an_independent_implementation() {
-    // The same algorithms (SplitMix64 seeding, wyrand, 256-layer ziggurat) written afresh in
-    // Python with its own maths library: its tables differ from libm's in the last bits,
-    // so values agree to rounding, not bit for bit.
+    // The same algorithms (SplitMix64 seeding of a main and a spare wyrand, the 256-layer
+    // ziggurat whose rejected candidates finish from the spare generator) written afresh
+    // in Python with its own maths library: `python3 tests/reference/normal_stream.py`.
+    // Its tables differ from libm's in the last bits, so values agree to rounding.
     let mut rng = NormalStream::new(1, 0);
     let want = [0.344_312_137_278_822_4, 0.038_529_182_357_925_754, -1.384_371_533_790_754_5, 1.629_101_858_047_655_5];
-    for w in want {
-        let got = rng.normal();
-        assert!((got - w).abs() <= 1e-14 * w.abs(), "{got} vs {w}");
+    let got: Vec<f64> = (0..200).map(|_| rng.normal()).collect();
+    for (g, w) in got.iter().zip(want) {
+        assert!((g - w).abs() <= 1e-14 * w.abs(), "{g} vs {w}");
     }
+    // Deviates whose main candidate was rejected (wedge test from the spare generator).
+    for (k, w) in [
+        (27, 0.973_818_419_474_068_3),
+        (73, 0.159_508_913_475_360_6),
+        (77, 1.750_411_065_279_134_7),
+        (123, 0.137_285_306_402_737_42),
+        (180, 0.985_912_242_301_516_2),
+        (189, 0.338_037_902_655_482_1),
+        (194, -0.070_643_801_572_266_89),
+    ] {
+        assert!((got[k] - w).abs() <= 1e-14 * w.abs(), "deviate {k}: {} vs {w}", got[k]);
+    }
+    // A tail deviate (beyond the base layer, Marsaglia's tail method).
+    let mut rng = NormalStream::new(3, 0);
+    let tail = (0..=206).map(|_| rng.normal()).last().unwrap_or(f64::NAN);
+    assert!((tail - 3.841_693_640_610_742_5).abs() <= 1e-14 * 3.85, "tail {tail}");
     let mut rng = NormalStream::new(5, 9);
     let sum: f64 = (0..100_000).map(|_| rng.normal()).sum();
-    assert!((sum - 410.987_819_180_612_75).abs() < 1e-9, "sum {sum}");
+    assert!((sum - 373.575_011_168_930_6).abs() < 1e-9, "sum {sum}");
+}
+
+/// χ² goodness of fit of 1,000,000 deviates in 100 equiprobable cells (cell edges from
+/// the inverse normal CDF by bisection on `erfc`), with the two outer cells split further
+/// so that the tails are tested too. Seeded, so the outcome is fixed; the threshold is
+/// the χ² 0.1 % point for the degrees of freedom.
+#[test]
+fn normal_stream_passes_a_chi_square_test() {
+    let phi = |x: f64| 0.5 * libm::erfc(-x / std::f64::consts::SQRT_2);
+    let inverse = |p: f64| {
+        let (mut lo, mut hi) = (-10.0, 10.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if phi(mid) < p { lo = mid } else { hi = mid }
+        }
+        0.5 * (lo + hi)
+    };
+    // Probabilities of the cells: 98 cells of 1 %, and the outer 1 % on each side in
+    // three parts (0.9 %, 0.09 %, 0.01 %).
+    let mut edges_p = vec![0.0001, 0.001, 0.01];
+    edges_p.extend((2..=98).map(|i| i as f64 / 100.0));
+    edges_p.extend([0.99, 0.999, 0.9999]);
+    let edges: Vec<f64> = edges_p.iter().map(|&p| inverse(p)).collect();
+    let mut probs = Vec::new();
+    let mut prev = 0.0;
+    for &p in edges_p.iter().chain(std::iter::once(&1.0)) {
+        probs.push(p - prev);
+        prev = p;
+    }
+    let n = 1_000_000;
+    let mut counts = vec![0u64; probs.len()];
+    // Eight runs' streams interleaved as the Monte Carlo draws them.
+    let mut lanes: [NormalStream; 8] = std::array::from_fn(|l| NormalStream::new(2024, l as u64));
+    let mut block = vec![[0.0; 8]; n / 8];
+    svme_lab::model::random::fill_normals(&mut lanes, 1.0, &mut block);
+    for x in block.iter().flatten() {
+        counts[edges.partition_point(|&e| e <= *x)] += 1;
+    }
+    let chi2: f64 = counts
+        .iter()
+        .zip(&probs)
+        .map(|(&c, &p)| {
+            let e = p * n as f64;
+            (c as f64 - e).powi(2) / e
+        })
+        .sum();
+    let dof = (probs.len() - 1) as f64;
+    let limit = svme_lab::analysis::stats::chi2_quantile(0.999, dof);
+    assert!(chi2 < limit, "χ² = {chi2} with {dof} degrees of freedom (0.1 % point {limit})");
+    // And it is not suspiciously good either (0.1 % lower point).
+    assert!(chi2 > svme_lab::analysis::stats::chi2_quantile(0.001, dof), "χ² = {chi2}");
 }
 
 #[test]

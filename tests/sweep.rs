@@ -249,3 +249,68 @@ fn sweep_contour_passes_through_level_points() {
         assert!(close(v, level, 0.03), "at Tn {tn}, rate {rate}: {v} vs level {level}");
     }
 }
+
+/// Sweeps along a `σ_n` or `σ_am` axis reuse one end point per value of the other axis
+/// (scaled; see `SweepJob`). Every cell must still equal the single-scenario exact
+/// curve's last point, within rounding, for every metric and estimator, on either axis,
+/// with `σ_n = 0` and `σ_am = 0` on the axes, and stepped cell by cell as in the browser.
+#[test]
+fn scaled_axes_give_the_single_scenario_values() {
+    let mut base = Scenario { sigma_n: 0.3, sigma_am: 1.5, svme: SvmeModel::Sine, ..Scenario::default() };
+    base.estimators.n_max = 30;
+    let mut base_q = base.clone();
+    base_q.estimators.q = 1e-3;
+    let mut base_gm = Scenario { svme: SvmeModel::GaussMarkov, rate_hz: 4.0, ..base.clone() };
+    base_gm.estimators.calibration = Some(Calibration { rate_hz: 0.2, sigma: 0.1 });
+    let noise = axis(SweepParam::Noise, 0.0, 2.0, AxisScale::Linear, 3);
+    let amp = axis(SweepParam::SigmaAm, 0.0, 3.0, AxisScale::Linear, 3);
+    let tn = axis(SweepParam::Tn, 10.0, 200.0, AxisScale::Log, 3);
+    let rate = axis(SweepParam::Rate, 0.5, 8.0, AxisScale::Log, 2);
+    let mut checked = 0;
+    for b in [&base, &base_q, &base_gm] {
+        for (x, y) in [(tn, noise), (noise, tn), (amp, rate), (rate, amp), (amp, noise), (noise, amp)] {
+            for kind in EstimatorKind::ALL {
+                for metric in Metric::ALL {
+                    let sp = spec(b.clone(), x, y, metric, kind);
+                    let r = sweep(sp.clone()).expect("valid");
+                    let mut stepped = SweepJob::new(sp.clone()).expect("valid");
+                    while !stepped.is_done() {
+                        stepped.step(2);
+                    }
+                    assert_eq!(stepped.result().values.len(), r.values.len());
+                    for (iy, &yv) in r.ys.iter().enumerate() {
+                        for (ix, &xv) in r.xs.iter().enumerate() {
+                            let s = sp.scenario_at(xv, yv);
+                            let want = if s.validate().is_err() {
+                                f64::NAN
+                            } else if metric.is_comparison() {
+                                let end = |k| *exact_curves(&s, k).points.last().expect("points");
+                                let (p, a) = (
+                                    end(EstimatorKind::Kalman).total_psin(),
+                                    end(EstimatorKind::Augmented).total_psin(),
+                                );
+                                let (num, den) =
+                                    if metric == Metric::AugmentedGainPos { (p.p11, a.p11) } else { (p.p22, a.p22) };
+                                if den > 0.0 { (num / den).sqrt() } else { f64::NAN }
+                            } else {
+                                metric.of_point(exact_curves(&s, kind).points.last().expect("points"))
+                            };
+                            for got in [r.get(ix, iy), stepped.result().get(ix, iy)] {
+                                assert!(
+                                    (got.is_nan() && want.is_nan())
+                                        || close(got, want, 1e-12)
+                                        || (got - want).abs() < 1e-300,
+                                    "{metric:?} {kind:?} {:?}×{:?} ({xv}, {yv}): {got} vs {want}",
+                                    x.param,
+                                    y.param
+                                );
+                            }
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 3000, "{checked}");
+}

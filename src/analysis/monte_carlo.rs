@@ -13,7 +13,7 @@ use super::stats::chi2_quantile;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{FilterDesign, Sym2};
 use crate::estimate::fixed_sample;
-use crate::model::random::NormalStream;
+use crate::model::random::{NormalStream, fill_normals};
 use crate::model::scenario::MAX_RUN_SAMPLES;
 use crate::model::track::simulate;
 use crate::model::{Scenario, ScenarioError, SvmeModel};
@@ -113,7 +113,6 @@ struct Prepared {
 /// is five times larger and would stream from memory once per block of runs).
 #[derive(Clone, Copy, Debug)]
 struct PlainStep {
-    truth: f64,
     shape: f64,
     k1: f64,
     k2: f64,
@@ -189,13 +188,7 @@ impl McJob {
                 .iter()
                 .filter_map(|ev| {
                     let k = ev.sample?;
-                    Some(PlainStep {
-                        truth: s.u0 + s.u_dot * s.t_s(k),
-                        shape: ev.h[2],
-                        k1: ev.gain[0],
-                        k2: ev.gain[1],
-                        slot: slot[k],
-                    })
+                    Some(PlainStep { shape: ev.h[2], k1: ev.gain[0], k2: ev.gain[1], slot: slot[k] })
                 })
                 .collect()
         });
@@ -401,59 +394,53 @@ const LANES: usize = 16;
 
 /// The plain two-state filters on a shape SVME, `L` runs in lock step. Draws the same
 /// numbers in the same order as [`simulate`] (amplitude, then one noise per sample).
+///
+/// The filter runs on the errors (estimate − truth) rather than on the estimates: the
+/// filters are linear and the truth is a straight line, so the error obeys the same
+/// recursion with the measurement error `ΔUmax·s(t) + noise` as its input. That saves
+/// the truth's additions and keeps the 10⁴ u offset of `U0` out of the rounding.
 fn plain_filter_block<const L: usize>(prep: &Prepared, dt: f64, steps: &[PlainStep], first_run: u64, sums: &mut Sums) {
     let s = &prep.s;
     let mut rng: [NormalStream; L] = std::array::from_fn(|l| NormalStream::new(s.seed, first_run + l as u64));
     let mut amp = [0.0; L];
-    let mut u = [0.0; L];
-    let mut v = [0.0; L];
+    let mut a = [0.0; L];
+    let mut b = [0.0; L];
     let shape = |k: usize| s.svme.shape(s.t_s(k), s.tn_s);
     let (s0, s1) = (shape(0), shape(1));
-    let (t0, t1) = (s.u0 + s.u_dot * s.t_s(0), s.u0 + s.u_dot * s.t_s(1));
     for l in 0..L {
         amp[l] = s.sigma_am * rng[l].normal();
-        let z0 = t0 + amp[l] * s0 + s.sigma_n * rng[l].normal();
-        let z1 = t1 + amp[l] * s1 + s.sigma_n * rng[l].normal();
-        u[l] = z1;
-        v[l] = (z1 - z0) / dt;
+        let e0 = amp[l] * s0 + s.sigma_n * rng[l].normal();
+        let e1 = amp[l] * s1 + s.sigma_n * rng[l].normal();
+        a[l] = e1;
+        b[l] = (e1 - e0) / dt;
     }
-    let u_dot = s.u_dot;
-    let mut record = |slot: u32, u: &[f64; L], v: &[f64; L], truth: f64| {
+    let mut record = |slot: u32, eu: &[f64; L], ev: &[f64; L]| {
         let Some(acc) = sums.data.get_mut(slot as usize) else {
             return;
         };
-        let eu: [f64; L] = std::array::from_fn(|l| u[l] - truth);
-        let ev: [f64; L] = std::array::from_fn(|l| v[l] - u_dot);
         // Pairwise sums over the lanes: short dependency chains, fixed order.
-        acc[0] += tree_sum(eu);
+        acc[0] += tree_sum(*eu);
         acc[1] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * eu[l]));
-        acc[2] += tree_sum(ev);
+        acc[2] += tree_sum(*ev);
         acc[3] += tree_sum::<L>(std::array::from_fn(|l| ev[l] * ev[l]));
         acc[4] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * ev[l]));
     };
-    record(prep.slot[1], &u, &v, t1);
-    let sigma_n = s.sigma_n;
-    // Draw a block of noise first, then filter it: the filter loop has no calls in it and
-    // vectorises across lanes; each lane still draws its numbers in sample order.
+    record(prep.slot[1], &a, &b);
+    // Draw a block of noise first (vectorised across the lanes), then filter it: the
+    // filter loop has no calls in it and vectorises too.
     const BLOCK: usize = 64;
     let mut noise = [[0.0; L]; BLOCK];
     for block in steps.chunks(BLOCK) {
-        for (l, r) in rng.iter_mut().enumerate() {
-            let mut local = r.clone();
-            for row in noise.iter_mut().take(block.len()) {
-                row[l] = sigma_n * local.normal();
-            }
-            *r = local;
-        }
+        fill_normals(&mut rng, s.sigma_n, &mut noise[..block.len()]);
         for (st, row) in block.iter().zip(&noise) {
             for l in 0..L {
-                let z = st.truth + amp[l] * st.shape + row[l];
-                let up = u[l] + v[l] * dt;
-                let innov = z - up;
-                u[l] = up + st.k1 * innov;
-                v[l] += st.k2 * innov;
+                let m = amp[l] * st.shape + row[l];
+                let up = a[l] + b[l] * dt;
+                let innov = m - up;
+                a[l] = up + st.k1 * innov;
+                b[l] += st.k2 * innov;
             }
-            record(st.slot, &u, &v, st.truth);
+            record(st.slot, &a, &b);
         }
     }
 }

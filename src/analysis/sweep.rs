@@ -557,14 +557,92 @@ impl SweepResult {
     }
 }
 
+/// A sweep axis along which every cell follows from one computed end point by scaling:
+/// the estimator's gains do not depend on the parameter and the error components are
+/// exact powers of it. `σ_am`: the SVME part is `σ_am²` times its value at `σ_am = 1`
+/// for every estimator that does not model the SVME. `σ_n`: the noise part is `σ_n²`
+/// and the reported covariance `r = σ_n²` (1 at `σ_n = 0`) times their values at
+/// `σ_n = 1`, when the gains do not depend on `r` (the fixed sample, and the recursive
+/// filters without process noise or an SVME model).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ScaledAxis {
+    param: SweepParam,
+    /// The scaled parameter is on x (the reference points are then one per row).
+    on_x: bool,
+}
+
+/// The value at which the reference points of a scaled axis are computed.
+const REFERENCE: f64 = 1.0;
+
+/// Does the metric of `kind` scale exactly along `param`, whatever the other axis (`other`)?
+fn scales_exactly(param: SweepParam, other: SweepParam, metric: Metric, kind: EstimatorKind, base: &Scenario) -> bool {
+    use EstimatorKind as K;
+    if metric.is_comparison() {
+        return false;
+    }
+    match param {
+        SweepParam::SigmaAm => matches!(kind, K::FixedSample | K::Recursive | K::MemoryLimited | K::Kalman),
+        SweepParam::Noise => match kind {
+            K::FixedSample | K::Recursive | K::MemoryLimited => true,
+            // Process noise makes the gains depend on q / r.
+            K::Kalman => base.estimators.q == 0.0 && other != SweepParam::Q,
+            K::Augmented | K::Consider => false,
+        },
+        _ => false,
+    }
+}
+
+impl ScaledAxis {
+    fn of(spec: &SweepSpec) -> Option<Self> {
+        let (x, y) = (spec.x.param, spec.y.param);
+        let ok = |p, o| scales_exactly(p, o, spec.metric, spec.estimator, &spec.base);
+        // Prefer scaling y: the reference points are then the first row's, computed up front.
+        if ok(y, x) {
+            Some(Self { param: y, on_x: false })
+        } else if ok(x, y) {
+            Some(Self { param: x, on_x: true })
+        } else {
+            None
+        }
+    }
+
+    /// The end point at `value` of the parameter from the one at [`REFERENCE`].
+    fn scale(self, p: &CurvePoint, value: f64) -> CurvePoint {
+        match self.param {
+            SweepParam::SigmaAm => {
+                let var = value * value;
+                CurvePoint { svme_psi0: p.svme_psi0.scaled(var), svme_psin: p.svme_psin.scaled(var), ..*p }
+            }
+            SweepParam::Noise => {
+                let design_r = if value > 0.0 { value * value } else { 1.0 };
+                CurvePoint {
+                    noise_psin: p.noise_psin.scaled(value * value),
+                    reported_psin: p.reported_psin.scaled(design_r),
+                    ..*p
+                }
+            }
+            _ => *p,
+        }
+    }
+}
+
 /// A sweep in progress: computed cell by cell (x fastest), serially in small steps or in
 /// parallel batches, so that the app can show progress, stay responsive and cancel.
+///
+/// Where an axis scales exactly (see `ScaledAxis`: a `σ_am` axis for the filters that
+/// do not model the SVME, a `σ_n` axis for those whose gains do not depend on it) only
+/// one end point per value of the *other* axis is computed; every cell is that point
+/// scaled, within rounding (≤ 1e-13 relative) of computing the cell on its own.
 #[derive(Clone, Debug)]
 pub struct SweepJob {
     spec: SweepSpec,
     xs: Vec<f64>,
     ys: Vec<f64>,
     values: Vec<f64>,
+    scaled: Option<ScaledAxis>,
+    /// Reference end points by index along the other axis (`None` until computed; the
+    /// inner `None` where the scenario gives no point).
+    refs: Vec<Option<Option<CurvePoint>>>,
 }
 
 impl SweepJob {
@@ -573,7 +651,13 @@ impl SweepJob {
         spec.check_grid()?;
         let (xs, ys) = (spec.x.values(), spec.y.values());
         let values = Vec::with_capacity(xs.len() * ys.len());
-        Ok(Self { spec, xs, ys, values })
+        let scaled = if spec.x.param == spec.y.param { None } else { ScaledAxis::of(&spec) };
+        let n_refs = match scaled {
+            Some(ScaledAxis { on_x: true, .. }) => ys.len(),
+            Some(ScaledAxis { on_x: false, .. }) => xs.len(),
+            None => 0,
+        };
+        Ok(Self { spec, xs, ys, values, scaled, refs: vec![None; n_refs] })
     }
 
     /// Grid points in all.
@@ -591,15 +675,70 @@ impl SweepJob {
         self.cells_done() >= self.cells()
     }
 
+    /// Index of cell `i`'s reference point.
+    fn ref_index(&self, scaled: ScaledAxis, i: usize) -> usize {
+        let nx = self.xs.len();
+        if scaled.on_x { i / nx } else { i % nx }
+    }
+
+    /// The reference end point at index `j` of the other axis.
+    fn reference(&self, scaled: ScaledAxis, j: usize) -> Option<CurvePoint> {
+        let (x, y) = if scaled.on_x { (REFERENCE, self.ys[j]) } else { (self.xs[j], REFERENCE) };
+        // The cell's own scenario is validated; the reference differs from it only in the
+        // scaled parameter, which the estimator's gains do not depend on.
+        exact_end_point(&self.spec.scenario_at(x, y), self.spec.estimator)
+    }
+
     fn cell(&self, i: usize) -> f64 {
         let nx = self.xs.len();
-        self.spec.value_at(self.xs[i % nx], self.ys[i / nx])
+        let (x, y) = (self.xs[i % nx], self.ys[i / nx]);
+        let Some(scaled) = self.scaled else {
+            return self.spec.value_at(x, y);
+        };
+        if self.spec.scenario_at(x, y).validate().is_err() {
+            return f64::NAN;
+        }
+        let value = if scaled.on_x { x } else { y };
+        match self.refs.get(self.ref_index(scaled, i)) {
+            Some(Some(Some(p))) => self.spec.metric.of_point(&scaled.scale(p, value)),
+            Some(Some(None)) => f64::NAN,
+            // Not prepared (not reached: callers prepare first): compute the cell directly.
+            _ => self.spec.value_at(x, y),
+        }
+    }
+
+    /// Computes the reference points the cells in `range` need and does not have yet.
+    fn prepare(&mut self, range: std::ops::Range<usize>, parallel: bool) {
+        let Some(scaled) = self.scaled else {
+            return;
+        };
+        let mut missing: Vec<usize> = range.map(|i| self.ref_index(scaled, i)).collect();
+        missing.sort_unstable();
+        missing.dedup();
+        missing.retain(|&j| self.refs.get(j).is_some_and(Option::is_none));
+        let points = self.map_indices(&missing, parallel, |job, j| job.reference(scaled, j));
+        for (j, p) in missing.into_iter().zip(points) {
+            if let Some(slot) = self.refs.get_mut(j) {
+                *slot = Some(p);
+            }
+        }
+    }
+
+    fn map_indices<T: Send>(&self, idx: &[usize], parallel: bool, f: impl Fn(&Self, usize) -> T + Sync) -> Vec<T> {
+        #[cfg(not(target_arch = "wasm32"))]
+        if parallel {
+            use rayon::prelude::*;
+            return idx.par_iter().map(|&j| f(self, j)).collect();
+        }
+        let _ = parallel;
+        idx.iter().map(|&j| f(self, j)).collect()
     }
 
     /// Computes up to `max_cells` more grid points on this thread.
     pub fn step(&mut self, max_cells: usize) {
-        let end = (self.cells_done() + max_cells).min(self.cells());
+        let end = (self.cells_done().saturating_add(max_cells)).min(self.cells());
         for i in self.cells_done()..end {
+            self.prepare(i..i + 1, false);
             let v = self.cell(i);
             self.values.push(v);
         }
@@ -613,6 +752,7 @@ impl SweepJob {
         while !self.is_done() {
             let first = self.cells_done();
             let last = (first + rows_per_batch * self.xs.len()).min(self.cells());
+            self.prepare(first..last, parallel);
             let batch = self.cells_in(first..last, parallel);
             self.values.extend(batch);
             if !progress(self.cells_done()) {
