@@ -62,6 +62,8 @@ struct Tables {
     /// the fast path reads one 16-byte entry.
     edges: [[f64; 2]; LAYERS],
     f: [f64; LAYERS + 1],
+    /// `x[i]² / 2`, the exponent of the density at the layer edges.
+    half_sq: [f64; LAYERS + 1],
 }
 
 fn pdf(x: f64) -> f64 {
@@ -83,7 +85,8 @@ fn tables() -> &'static Tables {
             *fi = pdf(xi);
         }
         let edges = std::array::from_fn(|i| [x[i], x[i + 1]]);
-        Tables { edges, f }
+        let half_sq = x.map(|xi| 0.5 * xi * xi);
+        Tables { edges, f, half_sq }
     })
 }
 
@@ -91,6 +94,27 @@ impl std::fmt::Debug for Tables {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("ziggurat tables")
     }
+}
+
+/// `y < pdf(x)` for a point of the wedge of layer `i ≥ 1` (`x[i+1] ≤ |x| < x[i]`,
+/// `f[i] < y < f[i+1]`): the same answer as evaluating the density, which is only
+/// evaluated when two cheap bounds of it do not decide. In `a = x²/2` the density
+/// `exp(−a)` is convex, so it lies above its tangents at the layer's edges and below the
+/// chord between them; the margins (10⁻⁹ relative) are far wider than any rounding.
+#[inline(always)]
+fn under_curve(t: &Tables, i: usize, x: f64, y: f64) -> bool {
+    let a = 0.5 * x * x;
+    let (a_lo, a_hi) = (t.half_sq[i + 1], t.half_sq[i]);
+    let (f_lo, f_hi) = (t.f[i], t.f[i + 1]); // density at x[i] (low) and at x[i + 1] (high)
+    let tangents = (f_lo * (1.0 + (a_hi - a))).max(f_hi * (1.0 - (a - a_lo)));
+    if y < tangents * (1.0 - 1e-9) {
+        return true;
+    }
+    let chord = f_hi + (f_lo - f_hi) * ((a - a_lo) / (a_hi - a_lo));
+    if y >= chord * (1.0 + 1e-9) {
+        return false;
+    }
+    y < pdf(x)
 }
 
 /// The candidate of a 64-bit word: layer `i` from the low 8 bits, `x = u·x[i]` with `u`
@@ -165,7 +189,7 @@ impl NormalStream {
                 return self.tail(x < 0.0);
             }
             let y = t.f[i + 1] + (t.f[i] - t.f[i + 1]) * self.spare.uniform_open01();
-            if y < pdf(x) {
+            if under_curve(t, i, x, y) {
                 return x;
             }
             bits = self.spare.next_u64();
@@ -275,6 +299,31 @@ mod tests {
         assert_ne!(a, NormalStream::new(1, 1).normal());
         assert_ne!(a, NormalStream::new(2, 0).normal());
         assert_eq!(a, NormalStream::new(1, 0).normal());
+    }
+
+    #[test]
+    fn wedge_bounds_decide_as_the_density_does() {
+        // Points of every wedge, uniform and crowded near the curve, where a bound that
+        // was not safe would show.
+        let t = tables();
+        let mut rng = NormalStream::new(3, 1);
+        let mut decided = [0usize; 2];
+        for i in 1..LAYERS {
+            let [xi, xnext] = t.edges[i];
+            for k in 0..4000 {
+                let x = xnext + (xi - xnext) * rng.uniform_open01();
+                let y = if k % 2 == 0 {
+                    t.f[i + 1] + (t.f[i] - t.f[i + 1]) * rng.uniform_open01()
+                } else {
+                    pdf(x) * (1.0 + 1e-8 * (2.0 * rng.uniform_open01() - 1.0))
+                };
+                let want = y < pdf(x);
+                assert_eq!(under_curve(t, i, x, y), want, "layer {i}, x {x}, y {y}");
+                assert_eq!(under_curve(t, i, -x, y), want);
+                decided[usize::from(want)] += 1;
+            }
+        }
+        assert!(decided[0] > 1000 && decided[1] > 1000, "{decided:?}");
     }
 
     #[test]
