@@ -389,6 +389,20 @@ fn tree_sum<const L: usize>(mut x: [f64; L]) -> f64 {
     x[0]
 }
 
+/// Adds `L` runs' errors at one output slot to the sums (pairwise over the lanes: short
+/// dependency chains, a fixed order). Inlined: as a call it would stop the vectorisation.
+#[inline(always)]
+fn record<const L: usize>(sums: &mut Sums, slot: u32, eu: &[f64; L], ev: &[f64; L]) {
+    let Some(acc) = sums.data.get_mut(slot as usize) else {
+        return;
+    };
+    acc[0] += tree_sum(*eu);
+    acc[1] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * eu[l]));
+    acc[2] += tree_sum(*ev);
+    acc[3] += tree_sum::<L>(std::array::from_fn(|l| ev[l] * ev[l]));
+    acc[4] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * ev[l]));
+}
+
 /// Runs processed side by side by the plain-filter kernel.
 const LANES: usize = 16;
 
@@ -414,18 +428,7 @@ fn plain_filter_block<const L: usize>(prep: &Prepared, dt: f64, steps: &[PlainSt
         a[l] = e1;
         b[l] = (e1 - e0) / dt;
     }
-    let mut record = |slot: u32, eu: &[f64; L], ev: &[f64; L]| {
-        let Some(acc) = sums.data.get_mut(slot as usize) else {
-            return;
-        };
-        // Pairwise sums over the lanes: short dependency chains, fixed order.
-        acc[0] += tree_sum(*eu);
-        acc[1] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * eu[l]));
-        acc[2] += tree_sum(*ev);
-        acc[3] += tree_sum::<L>(std::array::from_fn(|l| ev[l] * ev[l]));
-        acc[4] += tree_sum::<L>(std::array::from_fn(|l| eu[l] * ev[l]));
-    };
-    record(prep.slot[1], &a, &b);
+    record(sums, prep.slot[1], &a, &b);
     // Draw a block of noise first (vectorised across the lanes), then filter it: the
     // filter loop has no calls in it and vectorises too.
     const BLOCK: usize = 64;
@@ -440,7 +443,7 @@ fn plain_filter_block<const L: usize>(prep: &Prepared, dt: f64, steps: &[PlainSt
                 a[l] = up + st.k1 * innov;
                 b[l] += st.k2 * innov;
             }
-            record(st.slot, &a, &b);
+            record(sums, st.slot, &a, &b);
         }
     }
 }
