@@ -93,10 +93,21 @@ criterion_group!(benches, exact_default, monte_carlo, sweeps);
 fn normals(c: &mut Criterion) {
     use svme_lab::model::random::{NormalStream, fill_normals};
     const N: usize = 6_001_000;
+    // Under its old name too, so that it compares with baselines saved before the group.
+    c.bench_function("6,001,000 normal deviates", |b| {
+        b.iter(|| {
+            let mut rng = NormalStream::new(1, 0);
+            let mut acc = 0.0;
+            for _ in 0..N {
+                acc += rng.normal();
+            }
+            std::hint::black_box(acc)
+        })
+    });
     let mut g = c.benchmark_group("normal deviates");
     g.sample_size(20);
     g.throughput(Throughput::Elements(N as u64));
-    g.bench_function("6,001,000 normal deviates", |b| {
+    g.bench_function("one at a time", |b| {
         b.iter(|| {
             let mut rng = NormalStream::new(1, 0);
             let mut acc = 0.0;
