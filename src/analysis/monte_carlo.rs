@@ -404,7 +404,7 @@ fn record<const L: usize>(sums: &mut Sums, slot: u32, eu: &[f64; L], ev: &[f64; 
 }
 
 /// Runs processed side by side by the plain-filter kernel.
-const LANES: usize = 16;
+const LANES: usize = 8;
 
 /// The plain two-state filters on a shape SVME, `L` runs in lock step. Draws the same
 /// numbers in the same order as [`simulate`] (amplitude, then one noise per sample).
