@@ -7,13 +7,12 @@ use std::io::{IsTerminal as _, Write};
 
 use clap::{Args, Parser, Subcommand};
 
-use crate::analysis::closed_form::{self, ClosedForm};
 use crate::analysis::csv;
-use crate::analysis::exact::exact_curves;
-use crate::analysis::monte_carlo::McJob;
-use crate::analysis::sweep::{Metric, SweepAxis, SweepError, SweepJob, SweepSpec};
-use crate::estimate::EstimatorKind;
-use crate::model::{Calibration, Scenario, SvmeModel};
+use crate::analysis::sweep::{SweepJob, SweepSpec};
+use crate::model::{Scenario, SvmeModel};
+use crate::study::Study;
+use crate::study::flags::{PlanFlags, ScenarioFlags};
+use crate::study::run::{self, SweepFlags, read_study};
 
 /// Exit code for bad arguments.
 pub const EXIT_USAGE: i32 = 2;
@@ -49,48 +48,52 @@ pub enum Command {
     Errata,
 }
 
-/// Scenario options shared by the subcommands.
+/// Scenario options shared by the subcommands. Without `--scenario` the defaults are the
+/// ones shown; with it, a flag given overrides the file's value and the rest come from it.
 #[derive(Args, Debug, Clone)]
 pub struct ScenarioArgs {
-    /// SVME model: sine, linear, constant, gauss-markov.
-    #[arg(long, default_value = "sine", value_parser = parse_shape)]
-    pub shape: SvmeModel,
-    /// SVME correlation interval Tn, s (0.001 … 1e7).
-    #[arg(long, default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub tn: f64,
-    /// RMS of the SVME amplitude σ_am, u (0 … 1e9).
-    #[arg(long = "sigma-am", default_value_t = 1.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub sigma_am: f64,
-    /// Sample rate, Hz (0.001 … 1e5).
-    #[arg(long, default_value_t = 10.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub rate: f64,
-    /// RMS of the white measurement noise σ_n, u (0 … 1e9).
-    #[arg(long, default_value_t = 0.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub noise: f64,
-    /// Tracking time, s (default: Tn).
-    #[arg(long = "t-max", value_parser = parse_f64, allow_negative_numbers = true)]
+    /// A study or scenario file (JSON, as the app saves it); the flags below override its values.
+    #[arg(long, value_name = "FILE.json")]
+    pub scenario: Option<std::path::PathBuf>,
+    /// SVME model: sine, linear, constant, gauss-markov (default: sine).
+    #[arg(long, value_parser = parse_shape)]
+    pub shape: Option<SvmeModel>,
+    /// SVME correlation interval Tn, s (0.001 … 1e7; default: 60).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    pub tn: Option<f64>,
+    /// RMS of the SVME amplitude σ_am, u (0 … 1e9; default: 1).
+    #[arg(long = "sigma-am", value_parser = parse_f64, allow_hyphen_values = true)]
+    pub sigma_am: Option<f64>,
+    /// Sample rate, Hz (0.001 … 1e5; default: 10).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    pub rate: Option<f64>,
+    /// RMS of the white measurement noise σ_n, u (0 … 1e9; default: 0).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    pub noise: Option<f64>,
+    /// Tracking time, s (default: Tn; with --scenario, the file's, which follows --tn when the file has t_max_s = tn_s).
+    #[arg(long = "t-max", value_parser = parse_f64, allow_hyphen_values = true)]
     pub t_max: Option<f64>,
-    /// True coordinate at t = 0, u.
-    #[arg(long, default_value_t = 10_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub u0: f64,
-    /// True coordinate rate, u/s.
-    #[arg(long = "u-dot", default_value_t = -150.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub u_dot: f64,
-    /// Process noise density of the Kalman, augmented and consider filters, u²/s³ (0 … 1e12).
-    #[arg(long, default_value_t = 0.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub q: f64,
-    /// Memory limit of the memory-limited filter, samples (2 … 1e9).
-    #[arg(long = "n-max", default_value_t = 100, value_parser = parse_count, allow_negative_numbers = true)]
-    pub n_max: usize,
+    /// True coordinate at t = 0, u (|u0| ≤ 1e12; default: 10000).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    pub u0: Option<f64>,
+    /// True coordinate rate, u/s (|u̇| ≤ 1e9; default: −150).
+    #[arg(long = "u-dot", value_parser = parse_f64, allow_hyphen_values = true)]
+    pub u_dot: Option<f64>,
+    /// Process noise density of the Kalman, augmented and consider filters, u²/s³ (0 … 1e12; default: 0).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    pub q: Option<f64>,
+    /// Memory limit of the memory-limited filter, samples (2 … 1e9; default: 100).
+    #[arg(long = "n-max", value_parser = parse_count, allow_hyphen_values = true)]
+    pub n_max: Option<usize>,
     /// Calibration measurement rate for the augmented filter, Hz (off when absent).
-    #[arg(long = "cal-rate", value_parser = parse_f64, allow_negative_numbers = true)]
+    #[arg(long = "cal-rate", value_parser = parse_f64, allow_hyphen_values = true)]
     pub cal_rate: Option<f64>,
-    /// RMS noise of a calibration measurement, u (> 0).
-    #[arg(long = "cal-noise", default_value_t = 0.2, value_parser = parse_f64, allow_negative_numbers = true)]
-    pub cal_noise: f64,
-    /// Random seed.
-    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
-    pub seed: u64,
+    /// RMS noise of a calibration measurement, u (> 0; default: 0.2).
+    #[arg(long = "cal-noise", value_parser = parse_f64, allow_hyphen_values = true)]
+    pub cal_noise: Option<f64>,
+    /// Random seed (default: 1).
+    #[arg(long, value_parser = parse_seed, allow_hyphen_values = true)]
+    pub seed: Option<u64>,
 }
 
 /// Options of `curves`.
@@ -102,10 +105,10 @@ pub struct CurvesArgs {
     #[arg(long, default_value = "continuous")]
     method: String,
     /// Rows of a closed-form curve, evenly spaced over (0, t_max] (1 … 1e6).
-    #[arg(long, default_value_t = 200, value_parser = parse_count, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 200, value_parser = parse_count, allow_hyphen_values = true)]
     points: usize,
     /// Discrete methods: write every K-th sample (and the last) (≥ 1).
-    #[arg(long, default_value_t = 1, value_parser = parse_count, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1, value_parser = parse_count, allow_hyphen_values = true)]
     every: usize,
 }
 
@@ -114,14 +117,14 @@ pub struct CurvesArgs {
 pub struct McArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// Number of runs (1 … 1,000,000).
-    #[arg(long, default_value_t = 1000, value_parser = parse_count, allow_negative_numbers = true)]
-    runs: usize,
+    /// Number of runs (1 … 1,000,000; default: 1000, or the file's mc.runs).
+    #[arg(long, value_parser = parse_count, allow_hyphen_values = true)]
+    runs: Option<usize>,
     /// ls | recursive | memory | kalman | augmented | consider.
     #[arg(long, default_value = "kalman")]
     estimator: String,
     /// Write every K-th sample (and the last) (≥ 1).
-    #[arg(long, default_value_t = 1, value_parser = parse_count, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1, value_parser = parse_count, allow_hyphen_values = true)]
     every: usize,
     /// Run on one thread (the numbers are the same either way).
     #[arg(long)]
@@ -133,84 +136,91 @@ pub struct McArgs {
 pub struct SweepArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// Horizontal axis, name:lo..hi:lin|log:n (name: tn, sigma-am, rate, noise, t-max, q, n-max, cal-rate, cal-noise).
-    #[arg(long = "x", allow_hyphen_values = true)]
-    x: String,
-    /// Vertical axis, same form as --x.
-    #[arg(long = "y", allow_hyphen_values = true)]
-    y: String,
+    /// Horizontal axis, name:lo..hi:lin|log:n (name: tn, sigma-am, rate, noise, t-max, q, n-max, cal-rate, cal-noise);
+    /// with --scenario, the file's sweep.x when absent.
+    #[arg(long = "x", allow_hyphen_values = true, required_unless_present = "scenario")]
+    x: Option<String>,
+    /// Vertical axis, same form as --x (with --scenario, the file's sweep.y when absent).
+    #[arg(long = "y", allow_hyphen_values = true, required_unless_present = "scenario")]
+    y: Option<String>,
     /// total_rms_vel | svme_rms_vel | noise_rms_vel | total_rms_pos | svme_rms_pos | noise_rms_pos |
-    /// augmented_gain_vel | augmented_gain_pos | mean_nees (at the last sample).
-    #[arg(long, default_value = "total_rms_vel")]
-    metric: String,
-    /// The estimator the metric is of: ls | recursive | memory | kalman | augmented | consider.
-    #[arg(long, default_value = "recursive")]
-    estimator: String,
+    /// augmented_gain_vel | augmented_gain_pos | mean_nees (at the last sample; default: total_rms_vel,
+    /// or the file's sweep.metric).
+    #[arg(long)]
+    metric: Option<String>,
+    /// The estimator the metric is of: ls | recursive | memory | kalman | augmented | consider
+    /// (default: recursive, or the file's sweep.estimator).
+    #[arg(long)]
+    estimator: Option<String>,
     /// Run on one thread (the numbers are the same either way).
     #[arg(long)]
     serial: bool,
 }
 
 /// Options of `plan`. Range in m, azimuth in mrad; x east, y north; headings clockwise from north.
+/// With `--scenario`, the file's `radar` settings replace the defaults shown.
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// Target east coordinate at t = 0, m.
-    #[arg(long, default_value_t = 30_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    x0: f64,
-    /// Target north coordinate at t = 0, m.
-    #[arg(long, default_value_t = 40_000.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    y0: f64,
-    /// Course, degrees clockwise from north (−360 … 360).
-    #[arg(long, default_value_t = 225.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    heading: f64,
-    /// Speed, m/s (0 … 1e4).
-    #[arg(long, default_value_t = 250.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    speed: f64,
-    /// Revisit rate, Hz.
-    #[arg(long, default_value_t = 1.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    rate: f64,
-    /// Tracking time, s.
-    #[arg(long = "t-max", default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    t_max: f64,
-    /// Range SVME model: sine, linear, constant, gauss-markov.
-    #[arg(long = "range-shape", default_value = "sine", value_parser = parse_shape)]
-    range_shape: SvmeModel,
-    /// Range SVME correlation interval, s.
-    #[arg(long = "range-tn", default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    range_tn: f64,
-    /// Range SVME RMS amplitude, m.
-    #[arg(long = "range-sigma-am", default_value_t = 20.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    range_sigma_am: f64,
-    /// Range white noise RMS, m.
-    #[arg(long = "range-noise", default_value_t = 10.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    range_noise: f64,
-    /// Azimuth SVME model: sine, linear, constant, gauss-markov.
-    #[arg(long = "az-shape", default_value = "linear", value_parser = parse_shape)]
-    az_shape: SvmeModel,
-    /// Azimuth SVME correlation interval, s.
-    #[arg(long = "az-tn", default_value_t = 60.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    az_tn: f64,
-    /// Azimuth SVME RMS amplitude, mrad.
-    #[arg(long = "az-sigma-am", default_value_t = 1.0, value_parser = parse_f64, allow_negative_numbers = true)]
-    az_sigma_am: f64,
-    /// Azimuth white noise RMS, mrad.
-    #[arg(long = "az-noise", default_value_t = 0.5, value_parser = parse_f64, allow_negative_numbers = true)]
-    az_noise: f64,
-    /// Estimator of both channels for the ellipses, Monte Carlo tracks and scatter.
-    #[arg(long, default_value = "recursive")]
-    estimator: String,
+    /// A study file (JSON, as the app saves it): its radar settings; the flags below override them.
+    #[arg(long, value_name = "FILE.json")]
+    scenario: Option<std::path::PathBuf>,
+    /// Target east coordinate at t = 0, m (|x0| ≤ 1e7; default: 30000).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    x0: Option<f64>,
+    /// Target north coordinate at t = 0, m (|y0| ≤ 1e7; default: 40000).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    y0: Option<f64>,
+    /// Course, degrees clockwise from north (−360 … 360; default: 225).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    heading: Option<f64>,
+    /// Speed, m/s (0 … 1e4; default: 250).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    speed: Option<f64>,
+    /// Revisit rate, Hz (default: 1).
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
+    rate: Option<f64>,
+    /// Tracking time, s (default: 60).
+    #[arg(long = "t-max", value_parser = parse_f64, allow_hyphen_values = true)]
+    t_max: Option<f64>,
+    /// Range SVME model: sine, linear, constant, gauss-markov (default: sine).
+    #[arg(long = "range-shape", value_parser = parse_shape)]
+    range_shape: Option<SvmeModel>,
+    /// Range SVME correlation interval, s (default: 60).
+    #[arg(long = "range-tn", value_parser = parse_f64, allow_hyphen_values = true)]
+    range_tn: Option<f64>,
+    /// Range SVME RMS amplitude, m (default: 20).
+    #[arg(long = "range-sigma-am", value_parser = parse_f64, allow_hyphen_values = true)]
+    range_sigma_am: Option<f64>,
+    /// Range white noise RMS, m (default: 10).
+    #[arg(long = "range-noise", value_parser = parse_f64, allow_hyphen_values = true)]
+    range_noise: Option<f64>,
+    /// Azimuth SVME model: sine, linear, constant, gauss-markov (default: linear).
+    #[arg(long = "az-shape", value_parser = parse_shape)]
+    az_shape: Option<SvmeModel>,
+    /// Azimuth SVME correlation interval, s (default: 60).
+    #[arg(long = "az-tn", value_parser = parse_f64, allow_hyphen_values = true)]
+    az_tn: Option<f64>,
+    /// Azimuth SVME RMS amplitude, mrad (default: 1).
+    #[arg(long = "az-sigma-am", value_parser = parse_f64, allow_hyphen_values = true)]
+    az_sigma_am: Option<f64>,
+    /// Azimuth white noise RMS, mrad (default: 0.5).
+    #[arg(long = "az-noise", value_parser = parse_f64, allow_hyphen_values = true)]
+    az_noise: Option<f64>,
+    /// Estimator of both channels for the ellipses, Monte Carlo tracks and scatter (default: recursive).
+    #[arg(long)]
+    estimator: Option<String>,
     /// Time of the ellipses, s (default: the end of tracking).
-    #[arg(long, value_parser = parse_f64, allow_negative_numbers = true)]
+    #[arg(long, value_parser = parse_f64, allow_hyphen_values = true)]
     cursor: Option<f64>,
-    /// Monte Carlo runs for the scatter at the cursor (0 … 100,000).
-    #[arg(long, default_value_t = 500, value_parser = parse_count, allow_negative_numbers = true)]
-    runs: usize,
-    /// Faded Monte Carlo tracks (0 … 100).
-    #[arg(long, default_value_t = 8, value_parser = parse_count, allow_negative_numbers = true)]
-    tracks: usize,
-    /// Random seed.
-    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
-    seed: u64,
+    /// Monte Carlo runs for the scatter at the cursor (0 … 100,000; default: 500).
+    #[arg(long, value_parser = parse_count, allow_hyphen_values = true)]
+    runs: Option<usize>,
+    /// Faded Monte Carlo tracks (0 … 100; default: 8).
+    #[arg(long, value_parser = parse_count, allow_hyphen_values = true)]
+    tracks: Option<usize>,
+    /// Random seed (default: 1).
+    #[arg(long, value_parser = parse_seed, allow_hyphen_values = true)]
+    seed: Option<u64>,
 }
 
 fn parse_f64(s: &str) -> Result<f64, String> {
@@ -237,88 +247,42 @@ fn usage(msg: impl Into<String>) -> UsageError {
     UsageError(msg.into())
 }
 
-/// The command-line flag of a scenario field.
-fn flag_of(field: &str) -> &'static str {
-    match field {
-        "tn_s" => "--tn",
-        "sigma_am" => "--sigma-am",
-        "rate_hz" => "--rate",
-        "sigma_n" => "--noise",
-        "t_max_s" => "--t-max",
-        "u0" => "--u0",
-        "u_dot" => "--u-dot",
-        "n_max" => "--n-max",
-        "q" => "--q",
-        "calibration.rate_hz" => "--cal-rate",
-        "calibration.sigma" => "--cal-noise",
-        "runs" => "--runs",
-        "every" => "--every",
-        _ => "argument",
-    }
-}
-
 impl ScenarioArgs {
-    /// The scenario these options describe, validated.
-    pub fn scenario(&self) -> Result<Scenario, UsageError> {
-        let mut s = Scenario {
-            tn_s: self.tn,
+    /// The flags as the core's optional values.
+    pub fn flags(&self) -> ScenarioFlags {
+        ScenarioFlags {
+            shape: self.shape,
+            tn: self.tn,
             sigma_am: self.sigma_am,
-            rate_hz: self.rate,
-            sigma_n: self.noise,
-            t_max_s: self.t_max.unwrap_or(self.tn),
+            rate: self.rate,
+            noise: self.noise,
+            t_max: self.t_max,
             u0: self.u0,
             u_dot: self.u_dot,
-            svme: self.shape,
+            q: self.q,
+            n_max: self.n_max,
+            cal_rate: self.cal_rate,
+            cal_noise: self.cal_noise,
             seed: self.seed,
-            ..Scenario::default()
-        };
-        s.estimators.q = self.q;
-        s.estimators.n_max = self.n_max;
-        s.estimators.calibration = self.cal_rate.map(|rate_hz| Calibration { rate_hz, sigma: self.cal_noise });
-        s.validate().map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
-        Ok(s)
+        }
     }
-}
 
-fn estimator_of(name: &str, flag: &str) -> Result<EstimatorKind, UsageError> {
-    EstimatorKind::from_name(name).ok_or_else(|| {
-        usage(format!("{flag} '{name}' is unknown: one of ls, recursive, memory, kalman, augmented, consider"))
-    })
+    /// The study file, when `--scenario` is given.
+    pub fn study(&self) -> Result<Option<Study>, UsageError> {
+        self.scenario.as_deref().map(read_study).transpose().map_err(UsageError)
+    }
+
+    /// The scenario these options describe (over the file's, if any), validated.
+    pub fn scenario(&self) -> Result<Scenario, UsageError> {
+        let study = self.study()?;
+        Ok(self.flags().resolve(study.as_ref()).map_err(UsageError)?.scenario)
+    }
 }
 
 /// Writes the `curves` CSV.
 pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let s = args.scenario.scenario()?;
-    let closed: Option<fn(f64, f64) -> ClosedForm> = match (args.method.as_str(), s.svme) {
-        ("continuous", SvmeModel::Sine) => Some(closed_form::sine_corrected),
-        ("printed", SvmeModel::Sine) => Some(closed_form::sine_printed),
-        ("continuous", SvmeModel::Linear) => Some(closed_form::linear_corrected),
-        ("printed", SvmeModel::Linear) => Some(closed_form::linear_printed),
-        ("continuous" | "printed", SvmeModel::Constant) => Some(closed_form::constant),
-        ("continuous" | "printed", SvmeModel::GaussMarkov) => {
-            return Err(usage(
-                "--method continuous|printed: closed forms exist for --shape sine, linear and constant only",
-            ));
-        }
-        _ => None,
-    };
-    let text = if let Some(f) = closed {
-        if args.points == 0 || args.points > 1_000_000 {
-            return Err(usage(format!("--points = {}: must be between 1 and 1,000,000", args.points)));
-        }
-        csv::closed_form_csv(&s, f, args.points)
-    } else {
-        let kind = EstimatorKind::from_name(&args.method).ok_or_else(|| {
-            usage(format!(
-                "--method '{}' is unknown: one of continuous, printed, ls, recursive, memory, kalman, augmented, consider",
-                args.method
-            ))
-        })?;
-        if args.every == 0 {
-            return Err(usage("--every = 0: must be a whole number ≥ 1"));
-        }
-        csv::curves_csv(&exact_curves(&s, kind), args.every)
-    };
+    let text = run::curves(&s, &args.method, args.points, args.every).map_err(UsageError)?.to_csv();
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 
@@ -353,10 +317,9 @@ impl Progress {
 
 /// Runs the Monte Carlo and writes its CSV.
 pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
-    let s = args.scenario.scenario()?;
-    let kind = estimator_of(&args.estimator, "--estimator")?;
-    let mut job = McJob::new(&s, kind, args.runs, args.every)
-        .map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
+    let study = args.scenario.study()?;
+    let s = args.scenario.flags().resolve(study.as_ref()).map_err(UsageError)?.scenario;
+    let mut job = run::mc_job(&s, &args.estimator, args.runs, args.every, study.as_ref()).map_err(UsageError)?;
     let mut bar = Progress::new(job.runs(), "runs");
     job.run_all(!args.serial, |done| bar.show(done));
     bar.finish();
@@ -366,34 +329,15 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
 
 /// The sweep these options describe, validated at every grid point.
 pub fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec, UsageError> {
-    let base = args.scenario.scenario()?;
-    let axis = |flag: &str, text: &str| {
-        SweepAxis::parse(text).map_err(|e| match e {
-            SweepError::Axis { problem, .. } => usage(format!("{flag} '{text}': {problem}")),
-            other => usage(format!("{flag}: {other}")),
-        })
+    let study = args.scenario.study()?;
+    let base = args.scenario.flags().resolve(study.as_ref()).map_err(UsageError)?;
+    let flags = SweepFlags {
+        x: args.x.clone(),
+        y: args.y.clone(),
+        metric: args.metric.clone(),
+        estimator: args.estimator.clone(),
     };
-    let (x, y) = (axis("--x", &args.x)?, axis("--y", &args.y)?);
-    let metric = Metric::from_name(&args.metric).ok_or_else(|| {
-        let names = Metric::ALL.map(Metric::name).join(", ");
-        usage(format!("--metric '{}' is unknown: one of {names}", args.metric))
-    })?;
-    let estimator = estimator_of(&args.estimator, "--estimator")?;
-    let spec = SweepSpec { base, x, y, metric, estimator, t_max_follows_tn: args.scenario.t_max.is_none() };
-    spec.validate().map_err(|e| match e {
-        SweepError::Axis { axis, problem } => {
-            let flag = match axis.as_str() {
-                "x" => "--x",
-                "y" => "--y",
-                _ => "--x × --y",
-            };
-            usage(format!("{flag}: {problem}"))
-        }
-        SweepError::Cell { at, error } => {
-            usage(format!("sweep point {at}: {} = {}: {}", flag_of(error.field), error.value, error.range))
-        }
-    })?;
-    Ok(spec)
+    run::sweep_spec(&base, &flags, study.as_ref()).map_err(UsageError)
 }
 
 /// Runs a sweep and writes its CSV.
@@ -407,91 +351,38 @@ pub fn sweep(args: &SweepArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 
-/// The command-line flag of a radar scenario field.
-fn plan_flag(field: &str) -> &'static str {
-    match field {
-        "x0_m" => "--x0",
-        "y0_m" => "--y0",
-        "heading_deg" => "--heading",
-        "speed_mps" => "--speed",
-        "rate_hz" => "--rate",
-        "t_max_s" => "--t-max",
-        "range.tn_s" => "--range-tn",
-        "range.sigma_am" => "--range-sigma-am",
-        "range.sigma_n" => "--range-noise",
-        "azimuth.tn_s" => "--az-tn",
-        "azimuth.sigma_am" => "--az-sigma-am",
-        "azimuth.sigma_n" => "--az-noise",
-        _ => "argument",
+impl PlanArgs {
+    /// The flags as the core's optional values.
+    fn flags(&self) -> PlanFlags {
+        PlanFlags {
+            x0: self.x0,
+            y0: self.y0,
+            heading: self.heading,
+            speed: self.speed,
+            rate: self.rate,
+            t_max: self.t_max,
+            range_shape: self.range_shape,
+            range_tn: self.range_tn,
+            range_sigma_am: self.range_sigma_am,
+            range_noise: self.range_noise,
+            az_shape: self.az_shape,
+            az_tn: self.az_tn,
+            az_sigma_am: self.az_sigma_am,
+            az_noise: self.az_noise,
+            estimator: self.estimator.clone(),
+            cursor: self.cursor,
+            runs: self.runs,
+            tracks: self.tracks,
+            seed: self.seed,
+        }
     }
 }
 
 /// Writes the `plan` CSV.
 pub fn plan(args: &PlanArgs, out: &mut dyn Write) -> Result<(), UsageError> {
-    use crate::radar::plan::{ellipse, plan};
-    use crate::radar::{Channel, RadarScenario};
-    let rs = RadarScenario {
-        x0_m: args.x0,
-        y0_m: args.y0,
-        heading_deg: args.heading,
-        speed_mps: args.speed,
-        rate_hz: args.rate,
-        t_max_s: args.t_max,
-        range: Channel {
-            svme: args.range_shape,
-            tn_s: args.range_tn,
-            sigma_am: args.range_sigma_am,
-            sigma_n: args.range_noise,
-        },
-        azimuth: Channel { svme: args.az_shape, tn_s: args.az_tn, sigma_am: args.az_sigma_am, sigma_n: args.az_noise },
-        seed: args.seed,
-    };
-    rs.validate().map_err(|e| usage(format!("{} = {}: {}", plan_flag(e.field), e.value, e.range)))?;
-    let kind = estimator_of(&args.estimator, "--estimator")?;
-    let cursor = args.cursor.unwrap_or(rs.t_max_s);
-    if !(cursor.is_finite() && cursor > 0.0 && cursor <= rs.t_max_s) {
-        return Err(usage(format!("--cursor = {cursor}: must be > 0 s and ≤ --t-max ({} s)", rs.t_max_s)));
-    }
-    if args.runs > 100_000 {
-        return Err(usage(format!("--runs = {}: must be between 0 and 100,000", args.runs)));
-    }
-    if args.tracks > 100 {
-        return Err(usage(format!("--tracks = {}: must be between 0 and 100", args.tracks)));
-    }
-    let mut kinds = vec![EstimatorKind::FixedSample, EstimatorKind::Recursive];
-    if !kinds.contains(&kind) {
-        kinds.push(kind);
-    }
-    let p = plan(&rs, &kinds, kind, cursor, args.tracks, args.runs);
-    let mut text = String::from(csv::PLAN_HEADER);
-    text.push('\n');
-    let mut rows = |name: &str, t: &mut dyn Iterator<Item = f64>, pts: &[[f64; 2]]| {
-        for (tt, q) in t.zip(pts) {
-            text.push_str(&format!("{name},{tt},{},{}\n", q[0], q[1]));
-        }
-    };
-    rows("truth", &mut p.t_s.iter().copied(), &p.truth);
-    rows("plots", &mut p.t_s.iter().copied(), &p.plots);
-    for (k, track) in &p.tracks {
-        rows(&format!("estimate_{}", k.name()), &mut p.t_s.iter().skip(1).copied(), track);
-    }
-    for (i, track) in p.faded.iter().enumerate() {
-        rows(&format!("mc_track_{}", i + 1), &mut p.t_s.iter().skip(1).copied(), track);
-    }
-    let e = &p.ellipse;
-    rows("centre", &mut std::iter::once(e.t_s), &[e.centre]);
-    rows("truth_at_cursor", &mut std::iter::once(e.t_s), &[e.truth]);
-    for (name, cov, k) in [
-        ("ellipse_total_1sigma", &e.total, 1.0),
-        ("ellipse_total_2sigma", &e.total, 2.0),
-        ("ellipse_svme_1sigma", &e.svme, 1.0),
-        ("ellipse_svme_2sigma", &e.svme, 2.0),
-        ("ellipse_noise_1sigma", &e.noise, 1.0),
-        ("ellipse_noise_2sigma", &e.noise, 2.0),
-    ] {
-        rows(name, &mut std::iter::repeat(e.t_s), &ellipse(e.centre, cov, k, 72));
-    }
-    rows("mc_scatter", &mut std::iter::repeat(e.t_s), &p.scatter);
+    let study = args.scenario.as_deref().map(read_study).transpose().map_err(UsageError)?;
+    let req = args.flags().resolve(study.as_ref()).map_err(UsageError)?;
+    let text = run::plan_series(&req).to_csv();
     out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
 }
 

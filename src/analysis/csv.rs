@@ -3,11 +3,10 @@
 //! Numbers are written with Rust's shortest round-trip formatting, so a file parses back
 //! to the same `f64` values.
 
-use std::fmt::Write as _;
-
-use super::closed_form::{ClosedForm, noise_continuous};
+use super::closed_form::ClosedForm;
 use super::exact::ErrorCurves;
 use super::monte_carlo::McResult;
+use super::table;
 use crate::model::Scenario;
 
 /// Header of a curves file. `t` s; `e0`, `en` per unit `ΔUmax`, `v` 1/s per unit `ΔUmax`;
@@ -19,90 +18,20 @@ noise_psin_11,noise_psin_12,noise_psin_22,total_psin_11,total_psin_12,total_psin
 pub const MC_HEADER: &str = "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,\
 exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi";
 
-fn row(text: &mut String, values: &[f64]) {
-    for (i, v) in values.iter().enumerate() {
-        if i > 0 {
-            text.push(',');
-        }
-        let _ = write!(text, "{v}");
-    }
-    text.push('\n');
-}
-
 /// Exact curves: every `every`-th point (and the last).
 pub fn curves_csv(curves: &ErrorCurves, every: usize) -> String {
-    let every = every.max(1);
-    let mut text = String::with_capacity(curves.points.len() / every * 250 + 256);
-    text.push_str(CURVES_HEADER);
-    text.push('\n');
-    let last = curves.points.len().saturating_sub(1);
-    for (j, p) in curves.points.iter().enumerate() {
-        if j % every != 0 && j != last {
-            continue;
-        }
-        let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
-        row(
-            &mut text,
-            &[
-                p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22,
-                tot.p11, tot.p12, tot.p22,
-            ],
-        );
-    }
-    text
+    table::curves_table(curves, every).to_csv()
 }
 
 /// A closed form sampled at `points` times evenly spaced over `(0, t_max]`, with the
 /// continuous-limit white-noise covariance at the scenario's rate.
 pub fn closed_form_csv(s: &Scenario, f: fn(f64, f64) -> ClosedForm, points: usize) -> String {
-    let mut text = String::with_capacity(points * 250 + 256);
-    text.push_str(CURVES_HEADER);
-    text.push('\n');
-    let var = s.sigma_am * s.sigma_am;
-    for k in 1..=points {
-        let t = s.t_max_s * k as f64 / points as f64;
-        let cf = f(t, s.tn_s);
-        let (_, nn) = noise_continuous(t, s.rate_hz, s.sigma_n);
-        let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
-        let tot = pn.plus(&nn);
-        row(
-            &mut text,
-            &[
-                t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
-                tot.p12, tot.p22,
-            ],
-        );
-    }
-    text
+    table::closed_form_table(s, f, points).to_csv()
 }
 
 /// Monte Carlo statistics.
 pub fn mc_csv(res: &McResult) -> String {
-    let mut text = String::with_capacity(res.points.len() * 250 + 256);
-    text.push_str(MC_HEADER);
-    text.push('\n');
-    for p in &res.points {
-        row(
-            &mut text,
-            &[
-                p.t_s,
-                p.mean_pos,
-                p.rms_pos,
-                p.rms_pos_lo,
-                p.rms_pos_hi,
-                p.mean_vel,
-                p.rms_vel,
-                p.rms_vel_lo,
-                p.rms_vel_hi,
-                p.exact_rms_pos,
-                p.exact_rms_vel,
-                p.nees,
-                p.nees_lo,
-                p.nees_hi,
-            ],
-        );
-    }
-    text
+    table::mc_table(res).to_csv()
 }
 
 /// Header of a sweep file (long format, one row per grid point, x varying fastest).
@@ -110,15 +39,7 @@ pub const SWEEP_HEADER: &str = "x,y,value";
 
 /// A sweep as long-format CSV; `NaN` where the metric is undefined.
 pub fn sweep_csv(r: &super::sweep::SweepResult) -> String {
-    let mut text = String::with_capacity(r.values.len() * 40 + 16);
-    text.push_str(SWEEP_HEADER);
-    text.push('\n');
-    for (iy, &y) in r.ys.iter().enumerate() {
-        for (ix, &x) in r.xs.iter().enumerate() {
-            row(&mut text, &[x, y, r.get(ix, iy)]);
-        }
-    }
-    text
+    table::sweep_table(r).to_csv()
 }
 
 /// Header of a radar plan file: the series (`truth`, `plots`, `estimate_<kind>`,

@@ -9,3 +9,4 @@ pub mod exact;
 pub mod monte_carlo;
 pub mod stats;
 pub mod sweep;
+pub mod table;

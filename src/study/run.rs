@@ -1,0 +1,220 @@
+//! The headless commands as functions over resolved settings: what `svme-lab curves|mc|
+//! sweep|plan` compute and what the Python package returns, with the CLI's messages.
+
+use super::Study;
+use super::flags::{Origin, Resolved, estimator_flag, flag_of, named};
+use crate::analysis::closed_form::{self, ClosedForm};
+use crate::analysis::exact::exact_curves;
+use crate::analysis::monte_carlo::McJob;
+use crate::analysis::sweep::{Metric, SweepAxis, SweepError, SweepSpec};
+use crate::analysis::table::{self, Table};
+use crate::estimate::EstimatorKind;
+use crate::model::{Scenario, SvmeModel};
+use crate::radar::plan::{Plan, ellipse, plan};
+
+/// Most rows of a closed-form curve.
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// The method names of `curves`, for messages.
+const METHODS: &str = "continuous, printed, ls, recursive, memory, kalman, augmented, consider";
+
+/// What `curves --method` computes.
+#[derive(Clone, Copy, Debug)]
+pub enum CurvesMethod {
+    /// A closed form, sampled at `points` times.
+    Closed(fn(f64, f64) -> ClosedForm),
+    /// The exact discrete curves of an estimator.
+    Exact(EstimatorKind),
+}
+
+/// Parses `--method` for a scenario's SVME model.
+pub fn curves_method(method: &str, svme: SvmeModel) -> Result<CurvesMethod, String> {
+    let closed: Option<fn(f64, f64) -> ClosedForm> = match (method, svme) {
+        ("continuous", SvmeModel::Sine) => Some(closed_form::sine_corrected),
+        ("printed", SvmeModel::Sine) => Some(closed_form::sine_printed),
+        ("continuous", SvmeModel::Linear) => Some(closed_form::linear_corrected),
+        ("printed", SvmeModel::Linear) => Some(closed_form::linear_printed),
+        ("continuous" | "printed", SvmeModel::Constant) => Some(closed_form::constant),
+        ("continuous" | "printed", SvmeModel::GaussMarkov) => {
+            return Err(
+                "--method continuous|printed: closed forms exist for --shape sine, linear and constant only".to_owned()
+            );
+        }
+        _ => None,
+    };
+    match closed {
+        Some(f) => Ok(CurvesMethod::Closed(f)),
+        None => super::names::estimator_from_name(method)
+            .map(CurvesMethod::Exact)
+            .ok_or_else(|| format!("--method '{method}' is unknown: one of {METHODS}")),
+    }
+}
+
+/// The `curves` table: a closed form at `points` times, or every `every`-th sample of the
+/// exact curves of an estimator.
+pub fn curves(s: &Scenario, method: &str, points: usize, every: usize) -> Result<Table, String> {
+    match curves_method(method, s.svme)? {
+        CurvesMethod::Closed(f) => {
+            if points == 0 || points > MAX_POINTS {
+                return Err(format!("--points = {points}: must be between 1 and 1,000,000"));
+            }
+            Ok(table::closed_form_table(s, f, points))
+        }
+        CurvesMethod::Exact(kind) => {
+            if every == 0 {
+                return Err("--every = 0: must be a whole number ≥ 1".to_owned());
+            }
+            Ok(table::curves_table(&exact_curves(s, kind), every))
+        }
+    }
+}
+
+/// A Monte Carlo job: `runs` (given, or the study's, or 1000) runs of `estimator`.
+pub fn mc_job(
+    s: &Scenario,
+    estimator: &str,
+    runs: Option<usize>,
+    every: usize,
+    study: Option<&Study>,
+) -> Result<McJob, String> {
+    let kind = estimator_flag(estimator, "--estimator")?;
+    let runs_origin = match (runs.is_some(), study.is_some()) {
+        (true, _) => Origin::Given,
+        (false, true) => Origin::File,
+        (false, false) => Origin::Default,
+    };
+    let runs = runs.unwrap_or_else(|| study.map_or(super::McSettings::default().runs, |st| st.mc.runs));
+    McJob::new(s, kind, runs, every).map_err(|e| {
+        let name = if e.field == "runs" { named("--runs", runs_origin) } else { flag_of(e.field).to_owned() };
+        format!("{name} = {}: {}", e.value, e.range)
+    })
+}
+
+/// The sweep flags; `None` is a flag not given (taken from the study, or the defaults).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SweepFlags {
+    /// `--x`, `name:lo..hi:lin|log:n`.
+    pub x: Option<String>,
+    /// `--y`.
+    pub y: Option<String>,
+    /// `--metric`.
+    pub metric: Option<String>,
+    /// `--estimator`.
+    pub estimator: Option<String>,
+}
+
+fn axis(flag: &str, text: &str) -> Result<SweepAxis, String> {
+    SweepAxis::parse(text).map_err(|e| match e {
+        SweepError::Axis { problem, .. } => format!("{flag} '{text}': {problem}"),
+        other => format!("{flag}: {other}"),
+    })
+}
+
+/// The sweep these flags describe over a resolved scenario, validated at every grid point.
+pub fn sweep_spec(base: &Resolved, f: &SweepFlags, study: Option<&Study>) -> Result<SweepSpec, String> {
+    let defaults = study.map_or_else(super::SweepSettings::default, |st| st.sweep.clone());
+    let x = f.x.as_deref().map_or(Ok(defaults.x), |t| axis("--x", t))?;
+    let y = f.y.as_deref().map_or(Ok(defaults.y), |t| axis("--y", t))?;
+    let metric = match &f.metric {
+        Some(name) => Metric::from_name(name).ok_or_else(|| {
+            let names = Metric::ALL.map(Metric::name).join(", ");
+            format!("--metric '{name}' is unknown: one of {names}")
+        })?,
+        None => defaults.metric,
+    };
+    let estimator = match &f.estimator {
+        Some(name) => estimator_flag(name, "--estimator")?,
+        None => defaults.estimator,
+    };
+    let spec =
+        SweepSpec { base: base.scenario.clone(), x, y, metric, estimator, t_max_follows_tn: base.t_max_follows_tn };
+    spec.validate().map_err(|e| match e {
+        SweepError::Axis { axis, problem } => {
+            let flag = match axis.as_str() {
+                "x" => "--x",
+                "y" => "--y",
+                _ => "--x × --y",
+            };
+            format!("{flag}: {problem}")
+        }
+        SweepError::Cell { at, error } => {
+            format!("sweep point {at}: {} = {}: {}", flag_of(error.field), error.value, error.range)
+        }
+    })?;
+    Ok(spec)
+}
+
+/// The values of grid rows `rows` (y indices) of a sweep, x fastest: the same numbers as
+/// the whole sweep's, for splitting a sweep over processes or machines.
+pub fn sweep_rows(spec: &SweepSpec, rows: std::ops::Range<usize>) -> Vec<f64> {
+    let (xs, ys) = (spec.x.values(), spec.y.values());
+    let rows = rows.start.min(ys.len())..rows.end.min(ys.len());
+    ys[rows].iter().flat_map(|&y| xs.iter().map(move |&x| (x, y))).map(|(x, y)| spec.value_at(x, y)).collect()
+}
+
+/// The plan as named series of points (`series,t,x_m,y_m` rows, in the CSV's order).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlanSeries {
+    /// `(name, t_s, points)` per series: the times (s) and east/north coordinates (m).
+    pub series: Vec<(String, Vec<f64>, Vec<[f64; 2]>)>,
+}
+
+impl PlanSeries {
+    /// As the `plan` CSV.
+    pub fn to_csv(&self) -> String {
+        let mut text = String::from(crate::analysis::csv::PLAN_HEADER);
+        text.push('\n');
+        for (name, t, pts) in &self.series {
+            for (tt, q) in t.iter().zip(pts) {
+                text.push_str(&format!("{name},{tt},{},{}\n", q[0], q[1]));
+            }
+        }
+        text
+    }
+}
+
+/// Computes the plan of a resolved request, as its series.
+pub fn plan_series(req: &super::flags::PlanRequest) -> PlanSeries {
+    let mut kinds = vec![EstimatorKind::FixedSample, EstimatorKind::Recursive];
+    if !kinds.contains(&req.estimator) {
+        kinds.push(req.estimator);
+    }
+    let p: Plan = plan(&req.scenario, &kinds, req.estimator, req.cursor_s, req.tracks, req.runs);
+    let mut out = PlanSeries::default();
+    let mut add = |name: &str, t: Vec<f64>, pts: &[[f64; 2]]| {
+        let n = t.len().min(pts.len());
+        out.series.push((name.to_owned(), t[..n].to_vec(), pts[..n].to_vec()));
+    };
+    add("truth", p.t_s.clone(), &p.truth);
+    add("plots", p.t_s.clone(), &p.plots);
+    let later: Vec<f64> = p.t_s.iter().skip(1).copied().collect();
+    for (k, track) in &p.tracks {
+        add(&format!("estimate_{}", k.name()), later.clone(), track);
+    }
+    for (i, track) in p.faded.iter().enumerate() {
+        add(&format!("mc_track_{}", i + 1), later.clone(), track);
+    }
+    let e = &p.ellipse;
+    add("centre", vec![e.t_s], &[e.centre]);
+    add("truth_at_cursor", vec![e.t_s], &[e.truth]);
+    for (name, cov, k) in [
+        ("ellipse_total_1sigma", &e.total, 1.0),
+        ("ellipse_total_2sigma", &e.total, 2.0),
+        ("ellipse_svme_1sigma", &e.svme, 1.0),
+        ("ellipse_svme_2sigma", &e.svme, 2.0),
+        ("ellipse_noise_1sigma", &e.noise, 1.0),
+        ("ellipse_noise_2sigma", &e.noise, 2.0),
+    ] {
+        let pts = ellipse(e.centre, cov, k, 72);
+        add(name, vec![e.t_s; pts.len()], &pts);
+    }
+    add("mc_scatter", vec![e.t_s; p.scatter.len()], &p.scatter);
+    out
+}
+
+/// Reads a study (or plain scenario) file; the message names the file and the field.
+pub fn read_study(path: &std::path::Path) -> Result<Study, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("--scenario '{}': cannot read the file: {e}", path.display()))?;
+    Study::from_json(&text).map_err(|e| format!("--scenario '{}': {e}", path.display()))
+}
