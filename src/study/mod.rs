@@ -174,9 +174,10 @@ impl Study {
                 problem: "must be a JSON object (a study or a scenario)".to_owned(),
             });
         };
-        // A study has the key `scenario`; a scenario never has (its fields are its own).
-        let is_study = object.contains_key("scenario")
-            || ["estimators", "mc", "radar", "sweep"].iter().any(|k| object.contains_key(*k));
+        // A scenario has none of these keys, and its `estimators` is an object (the
+        // settings), a study's a list of names.
+        let is_study = ["scenario", "mc", "radar", "sweep"].iter().any(|k| object.contains_key(*k))
+            || object.get("estimators").is_some_and(serde_json::Value::is_array);
         let study = if is_study {
             let s: Self = serde_path_to_error::deserialize(&value).map_err(format_error)?;
             s.validate()?;
