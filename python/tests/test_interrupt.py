@@ -1,0 +1,56 @@
+"""Long calls release the GIL and stop on Ctrl+C."""
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import threading
+
+import svme_lab
+
+# A Monte Carlo of about 2e10 run × sample steps: minutes, unless interrupted.
+LONG = textwrap.dedent(
+    """
+    import sys, svme_lab
+    print("started", flush=True)
+    try:
+        svme_lab.mc(1_000_000, tn=600.0, rate=30.0, estimator="augmented")
+    except KeyboardInterrupt:
+        print("interrupted", flush=True)
+        sys.exit(3)
+    sys.exit(0)
+    """
+)
+
+
+def test_ctrl_c_interrupts_a_long_monte_carlo():
+    p = subprocess.Popen([sys.executable, "-c", LONG], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "started"
+    threading.Event().wait(1.0)
+    p.send_signal(signal.SIGINT)
+    try:
+        out, err = p.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        raise AssertionError("Ctrl+C did not stop the Monte Carlo")
+    assert p.returncode == 3, err
+    assert "interrupted" in out
+
+
+def test_other_threads_run_during_a_sweep():
+    # While a sweep runs in one thread, the main thread keeps taking the GIL.
+    done = threading.Event()
+    ticks = []
+
+    def work():
+        svme_lab.sweep(x="tn:10..300:log:30", y="rate:1..20:log:20", parallel=False)
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    while not done.is_set():
+        ticks.append(1)
+        done.wait(0.001)
+    t.join()
+    assert len(ticks) > 5
