@@ -4,7 +4,7 @@ use svme_lab::EstimatorKind;
 use svme_lab::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam};
 use svme_lab::model::{Calibration, Scenario, SvmeModel};
 use svme_lab::study::flags::{PlanFlags, ScenarioFlags};
-use svme_lab::study::{PlanSettings, Study, SweepSettings};
+use svme_lab::study::{FileKind, PlanSettings, Study, SweepSettings};
 
 /// Written by `Scenario::to_json()` of the app before study files (commit ae4b078): a
 /// file saved by the app's "Save scenario" then.
@@ -30,7 +30,8 @@ fn a_scenario_saved_by_the_app_loads_to_the_same_scenario() {
         s.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.1 });
         s
     };
-    let study = Study::from_json(SAVED_BY_APP).expect("loads");
+    let (study, kind) = Study::from_json_kind(SAVED_BY_APP).expect("loads");
+    assert_eq!(kind, FileKind::Scenario);
     assert_eq!(study.scenario, want);
     assert_eq!(study.radar, PlanSettings::default(), "the rest at the defaults");
     assert_eq!(study.sweep, SweepSettings::default());
@@ -63,7 +64,7 @@ fn custom() -> Study {
 fn a_study_round_trips_and_uses_the_command_line_names() {
     let st = custom();
     let text = st.to_json();
-    assert_eq!(Study::from_json(&text).expect("loads"), st);
+    assert_eq!(Study::from_json_kind(&text).expect("loads"), (st, FileKind::Study));
     let v: serde_json::Value = serde_json::from_str(&text).expect("json");
     assert_eq!(v["estimators"], serde_json::json!(["kalman", "memory"]));
     assert_eq!(v["sweep"]["x"], "noise:0..2:lin:5");

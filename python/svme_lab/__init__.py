@@ -166,8 +166,9 @@ def sweep(
     """A metric at the end of tracking over a grid of two parameters, as ``svme-lab sweep``.
 
     x, y: axes ``name:lo..hi:lin|log:n`` (name: tn, sigma-am, rate, noise, t-max, q, n-max,
-        cal-rate, cal-noise); default the file's sweep axes, else ``tn:10..600:log:40`` and
-        ``rate:0.1..100:log:40``.
+        cal-rate, cal-noise), in the parameter's unit (tn, t-max: s; rate, cal-rate: Hz;
+        sigma-am, noise, cal-noise: u; q: u²/s³; n-max: samples); default the file's sweep
+        axes, else ``tn:10..600:log:40`` and ``rate:0.1..100:log:40``.
     metric: ``total_rms_vel`` (default) | ``svme_rms_vel`` | ``noise_rms_vel`` |
         ``total_rms_pos`` | ``svme_rms_pos`` | ``noise_rms_pos`` | ``augmented_gain_vel`` |
         ``augmented_gain_pos`` | ``mean_nees``.

@@ -138,6 +138,15 @@ impl Default for Study {
     }
 }
 
+/// What a loaded file was.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileKind {
+    /// A study file.
+    Study,
+    /// A plain scenario file (the app's format before studies): only the scenario is set.
+    Scenario,
+}
+
 /// Why a study (or scenario) file could not be used: the field's path in the file, the
 /// offending value when there is one, and the valid range or the problem.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -162,6 +171,12 @@ impl Study {
     /// it). Missing fields take their defaults; unknown fields, wrong types and values out
     /// of range are errors naming the field's path.
     pub fn from_json(text: &str) -> Result<Self, StudyError> {
+        Self::from_json_kind(text).map(|(study, _)| study)
+    }
+
+    /// As [`Self::from_json`], also telling whether the file was a study or a plain
+    /// scenario (whose other settings a caller may want to keep rather than reset).
+    pub fn from_json_kind(text: &str) -> Result<(Self, FileKind), StudyError> {
         let value: serde_json::Value = serde_json::from_str(text).map_err(|e| StudyError {
             field: "(file)".to_owned(),
             value: None,
@@ -181,11 +196,11 @@ impl Study {
         let study = if is_study {
             let s: Self = serde_path_to_error::deserialize(&value).map_err(format_error)?;
             s.validate()?;
-            s
+            (s, FileKind::Study)
         } else {
             let scenario: Scenario = serde_path_to_error::deserialize(&value).map_err(format_error)?;
             scenario.validate().map_err(|e| StudyError::range("", e))?;
-            Self { scenario, ..Self::default() }
+            (Self { scenario, ..Self::default() }, FileKind::Scenario)
         };
         Ok(study)
     }
