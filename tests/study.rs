@@ -102,6 +102,12 @@ fn bad_files_name_the_field_and_its_range() {
         ),
         (r#"{"scenario": {"rate_hz": 0}}"#, "scenario.rate_hz = 0: must be between 0.001 Hz and 1e5 Hz"),
         (r#"{"rate_hz": 0}"#, "rate_hz = 0: must be between 0.001 Hz and 1e5 Hz"),
+        (r#"{"scenario": {"estimators": {"q": -1}}}"#, "scenario.estimators.q = -1: must be between 0 and 1e12"),
+        (r#"{"estimators": {"n_max": 1}}"#, "estimators.n_max = 1: must be a whole number between 2 and 1e9"),
+        (
+            r#"{"estimators": {"calibration": {"rate_hz": 0.1, "sigma": 0}}}"#,
+            "estimators.calibration.sigma = 0: must be > 0",
+        ),
         (r#"{"radar": {"cursor_s": 61}}"#, "radar.cursor_s = 61: must be > 0 s and ≤ radar.scenario.t_max_s (60 s)"),
         (r#"{"radar": {"runs": 100001}}"#, "radar.runs = 100001: must be between 0 and 100,000"),
         (r#"{"radar": {"tracks": 101}}"#, "radar.tracks = 101: must be between 0 and 100"),

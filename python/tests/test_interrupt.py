@@ -38,19 +38,23 @@ def test_ctrl_c_interrupts_a_long_monte_carlo():
     assert "interrupted" in out
 
 
-def test_other_threads_run_during_a_sweep():
-    # While a sweep runs in one thread, the main thread keeps taking the GIL.
-    done = threading.Event()
+def test_other_threads_run_during_a_long_call():
+    # One slice of a Monte Carlo (8 chunks of 64 runs, 60,001 samples each) runs with the
+    # GIL released: the main thread keeps ticking meanwhile. Were the GIL held, it could
+    # not tick at all until the slice ended.
+    started, done = threading.Event(), threading.Event()
     ticks = []
 
     def work():
-        svme_lab.sweep(x="tn:10..300:log:30", y="rate:1..20:log:20", parallel=False)
+        started.set()
+        svme_lab.mc(512, tn=600.0, rate=100.0, estimator="recursive", every=1000)
         done.set()
 
     t = threading.Thread(target=work)
     t.start()
+    started.wait()
     while not done.is_set():
         ticks.append(1)
         done.wait(0.001)
     t.join()
-    assert len(ticks) > 5
+    assert len(ticks) > 10

@@ -162,7 +162,7 @@ pub struct StudyError {
 
 impl StudyError {
     fn range(prefix: &str, e: ScenarioError) -> Self {
-        Self { field: format!("{prefix}{}", e.field), value: Some(e.value), problem: e.range.to_owned() }
+        Self { field: format!("{prefix}{}", path_of(e.field)), value: Some(e.value), problem: e.range.to_owned() }
     }
 }
 
@@ -303,6 +303,16 @@ impl SweepSettings {
             });
         }
         Ok(())
+    }
+}
+
+/// The path in a scenario file of a field named by [`Scenario::validate`] (the estimator
+/// settings sit in `estimators`).
+fn path_of(field: &str) -> String {
+    match field {
+        "q" | "n_max" => format!("estimators.{field}"),
+        f if f.starts_with("calibration.") => format!("estimators.{f}"),
+        f => f.to_owned(),
     }
 }
 
