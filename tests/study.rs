@@ -168,3 +168,23 @@ fn messages_name_where_a_value_came_from() {
     let e = PlanFlags { t_max: Some(30.0), ..PlanFlags::default() }.resolve(Some(&st)).expect_err("cursor");
     assert_eq!(e, "--cursor (from the scenario file) = 50: must be > 0 s and ≤ --t-max (30 s)");
 }
+
+#[test]
+fn rows_of_a_sweep_are_the_whole_sweeps_rows() {
+    use svme_lab::analysis::sweep::sweep;
+    use svme_lab::study::run::{SweepFlags, sweep_rows, sweep_spec};
+    let base = ScenarioFlags { noise: Some(0.2), ..ScenarioFlags::default() }.resolve(None).expect("valid");
+    let flags = SweepFlags {
+        x: Some("tn:10..60:log:5".to_owned()),
+        y: Some("rate:1..8:log:4".to_owned()),
+        metric: Some("mean_nees".to_owned()),
+        estimator: Some("kalman".to_owned()),
+    };
+    let spec = sweep_spec(&base, &flags, None).expect("valid");
+    let whole = sweep(spec.clone()).expect("runs").values;
+    let mut parts = sweep_rows(&spec, 0..1);
+    parts.extend(sweep_rows(&spec, 1..4));
+    assert_eq!(parts.len(), whole.len());
+    assert!(parts.iter().zip(&whole).all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert!(sweep_rows(&spec, 3..9).len() == 5, "rows past the end are left out");
+}
