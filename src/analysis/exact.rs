@@ -14,7 +14,9 @@
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 use crate::estimate::EstimatorKind;
-use crate::estimate::filter::{FilterDesign, Sym2, mul3, sandwich3, two_point_gain};
+use crate::estimate::filter::{
+    CovarianceForm, DesignStart, DesignSteps, Event, FilterDesign, Sym2, mul3, sandwich3, two_point_gain,
+};
 use crate::estimate::fixed_sample::Gram;
 use crate::model::{Scenario, SvmeModel};
 
@@ -127,108 +129,290 @@ fn finish(
     }
 }
 
-fn recursive_curves(s: &Scenario, d: &FilterDesign, last_only: bool) -> Vec<CurvePoint> {
-    let g = two_point_gain(d.dt_s);
-    let [h0, h1] = d.h01;
-    let var_n = s.sigma_n * s.sigma_n;
-    let gm = s.svme == SvmeModel::GaussMarkov;
+/// The exact error state of a recursive filter, advanced event by event.
+#[derive(Clone, Debug)]
+struct RecursiveState {
+    gm: bool,
+    /// SVME response per unit `ΔUmax` (shape models).
+    e: Vector3<f64>,
+    /// SVME covariance per unit `σ_am²` (Gauss–Markov).
+    c: Matrix3<f64>,
+    /// White-noise covariance.
+    noise: Matrix3<f64>,
+}
 
-    // Start after the second sample.
-    let e_uv = g * Vector2::new(h0, h1);
-    let mut e = Vector3::new(e_uv[0], e_uv[1], -1.0);
-    let mut c = Matrix3::zeros();
-    if gm {
-        let cov_b = Matrix2::new(h0 * h0, d.rho01 * h0 * h1, d.rho01 * h0 * h1, h1 * h1);
-        let cuv = g * cov_b * g.transpose();
-        let cross = -(g * Vector2::new(d.rho01 * h0, h1));
-        c = Matrix3::new(
-            cuv[(0, 0)],
-            cuv[(0, 1)],
-            cross[0],
-            cuv[(1, 0)],
-            cuv[(1, 1)],
-            cross[1],
-            cross[0],
-            cross[1],
-            1.0,
-        );
+impl RecursiveState {
+    /// The state after the second sample, and its point.
+    fn start(s: &Scenario, d: &DesignStart) -> (Self, CurvePoint) {
+        let g = two_point_gain(d.dt_s);
+        let [h0, h1] = d.h01;
+        let var_n = s.sigma_n * s.sigma_n;
+        let gm = s.svme == SvmeModel::GaussMarkov;
+        let e_uv = g * Vector2::new(h0, h1);
+        let e = Vector3::new(e_uv[0], e_uv[1], -1.0);
+        let mut c = Matrix3::zeros();
+        if gm {
+            let cov_b = Matrix2::new(h0 * h0, d.rho01 * h0 * h1, d.rho01 * h0 * h1, h1 * h1);
+            let cuv = g * cov_b * g.transpose();
+            let cross = -(g * Vector2::new(d.rho01 * h0, h1));
+            c = Matrix3::new(
+                cuv[(0, 0)],
+                cuv[(0, 1)],
+                cross[0],
+                cuv[(1, 0)],
+                cuv[(1, 1)],
+                cross[1],
+                cross[0],
+                cross[1],
+                1.0,
+            );
+        }
+        let nuv = g * g.transpose() * var_n;
+        let mut noise = Matrix3::zeros();
+        noise.fixed_view_mut::<2, 2>(0, 0).copy_from(&nuv);
+        let st = Self { gm, e, c, noise };
+        let pt = st.point(s, s.t_s(1), d.p1_filter);
+        (st, pt)
     }
-    let nuv = g * g.transpose() * var_n;
-    let mut noise = Matrix3::zeros();
-    noise.fixed_view_mut::<2, 2>(0, 0).copy_from(&nuv);
 
-    let last = d.n_samples.saturating_sub(1);
-    let mut out = Vec::with_capacity(if last_only { 1 } else { last });
-    let shape_of = |e: &Vector3<f64>| if gm { None } else { Some((e[0], e[1])) };
-    if !last_only || last == 1 {
-        out.push(finish(s, s.t_s(1), shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), d.p1_filter));
+    fn point(&self, s: &Scenario, t_s: f64, reported: Sym2) -> CurvePoint {
+        let shape = if self.gm { None } else { Some((self.e[0], self.e[1])) };
+        finish(s, t_s, shape, Sym2::from_uv_block(&self.c), Sym2::from_uv_block(&self.noise), reported)
     }
-    for ev in &d.events {
+
+    /// Applies one event; the error covariances are sums of positive semi-definite terms
+    /// (no cancellation), so the plain form is accurate here.
+    #[inline(always)]
+    fn advance(&mut self, ev: &Event) {
         let f = Matrix3::new(1.0, ev.dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, ev.phi_bias);
         let a = Matrix3::identity() - ev.gain * ev.h.transpose();
         let af = mul3(&a, &f);
         let kkt = ev.gain * ev.gain.transpose();
-        if gm {
-            let mut pred = sandwich3(&f, &c);
+        if self.gm {
+            let mut pred = sandwich3(&f, &self.c);
             pred[(2, 2)] += 1.0 - ev.phi_bias * ev.phi_bias;
-            c = sandwich3(&a, &pred);
+            self.c = sandwich3(&a, &pred);
         } else {
-            e = af * e;
+            self.e = af * self.e;
         }
-        noise = sandwich3(&af, &noise) + kkt * ev.r_true;
+        self.noise = sandwich3(&af, &self.noise) + kkt * ev.r_true;
+    }
+}
+
+fn recursive_curves(s: &Scenario, d: &FilterDesign, last_only: bool) -> Vec<CurvePoint> {
+    let start = DesignStart {
+        kind: d.kind,
+        n_samples: d.n_samples,
+        dt_s: d.dt_s,
+        h01: d.h01,
+        rho01: d.rho01,
+        p1_filter: d.p1_filter,
+    };
+    let (mut st, first) = RecursiveState::start(s, &start);
+    let last = d.n_samples.saturating_sub(1);
+    let mut out = Vec::with_capacity(if last_only { 1 } else { last });
+    if !last_only || last == 1 {
+        out.push(first);
+    }
+    for ev in &d.events {
+        st.advance(ev);
         if ev.sample.is_some_and(|k| !last_only || k == last) {
-            let pt = finish(s, ev.t_s, shape_of(&e), Sym2::from_uv_block(&c), Sym2::from_uv_block(&noise), ev.p_filter);
+            out.push(st.point(s, ev.t_s, ev.p_filter));
+        }
+    }
+    out
+}
+
+/// The fixed sample's running sums, advanced sample by sample.
+#[derive(Clone, Debug)]
+struct FixedState {
+    i: usize,
+    n: usize,
+    gm: bool,
+    rho: f64,
+    gram: Gram,
+    rhs: Vector2<f64>,
+    // Gauss–Markov: S = Σᵢⱼ hᵢ hⱼᵀ ρ^|i−j| by a running sum, w = Σ_{i<n} ρ^{n−i} hᵢ.
+    big_s: Matrix2<f64>,
+    w: Vector2<f64>,
+    h_prev: Vector2<f64>,
+}
+
+impl FixedState {
+    fn new(s: &Scenario) -> Self {
+        Self {
+            i: 0,
+            n: s.n_samples(),
+            gm: s.svme == SvmeModel::GaussMarkov,
+            rho: s.svme.correlation(s.dt_s(), s.tn_s),
+            gram: Gram::default(),
+            rhs: Vector2::zeros(),
+            big_s: Matrix2::zeros(),
+            w: Vector2::zeros(),
+            h_prev: Vector2::zeros(),
+        }
+    }
+
+    /// Adds the next sample; returns its index and time, `None` after the last.
+    #[inline(always)]
+    fn add(&mut self, s: &Scenario) -> Option<(usize, f64)> {
+        if self.i >= self.n {
+            return None;
+        }
+        let i = self.i;
+        let t = s.t_s(i);
+        let h = Vector2::new(1.0, t);
+        self.gram.add(t);
+        if self.gm {
+            if i > 0 {
+                self.w = (self.w + self.h_prev) * self.rho;
+            }
+            self.big_s += h * h.transpose() + self.w * h.transpose() + h * self.w.transpose();
+            self.h_prev = h;
+        } else {
+            self.rhs += h * s.svme.shape(t, s.tn_s);
+        }
+        self.i += 1;
+        Some((i, t))
+    }
+
+    /// The point after the samples so far (`None` before two distinct samples).
+    fn point(&self, s: &Scenario, t: f64) -> Option<CurvePoint> {
+        let inv = self.gram.matrix().try_inverse()?;
+        let to_now = Matrix2::new(1.0, t, 0.0, 1.0);
+        let inv_now = to_now * inv * to_now.transpose();
+        let noise = Sym2::from_matrix(&(inv_now * (s.sigma_n * s.sigma_n)));
+        let reported = Sym2::from_matrix(&(inv_now * s.design_r()));
+        Some(if self.gm {
+            let cov0 = inv * self.big_s * inv;
+            let covn = to_now * cov0 * to_now.transpose();
+            finish(s, t, None, Sym2::from_matrix(&covn), noise, reported)
+        } else {
+            let theta = inv * self.rhs;
+            finish(s, t, Some((theta[0] + theta[1] * t, theta[1])), Sym2::default(), noise, reported)
+        })
+    }
+}
+
+fn fixed_sample_curves(s: &Scenario, last_only: bool) -> Vec<CurvePoint> {
+    let mut st = FixedState::new(s);
+    let n = st.n;
+    let mut out = Vec::with_capacity(if last_only { 1 } else { n.saturating_sub(1) });
+    while let Some((i, t)) = st.add(s) {
+        if i == 0 || (last_only && i + 1 < n) {
+            continue;
+        }
+        if let Some(pt) = st.point(s, t) {
             out.push(pt);
         }
     }
     out
 }
 
-fn fixed_sample_curves(s: &Scenario, last_only: bool) -> Vec<CurvePoint> {
-    let n = s.n_samples();
-    let var_n = s.sigma_n * s.sigma_n;
-    let r_design = s.design_r();
-    let gm = s.svme == SvmeModel::GaussMarkov;
-    let rho = s.svme.correlation(s.dt_s(), s.tn_s);
-    let mut gram = Gram::default();
-    let mut rhs = Vector2::zeros();
-    // Gauss–Markov: S = Σᵢⱼ hᵢ hⱼᵀ ρ^|i−j| by a running sum, w = Σ_{i<n} ρ^{n−i} hᵢ.
-    let mut big_s = Matrix2::zeros();
-    let mut w = Vector2::zeros();
-    let mut h_prev = Vector2::zeros();
-    let mut out = Vec::with_capacity(if last_only { 1 } else { n.saturating_sub(1) });
-    for i in 0..n {
-        let t = s.t_s(i);
-        let h = Vector2::new(1.0, t);
-        gram.add(t);
-        if gm {
-            if i > 0 {
-                w = (w + h_prev) * rho;
-            }
-            big_s += h * h.transpose() + w * h.transpose() + h * w.transpose();
-            h_prev = h;
-        } else {
-            rhs += h * s.svme.shape(t, s.tn_s);
-        }
-        if i == 0 || (last_only && i + 1 < n) {
-            continue;
-        }
-        let Some(inv) = gram.matrix().try_inverse() else {
-            continue;
-        };
-        let to_now = Matrix2::new(1.0, t, 0.0, 1.0);
-        let inv_now = to_now * inv * to_now.transpose();
-        let noise = Sym2::from_matrix(&(inv_now * var_n));
-        let reported = Sym2::from_matrix(&(inv_now * r_design));
-        let pt = if gm {
-            let cov0 = inv * big_s * inv;
-            let covn = to_now * cov0 * to_now.transpose();
-            finish(s, t, None, Sym2::from_matrix(&covn), noise, reported)
-        } else {
-            let theta = inv * rhs;
-            finish(s, t, Some((theta[0] + theta[1] * t, theta[1])), Sym2::default(), noise, reported)
-        };
-        out.push(pt);
+/// Exact curves computed one sample at a time, in constant memory: an iterator over the
+/// points of [`exact_curves`] (the same numbers), optionally with the conditioning
+/// monitor's sensitivity at every point ([`CurveStream::monitored`]).
+#[derive(Clone, Debug)]
+pub struct CurveStream {
+    s: Scenario,
+    inner: StreamKind,
+}
+
+#[derive(Clone, Debug)]
+enum StreamKind {
+    Fixed(FixedState),
+    Recursive {
+        steps: DesignSteps,
+        state: RecursiveState,
+        first: Option<CurvePoint>,
+        /// The same filter designed at `r·(1 + δ)`: the monitor's second computation.
+        shadow: Option<(DesignSteps, RecursiveState, CurvePoint)>,
+    },
+}
+
+/// One point of a [`CurveStream`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StreamPoint {
+    /// The exact error components.
+    pub point: CurvePoint,
+    /// Relative sensitivity of the point to a relative change of the filter's design
+    /// variance (see [`super::conditioning`]); 0 when not monitored or not applicable.
+    pub sensitivity: f64,
+}
+
+impl CurveStream {
+    /// The curves of `kind` for a valid scenario, without the monitor.
+    pub fn new(s: &Scenario, kind: EstimatorKind) -> Self {
+        Self::build(s, kind, false)
     }
-    out
+
+    /// The curves of `kind` with the conditioning monitor (about twice the work).
+    pub fn monitored(s: &Scenario, kind: EstimatorKind) -> Self {
+        Self::build(s, kind, true)
+    }
+
+    fn build(s: &Scenario, kind: EstimatorKind, monitor: bool) -> Self {
+        let inner = match DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0) {
+            None => StreamKind::Fixed(FixedState::new(s)),
+            Some(steps) => {
+                let (state, first) = RecursiveState::start(s, &steps.start);
+                let shadow = if monitor {
+                    DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0 + super::conditioning::PERTURBATION)
+                        .map(|sh| {
+                            let (st, p) = RecursiveState::start(s, &sh.start);
+                            (sh, st, p)
+                        })
+                } else {
+                    None
+                };
+                StreamKind::Recursive { steps, state, first: Some(first), shadow }
+            }
+        };
+        Self { s: s.clone(), inner }
+    }
+
+    /// Number of points the stream yields (one per sample from the second on).
+    pub fn len_points(&self) -> usize {
+        self.s.n_samples().saturating_sub(1)
+    }
+}
+
+impl Iterator for CurveStream {
+    type Item = StreamPoint;
+
+    fn next(&mut self) -> Option<StreamPoint> {
+        let s = &self.s;
+        match &mut self.inner {
+            StreamKind::Fixed(st) => loop {
+                let (i, t) = st.add(s)?;
+                if i == 0 {
+                    continue;
+                }
+                if let Some(point) = st.point(s, t) {
+                    return Some(StreamPoint { point, sensitivity: 0.0 });
+                }
+            },
+            StreamKind::Recursive { steps, state, first, shadow } => {
+                if let Some(point) = first.take() {
+                    let sensitivity = shadow.as_ref().map_or(0.0, |(_, _, p)| super::conditioning::sensitivity(s, &point, p));
+                    return Some(StreamPoint { point, sensitivity });
+                }
+                loop {
+                    let ev = steps.next()?;
+                    state.advance(&ev);
+                    let shadow_point = shadow.as_mut().and_then(|(sh, st, _)| {
+                        let e2 = sh.next()?;
+                        st.advance(&e2);
+                        Some(st.point(s, e2.t_s, e2.p_filter))
+                    });
+                    if ev.sample.is_some() {
+                        let point = state.point(s, ev.t_s, ev.p_filter);
+                        let sensitivity =
+                            shadow_point.map_or(0.0, |p2| super::conditioning::sensitivity(s, &point, &p2));
+                        return Some(StreamPoint { point, sensitivity });
+                    }
+                }
+            }
+        }
+    }
 }

@@ -1,6 +1,7 @@
 //! Error curves: the paper's closed forms, exact discrete curves, Monte Carlo.
 
 pub mod closed_form;
+pub mod conditioning;
 pub mod conclusions;
 pub mod contour;
 pub mod csv;

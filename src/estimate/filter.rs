@@ -22,6 +22,7 @@
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 use super::EstimatorKind;
+use super::ud::Ud3;
 use crate::model::{Scenario, SvmeModel};
 
 /// Symmetric 2 × 2 matrix `[[p11, p12], [p12, p22]]` (index 1 position, 2 velocity).
@@ -176,6 +177,18 @@ fn transition(dt_s: f64, phi_bias: f64) -> Matrix3<f64> {
     Matrix3::new(1.0, dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, phi_bias)
 }
 
+/// How a filter design propagates its covariance.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum CovarianceForm {
+    /// Bierman–Thornton `U·D·Uᵀ` factors ([`super::ud`]): the default, accurate when the
+    /// SVME's variance exceeds the noise's by many orders of magnitude.
+    #[default]
+    SquareRoot,
+    /// The plain Joseph-form update of the full covariance, kept as a test oracle.
+    Plain,
+}
+
+#[derive(Clone, Copy, Debug)]
 struct Model {
     models_bias: bool,
     estimates_bias: bool,
@@ -197,71 +210,323 @@ fn model_of(kind: EstimatorKind, s: &Scenario) -> Option<Model> {
     })
 }
 
-impl FilterDesign {
-    /// Computes the gains of a recursive filter; `None` for the fixed sample, which is not recursive.
+/// The filter's covariance, in units of its design variance (see [`DesignSteps`]).
+#[derive(Clone, Copy, Debug)]
+enum Cov {
+    /// State order `[β, U, U̇]`.
+    Ud(Ud3),
+    /// State order `[U, U̇, β]`.
+    Plain(Matrix3<f64>),
+}
+
+/// Calibration times generated one at a time: `j / rate` for `j = 1 … count`, only those
+/// after the second main sample (the same times as [`Scenario::calibration_times`]).
+#[derive(Clone, Copy, Debug)]
+struct CalClock {
+    rate_hz: f64,
+    next_j: usize,
+    count: usize,
+    t_start: f64,
+}
+
+impl CalClock {
+    fn peek(&mut self) -> Option<f64> {
+        while self.next_j <= self.count {
+            let t = self.next_j as f64 / self.rate_hz;
+            if t > self.t_start {
+                return Some(t);
+            }
+            self.next_j += 1;
+        }
+        None
+    }
+}
+
+/// A filter design computed one event at a time, in constant memory: an iterator over the
+/// [`Event`]s of [`FilterDesign::events`], with the design's start in [`DesignSteps::start`].
+///
+/// The design works in units of its own measurement variance `r` (`σ_n²`, or 1 when
+/// `σ_n = 0`): the gains depend only on the ratios `σ_am²/r`, `q/r` and `σ_cal²/r`, so a
+/// σ of `1e-200` or `1e200` gives the same gains as a σ of 1 (no under- or overflow).
+#[derive(Clone, Debug)]
+pub struct DesignSteps {
+    s: Scenario,
+    m: Model,
+    cov: Cov,
+    n: usize,
+    k: usize,
+    t_prev: f64,
+    /// The design's variance unit `r`, `u²`.
+    unit: f64,
+    var_am_hat: f64,
+    q_hat: f64,
+    cal_r: f64,
+    cal: Option<CalClock>,
+    frozen_gain: Option<Vector3<f64>>,
+    /// The design's start (after the second sample).
+    pub start: DesignStart,
+}
+
+/// A filter's state after its two-point start (the second sample).
+#[derive(Clone, Copy, Debug)]
+pub struct DesignStart {
+    /// Which filter.
+    pub kind: EstimatorKind,
+    /// Number of main samples.
+    pub n_samples: usize,
+    /// Sample interval, s.
+    pub dt_s: f64,
+    /// SVME state's measurement coefficients at the first two samples.
+    pub h01: [f64; 2],
+    /// Correlation of the SVME state between the first two samples.
+    pub rho01: f64,
+    /// The filter's reported `[U, U̇]` covariance after the second sample.
+    pub p1_filter: Sym2,
+}
+
+impl DesignSteps {
+    /// Starts the design of a recursive filter for a valid scenario; `None` for the fixed sample.
     ///
-    /// The scenario must be valid ([`Scenario::validate`]).
-    pub fn new(s: &Scenario, kind: EstimatorKind) -> Option<Self> {
+    /// `r_factor` multiplies the design variance (1 for the filter itself; the
+    /// conditioning monitor designs a second filter at `1 + δ`).
+    pub fn new(s: &Scenario, kind: EstimatorKind, form: CovarianceForm, r_factor: f64) -> Option<Self> {
         let m = model_of(kind, s)?;
         let n = s.n_samples();
         let dt = s.dt_s();
-        let r = s.design_r();
-        let var_am = s.sigma_am * s.sigma_am;
+        let unit = s.design_r() * r_factor;
+        let var_am_hat = s.sigma_am * s.sigma_am / unit;
+        let q_hat = m.q / unit;
         let h0 = s.svme.shape(0.0, s.tn_s);
         let h1 = s.svme.shape(dt, s.tn_s);
         let rho01 = s.svme.correlation(dt, s.tn_s);
         let g = two_point_gain(dt);
-
-        // The filter's covariance of its two-point start.
-        let mut cd = Matrix2::new(r + m.q * dt * dt * dt / 3.0, 0.0, 0.0, r);
-        let mut p = Matrix3::zeros();
+        // The start's error `ε = [U, U̇, β]` is a sum of independent sources: the two noises
+        // (variances 1 + q·Δt³/3 and 1, in units of r) through the two-point gain, and
+        // the SVME state (β₁, and for Gauss–Markov its innovation since β₀).
+        let n0_var = 1.0 + q_hat * dt * dt * dt / 3.0;
+        let mut sources: Vec<(f64, [f64; 3])> = vec![
+            (n0_var, [g[(0, 0)], g[(1, 0)], 0.0]),
+            (1.0, [g[(0, 1)], g[(1, 1)], 0.0]),
+        ];
         if m.models_bias {
-            cd += Matrix2::new(h0 * h0, rho01 * h0 * h1, rho01 * h0 * h1, h1 * h1) * var_am;
-            let c = -(g * Vector2::new(rho01 * h0, h1)) * var_am;
-            p[(0, 2)] = c[0];
-            p[(1, 2)] = c[1];
-            p[(2, 0)] = c[0];
-            p[(2, 1)] = c[1];
-            p[(2, 2)] = var_am;
+            let a = g * Vector2::new(rho01 * h0, h1);
+            sources.push((var_am_hat, [a[0], a[1], -1.0]));
+            let w = g * Vector2::new(h0 * (1.0 - rho01 * rho01).max(0.0).sqrt(), 0.0);
+            sources.push((var_am_hat, [w[0], w[1], 0.0]));
         }
-        let puv = g * cd * g.transpose();
-        p.fixed_view_mut::<2, 2>(0, 0).copy_from(&puv);
-        let p1_filter = Sym2::from_uv_block(&p);
-
-        // Merge the main samples (from the third) with the calibration measurements.
-        let cal_times = if m.estimates_bias { s.calibration_times() } else { Vec::new() };
+        let cov = match form {
+            CovarianceForm::SquareRoot => {
+                let mut ud = Ud3::default();
+                for (c, a) in &sources {
+                    ud.rank_one(*c, [a[2], a[0], a[1]]);
+                }
+                Cov::Ud(ud)
+            }
+            CovarianceForm::Plain => {
+                // The plain start, as the filter always computed it.
+                let mut cd = Matrix2::new(n0_var, 0.0, 0.0, 1.0);
+                let mut p = Matrix3::zeros();
+                if m.models_bias {
+                    cd += Matrix2::new(h0 * h0, rho01 * h0 * h1, rho01 * h0 * h1, h1 * h1) * var_am_hat;
+                    let c = -(g * Vector2::new(rho01 * h0, h1)) * var_am_hat;
+                    p[(0, 2)] = c[0];
+                    p[(1, 2)] = c[1];
+                    p[(2, 0)] = c[0];
+                    p[(2, 1)] = c[1];
+                    p[(2, 2)] = var_am_hat;
+                }
+                let puv = g * cd * g.transpose();
+                p.fixed_view_mut::<2, 2>(0, 0).copy_from(&puv);
+                Cov::Plain(p)
+            }
+        };
+        let cal = match (m.estimates_bias, s.estimators.calibration) {
+            (true, Some(c)) => {
+                let t_end = s.t_s(n - 1);
+                let count = (t_end * c.rate_hz + 1e-9).floor() as usize;
+                // Calibrations after the last sample are never used.
+                let count = (1..=count).rev().find(|&j| j as f64 / c.rate_hz <= t_end).unwrap_or(0);
+                Some(CalClock { rate_hz: c.rate_hz, next_j: 1, count, t_start: s.t_s(1) })
+            }
+            _ => None,
+        };
         let cal_r = s.estimators.calibration.map_or(1.0, |c| c.sigma * c.sigma);
-        let mut events = Vec::with_capacity(n.saturating_sub(2) + cal_times.len());
-        let mut next_cal = cal_times.iter().copied().peekable();
-        let mut t_prev = dt;
-        let mut frozen_gain: Option<Vector3<f64>> = None;
-        let freeze_gain_at_1 = Vector3::new(1.0, 1.0 / dt, 0.0);
-        for k in 2..n {
-            let t_k = s.t_s(k);
-            // Calibrations strictly before this sample.
-            while let Some(tc) = next_cal.next_if(|&tc| tc < t_k) {
-                let h = Vector3::new(0.0, 0.0, s.svme.shape(tc, s.tn_s));
-                let ev = step(&mut p, &m, s, tc - t_prev, tc, None, h, cal_r, cal_r, None);
-                events.push(ev);
-                t_prev = tc;
+        let mut steps = Self {
+            s: s.clone(),
+            m,
+            cov,
+            n,
+            k: 2,
+            t_prev: dt,
+            unit,
+            var_am_hat,
+            q_hat,
+            cal_r,
+            cal,
+            frozen_gain: None,
+            start: DesignStart { kind, n_samples: n, dt_s: dt, h01: [h0, h1], rho01, p1_filter: Sym2::default() },
+        };
+        steps.start.p1_filter = steps.p_filter();
+        Some(steps)
+    }
+
+    /// The filter's current `[U, U̇]` covariance, `u²`.
+    fn p_filter(&self) -> Sym2 {
+        match &self.cov {
+            Cov::Ud(ud) => {
+                let p = ud.cov();
+                Sym2 { p11: p[1][1].max(0.0), p12: p[1][2], p22: p[2][2].max(0.0) }.scaled(self.unit)
             }
-            let h = Vector3::new(1.0, 0.0, if m.models_bias { s.svme.shape(t_k, s.tn_s) } else { 0.0 });
-            let fixed = match m.freeze_at {
-                Some(1) => Some(freeze_gain_at_1),
-                Some(f) if k > f => frozen_gain,
-                _ => None,
-            };
-            let r_true = s.sigma_n * s.sigma_n;
-            let mut ev = step(&mut p, &m, s, t_k - t_prev, t_k, Some(k), h, r, r_true, fixed);
-            if m.freeze_at == Some(k) {
-                frozen_gain = Some(ev.gain);
-            }
-            // The true measurement row always carries the SVME.
-            ev.h[2] = s.svme.shape(t_k, s.tn_s);
-            events.push(ev);
-            t_prev = t_k;
+            Cov::Plain(p) => Sym2::from_uv_block(p).scaled(self.unit),
         }
-        Some(Self { kind, n_samples: n, dt_s: dt, h01: [h0, h1], rho01, p1_filter, events })
+    }
+
+    /// One predict–update step of the covariance with measurement row `h` (state order
+    /// `[U, U̇, β]`) and variance `r_hat` (in units of the design's `r`); returns the gain.
+    fn step(&mut self, dt_s: f64, h: Vector3<f64>, r_hat: f64, fixed_gain: Option<Vector3<f64>>) -> Vector3<f64> {
+        let s = &self.s;
+        let m = self.m;
+        let phi_bias = s.svme.transition(dt_s, s.tn_s);
+        let gm_var = if m.models_bias && s.svme == SvmeModel::GaussMarkov {
+            self.var_am_hat * (1.0 - phi_bias * phi_bias)
+        } else {
+            0.0
+        };
+        let q_hat = self.q_hat;
+        match &mut self.cov {
+            Cov::Ud(ud) => {
+                ud.predict(dt_s, phi_bias);
+                if q_hat > 0.0 {
+                    // Q = q·[[Δt³/3, Δt²/2], [Δt²/2, Δt]] = q·Δt³/12·e_U·e_Uᵀ + q·Δt·a·aᵀ, a = [Δt/2, 1].
+                    ud.rank_one(q_hat * dt_s * dt_s * dt_s / 12.0, [0.0, 1.0, 0.0]);
+                    ud.rank_one(q_hat * dt_s, [0.0, 0.5 * dt_s, 1.0]);
+                }
+                // Adding to β's variance only: β is the factor's first state, so only D₀ changes.
+                ud.d[0] += gm_var;
+                let (k_opt, innov_var) = ud.update([h[2], h[0], h[1]], r_hat);
+                let k_opt = Vector3::new(k_opt[1], k_opt[2], k_opt[0]);
+                // Any other gain K: the Joseph form equals the optimal update plus
+                // (K − K_opt)·S·(K − K_opt)ᵀ, a rank-one update.
+                let gain = match fixed_gain {
+                    Some(k) => k,
+                    None if m.estimates_bias => k_opt,
+                    None => Vector3::new(k_opt[0], k_opt[1], 0.0),
+                };
+                let dk = gain - k_opt;
+                if dk != Vector3::zeros() {
+                    ud.rank_one(innov_var, [dk[2], dk[0], dk[1]]);
+                }
+                gain
+            }
+            Cov::Plain(p) => {
+                let f = transition(dt_s, phi_bias);
+                let mut pp = sandwich3(&f, p);
+                let quv = q_uv(q_hat, dt_s);
+                for i in 0..2 {
+                    for j in 0..2 {
+                        pp[(i, j)] += quv[(i, j)];
+                    }
+                }
+                pp[(2, 2)] += gm_var;
+                let gain = fixed_gain.unwrap_or_else(|| {
+                    let ph = pp * h;
+                    let innov_var = h.dot(&ph) + r_hat;
+                    let mut k = ph / innov_var;
+                    if !m.estimates_bias {
+                        k[2] = 0.0;
+                    }
+                    k
+                });
+                let a = Matrix3::identity() - gain * h.transpose();
+                let post = sandwich3(&a, &pp) + gain * gain.transpose() * r_hat;
+                *p = (post + post.transpose()) * 0.5;
+                gain
+            }
+        }
+    }
+}
+
+impl Iterator for DesignSteps {
+    type Item = Event;
+
+    fn next(&mut self) -> Option<Event> {
+        if self.k >= self.n {
+            return None;
+        }
+        let k = self.k;
+        let t_k = self.s.t_s(k);
+        // A calibration strictly before this sample comes first.
+        if let Some(clock) = self.cal.as_mut()
+            && let Some(tc) = clock.peek()
+            && tc < t_k
+        {
+            clock.next_j += 1;
+            let h = Vector3::new(0.0, 0.0, self.s.svme.shape(tc, self.s.tn_s));
+            let dt_s = tc - self.t_prev;
+            let r_hat = self.cal_r / self.unit;
+            let gain = self.step(dt_s, h, r_hat, None);
+            self.t_prev = tc;
+            let phi_bias = self.s.svme.transition(dt_s, self.s.tn_s);
+            return Some(Event {
+                t_s: tc,
+                dt_s,
+                sample: None,
+                h,
+                r_true: self.cal_r,
+                phi_bias,
+                gain,
+                p_filter: self.p_filter(),
+            });
+        }
+        let s = &self.s;
+        let shape = s.svme.shape(t_k, s.tn_s);
+        let h = Vector3::new(1.0, 0.0, if self.m.models_bias { shape } else { 0.0 });
+        let dt = s.dt_s();
+        let fixed = match self.m.freeze_at {
+            Some(1) => Some(Vector3::new(1.0, 1.0 / dt, 0.0)),
+            Some(f) if k > f => self.frozen_gain,
+            _ => None,
+        };
+        let dt_s = t_k - self.t_prev;
+        let phi_bias = s.svme.transition(dt_s, s.tn_s);
+        let r_true = s.sigma_n * s.sigma_n;
+        let gain = self.step(dt_s, h, 1.0, fixed);
+        if self.m.freeze_at == Some(k) {
+            self.frozen_gain = Some(gain);
+        }
+        self.t_prev = t_k;
+        self.k += 1;
+        // The true measurement row always carries the SVME.
+        let h_true = Vector3::new(1.0, 0.0, shape);
+        Some(Event { t_s: t_k, dt_s, sample: Some(k), h: h_true, r_true, phi_bias, gain, p_filter: self.p_filter() })
+    }
+}
+
+impl FilterDesign {
+    /// Computes the gains of a recursive filter (square-root form); `None` for the fixed
+    /// sample, which is not recursive.
+    ///
+    /// The scenario must be valid ([`Scenario::validate`]).
+    pub fn new(s: &Scenario, kind: EstimatorKind) -> Option<Self> {
+        Self::with_form(s, kind, CovarianceForm::SquareRoot)
+    }
+
+    /// [`FilterDesign::new`] with a chosen covariance form.
+    pub fn with_form(s: &Scenario, kind: EstimatorKind, form: CovarianceForm) -> Option<Self> {
+        let steps = DesignSteps::new(s, kind, form, 1.0)?;
+        let st = steps.start;
+        let cal = s.estimators.calibration.map_or(0, |c| (c.rate_hz * s.t_max_s) as usize + 1);
+        let mut events = Vec::with_capacity(st.n_samples.saturating_sub(2) + if kind == EstimatorKind::Augmented { cal } else { 0 });
+        events.extend(steps);
+        Some(Self {
+            kind,
+            n_samples: st.n_samples,
+            dt_s: st.dt_s,
+            h01: st.h01,
+            rho01: st.rho01,
+            p1_filter: st.p1_filter,
+            events,
+        })
     }
 
     /// Runs the filter on one measurement stream: `z[i]` at the main samples, `z_cal`
@@ -293,46 +558,4 @@ impl FilterDesign {
         }
         out
     }
-}
-
-/// One predict–update step of the filter's covariance; returns the event.
-#[allow(clippy::too_many_arguments)]
-fn step(
-    p: &mut Matrix3<f64>,
-    m: &Model,
-    s: &Scenario,
-    dt_s: f64,
-    t_s: f64,
-    sample: Option<usize>,
-    h_filter: Vector3<f64>,
-    r_design: f64,
-    r_true: f64,
-    fixed_gain: Option<Vector3<f64>>,
-) -> Event {
-    let phi_bias = s.svme.transition(dt_s, s.tn_s);
-    let f = transition(dt_s, phi_bias);
-    let mut pp = sandwich3(&f, p);
-    let quv = q_uv(m.q, dt_s);
-    for i in 0..2 {
-        for j in 0..2 {
-            pp[(i, j)] += quv[(i, j)];
-        }
-    }
-    if m.models_bias && s.svme == SvmeModel::GaussMarkov {
-        pp[(2, 2)] += s.sigma_am * s.sigma_am * (1.0 - phi_bias * phi_bias);
-    }
-    let gain = fixed_gain.unwrap_or_else(|| {
-        let ph = pp * h_filter;
-        let innov_var = h_filter.dot(&ph) + r_design;
-        let mut k = ph / innov_var;
-        if !m.estimates_bias {
-            k[2] = 0.0;
-        }
-        k
-    });
-    let a = Matrix3::identity() - gain * h_filter.transpose();
-    let mut post = sandwich3(&a, &pp) + gain * gain.transpose() * r_design;
-    post = (post + post.transpose()) * 0.5;
-    *p = post;
-    Event { t_s, dt_s, sample, h: h_filter, r_true, phi_bias, gain, p_filter: Sym2::from_uv_block(&post) }
 }

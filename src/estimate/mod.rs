@@ -6,6 +6,7 @@
 //!   once per scenario and applied to any measurement stream.
 
 pub mod filter;
+pub mod ud;
 pub mod fixed_sample;
 
 use serde::{Deserialize, Serialize};

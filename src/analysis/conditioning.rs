@@ -1,0 +1,266 @@
+//! The conditioning monitor: how much an estimator's exact curves depend on rounding and
+//! on tiny changes of the inputs (`docs/conditioning.md` derives it).
+//!
+//! Every recursive filter's gains depend on the scenario only through the ratios of
+//! `σ_am²`, `q` and `σ_cal²` to its design variance `r` (`σ_n²`). The monitor designs the
+//! same filter a second time at `r·(1 + δ)` ([`PERTURBATION`]) and propagates its curves
+//! beside the first; the sensitivity of a point is the largest change of its total error
+//! covariance (and of the SVME response, and of the filter's reported covariance), each
+//! relative to the scale of that covariance, divided by `δ`. A well-conditioned filter
+//! has a sensitivity of order 1 (its gains depend smoothly on the ratio); a recursion that
+//! amplifies perturbations (the consider filter when `σ_am ≫ σ_n`) has one of 1e6 and
+//! more, and then its curve is decided by rounding. The fixed sample's weights do not
+//! depend on any ratio: its sensitivity is 0.
+
+use super::exact::{CurvePoint, CurveStream};
+use crate::estimate::EstimatorKind;
+use crate::estimate::filter::Sym2;
+use crate::model::Scenario;
+
+/// Relative change `δ` of the design variance in the monitor's second computation: far
+/// above rounding (so rounding noise contributes ~1e-16·growth/δ), small enough that a
+/// well-conditioned curve responds linearly.
+pub const PERTURBATION: f64 = 1e-7;
+
+/// Largest sensitivity of a point still marked reliable. A relative input change `ε`
+/// (`σ_n → σ_n·(1 + ε)`, which moves `r` by `2ε`) then changes the point by at most
+/// about `2·(SENSITIVITY_LIMIT + 1)·ε`: 1e-9 for `ε = 1e-11`, and rounding (`ε ~ 1e-16`)
+/// cannot move it by more than ~1e-14 per step.
+pub const SENSITIVITY_LIMIT: f64 = 30.0;
+
+/// True when a point with this sensitivity is reliable.
+pub fn is_reliable(sensitivity: f64) -> bool {
+    sensitivity <= SENSITIVITY_LIMIT
+}
+
+/// Largest relative difference of two covariances, each entry against `√(Tᵢᵢ·Tⱼⱼ)` of `t`.
+fn cov_change(t: &Sym2, other: &Sym2) -> f64 {
+    let mut worst: f64 = 0.0;
+    let (s1, s2) = (t.p11.max(0.0).sqrt(), t.p22.max(0.0).sqrt());
+    for (d, scale) in [
+        (other.p11 - t.p11, s1 * s1),
+        (other.p22 - t.p22, s2 * s2),
+        (other.p12 - t.p12, s1 * s2),
+    ] {
+        if scale > 0.0 && scale.is_finite() {
+            let r = d.abs() / scale;
+            worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
+        }
+    }
+    worst
+}
+
+/// The sensitivity of point `a` given the same point `b` of the filter designed at
+/// `r·(1 + PERTURBATION)`: the largest relative change over the total covariance at the
+/// current time, the SVME response (against the total RMS) and the reported covariance,
+/// divided by the perturbation.
+pub fn sensitivity(s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
+    let t = a.total_psin();
+    let mut worst = cov_change(&t, &b.total_psin()).max(cov_change(&a.reported_psin, &b.reported_psin));
+    let sigma = s.sigma_am;
+    for (d, var) in [(b.en - a.en, t.p11), (b.v - a.v, t.p22)] {
+        if var > 0.0 {
+            let r = (d * sigma).abs() / var.sqrt();
+            worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
+        }
+    }
+    (worst / PERTURBATION).min(f64::MAX)
+}
+
+/// What the monitor found over one estimator's curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConditioningSummary {
+    /// The estimator.
+    pub kind: EstimatorKind,
+    /// Points checked (one per sample from the second on).
+    pub points: usize,
+    /// Points whose sensitivity exceeds [`SENSITIVITY_LIMIT`].
+    pub unreliable: usize,
+    /// Time of the first unreliable point, s.
+    pub first_unreliable_s: Option<f64>,
+    /// Time of the last unreliable point, s.
+    pub last_unreliable_s: Option<f64>,
+    /// The largest sensitivity over the curve.
+    pub worst_sensitivity: f64,
+    /// Time of the largest sensitivity, s.
+    pub worst_at_s: f64,
+    /// The scenario's `σ_am / σ_n` (infinite when `σ_n = 0` and `σ_am > 0`, 0 when both are 0).
+    pub svme_to_noise: f64,
+}
+
+impl ConditioningSummary {
+    /// An empty summary for `kind` in scenario `s`.
+    pub fn new(s: &Scenario, kind: EstimatorKind) -> Self {
+        let svme_to_noise = if s.sigma_n > 0.0 {
+            s.sigma_am / s.sigma_n
+        } else if s.sigma_am > 0.0 {
+            f64::INFINITY
+        } else {
+            0.0
+        };
+        Self {
+            kind,
+            points: 0,
+            unreliable: 0,
+            first_unreliable_s: None,
+            last_unreliable_s: None,
+            worst_sensitivity: 0.0,
+            worst_at_s: 0.0,
+            svme_to_noise,
+        }
+    }
+
+    /// Adds one point.
+    pub fn add(&mut self, t_s: f64, sensitivity: f64) {
+        self.points += 1;
+        if sensitivity > self.worst_sensitivity {
+            self.worst_sensitivity = sensitivity;
+            self.worst_at_s = t_s;
+        }
+        if !is_reliable(sensitivity) {
+            self.unreliable += 1;
+            self.first_unreliable_s.get_or_insert(t_s);
+            self.last_unreliable_s = Some(t_s);
+        }
+    }
+
+    /// True when every point is reliable.
+    pub fn is_reliable(&self) -> bool {
+        self.unreliable == 0
+    }
+
+    /// `σ_am/σ_n` in short form (`233`, `1e6`, `∞` when σ_n = 0).
+    pub fn ratio_text(&self) -> String {
+        short_number(self.svme_to_noise)
+    }
+
+    /// The one-line warning for a command line (contains "unstable"), `None` when reliable.
+    pub fn warning(&self) -> Option<String> {
+        let (first, last) = (self.first_unreliable_s?, self.last_unreliable_s?);
+        Some(format!(
+            "warning: {} is unstable here: rounding decides its curve from t = {} s to {} s ({} of {} points; \
+             σ_am/σ_n = {}; sensitivity up to {} > {}); those rows have reliable = 0",
+            self.kind.label(),
+            short_number(first),
+            short_number(last),
+            self.unreliable,
+            self.points,
+            self.ratio_text(),
+            short_number(self.worst_sensitivity),
+            short_number(SENSITIVITY_LIMIT),
+        ))
+    }
+
+    /// The app's caption for a shaded stretch: "rounding decides this part of the consider
+    /// filter's curve (σ_am/σ_n = 233)"; `None` when reliable.
+    pub fn caption(&self) -> Option<String> {
+        self.first_unreliable_s?;
+        let name = match self.kind {
+            EstimatorKind::FixedSample => "fixed sample's",
+            EstimatorKind::Recursive => "growing-memory filter's",
+            EstimatorKind::MemoryLimited => "memory-limited filter's",
+            EstimatorKind::Kalman => "Kalman filter's",
+            EstimatorKind::Augmented => "bias-augmented filter's",
+            EstimatorKind::Consider => "consider filter's",
+        };
+        Some(format!("rounding decides this part of the {name} curve (σ_am/σ_n = {})", self.ratio_text()))
+    }
+}
+
+/// The monitor over a whole curve: a sensitivity per point and the summary.
+#[derive(Clone, Debug)]
+pub struct Conditioning {
+    /// Time of each point, s (the same times as [`super::exact::exact_curves`]).
+    pub t_s: Vec<f64>,
+    /// Sensitivity of each point.
+    pub sensitivity: Vec<f64>,
+    /// The summary.
+    pub summary: ConditioningSummary,
+}
+
+impl Conditioning {
+    /// The unreliable stretches as `(from, to)` times, s (for shading a plot).
+    pub fn unreliable_spans(&self) -> Vec<(f64, f64)> {
+        let mut spans: Vec<(f64, f64)> = Vec::new();
+        let mut open: Option<f64> = None;
+        let mut prev = 0.0;
+        for (&t, &k) in self.t_s.iter().zip(&self.sensitivity) {
+            match (is_reliable(k), open) {
+                (false, None) => open = Some(t),
+                (true, Some(from)) => {
+                    spans.push((from, prev));
+                    open = None;
+                }
+                _ => {}
+            }
+            prev = t;
+        }
+        if let Some(from) = open {
+            spans.push((from, prev));
+        }
+        spans
+    }
+}
+
+/// Runs the monitor over the curve of `kind` for a valid scenario (constant memory apart
+/// from the result: two designs stepped side by side).
+pub fn conditioning(s: &Scenario, kind: EstimatorKind) -> Conditioning {
+    let stream = CurveStream::monitored(s, kind);
+    let mut out = Conditioning {
+        t_s: Vec::with_capacity(stream.len_points()),
+        sensitivity: Vec::with_capacity(stream.len_points()),
+        summary: ConditioningSummary::new(s, kind),
+    };
+    for p in stream {
+        out.summary.add(p.point.t_s, p.sensitivity);
+        out.t_s.push(p.point.t_s);
+        out.sensitivity.push(p.sensitivity);
+    }
+    out
+}
+
+/// A number in short form for messages: up to 4 significant digits, exponent form outside
+/// 1e-3 … 1e6 (`1e-300`, `2.5e12`, `233`, `0.3`), `∞` for infinity.
+pub fn short_number(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".to_owned();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "∞".to_owned() } else { "−∞".to_owned() };
+    }
+    if x == 0.0 {
+        return "0".to_owned();
+    }
+    let a = x.abs();
+    if (1e-3..1e6).contains(&a) {
+        let digits = 4usize.saturating_sub((a.log10().floor() as i64 + 1).max(0) as usize);
+        let text = format!("{x:.digits$}");
+        let trimmed = if text.contains('.') { text.trim_end_matches('0').trim_end_matches('.').to_owned() } else { text };
+        return trimmed;
+    }
+    let text = format!("{x:.3e}");
+    // "1.000e-300" → "1e-300".
+    match text.split_once('e') {
+        Some((m, e)) => {
+            let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+            format!("{m}e{e}")
+        }
+        None => text,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short_number;
+
+    #[test]
+    fn short_numbers() {
+        assert_eq!(short_number(1e-300), "1e-300");
+        assert_eq!(short_number(233.333), "233.3");
+        assert_eq!(short_number(0.3), "0.3");
+        assert_eq!(short_number(60.0), "60");
+        assert_eq!(short_number(2.5e12), "2.5e12");
+        assert_eq!(short_number(-1.5e-7), "-1.5e-7");
+        assert_eq!(short_number(f64::INFINITY), "∞");
+    }
+}

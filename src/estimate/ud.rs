@@ -1,0 +1,207 @@
+//! Bierman–Thornton `U·D·Uᵀ` factorisation of a 3 × 3 covariance, written out for the
+//! recursive filters (no heap, no generic matrix code: a few dozen flops per step).
+//!
+//! `P = U·D·Uᵀ` with `U` unit upper triangular and `D ≥ 0` diagonal. The factor keeps the
+//! small entries of a covariance whose entries span many orders of magnitude (the SVME
+//! state's `σ_am²` beside the noise's `σ_n²`), which the plain `P ← (I − K·hᵀ)·P⁻·(…)ᵀ`
+//! loses to cancellation.
+//!
+//! Index order inside the factor is `[β, U, U̇]` (the SVME state first): then the
+//! transition `Φ` of a straight track is upper triangular, so the time update with no
+//! process noise is exact in the factor, and adding variance to `β` alone (the
+//! Gauss–Markov process noise, the consider filter's correction) touches only `D₀`.
+//! Every algorithm here is from Bierman, *Factorization Methods for Discrete Sequential
+//! Estimation* (1977): the measurement update (ch. V), the rank-one (Agee–Turner) update.
+
+/// `P = U·D·Uᵀ` of a 3 × 3 covariance, state order `[β, U, U̇]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Ud3 {
+    /// Above-diagonal entries of `U`: `u[0] = U₀₁`, `u[1] = U₀₂`, `u[2] = U₁₂`.
+    pub u: [f64; 3],
+    /// Diagonal `D`.
+    pub d: [f64; 3],
+}
+
+impl Ud3 {
+    #[inline(always)]
+    fn get_u(&self, i: usize, j: usize) -> f64 {
+        match (i, j) {
+            (0, 1) => self.u[0],
+            (0, 2) => self.u[1],
+            (1, 2) => self.u[2],
+            _ if i == j => 1.0,
+            _ => 0.0,
+        }
+    }
+
+    #[inline(always)]
+    fn set_u(&mut self, i: usize, j: usize, v: f64) {
+        match (i, j) {
+            (0, 1) => self.u[0] = v,
+            (0, 2) => self.u[1] = v,
+            _ => self.u[2] = v,
+        }
+    }
+
+    /// The covariance `U·D·Uᵀ`, state order `[β, U, U̇]`.
+    pub fn cov(&self) -> [[f64; 3]; 3] {
+        let mut p = [[0.0; 3]; 3];
+        for (i, row) in p.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                let mut acc = 0.0;
+                for k in i.max(j)..3 {
+                    acc += self.get_u(i, k) * self.d[k] * self.get_u(j, k);
+                }
+                *x = acc;
+            }
+        }
+        p
+    }
+
+    /// `P ← P + c·a·aᵀ` for `c ≥ 0` (Agee–Turner rank-one update; every step adds
+    /// non-negative terms to `D`, so it cannot lose positivity).
+    #[inline(always)]
+    pub fn rank_one(&mut self, c: f64, a: [f64; 3]) {
+        let mut a = a;
+        let mut c = c;
+        for j in (1..3).rev() {
+            let s = a[j];
+            let dj = self.d[j];
+            let d_new = dj + c * s * s;
+            let (b, c_next) = if d_new > 0.0 { (c / d_new, c * dj / d_new) } else { (0.0, c) };
+            let beta = s * b;
+            for i in 0..j {
+                let uij = self.get_u(i, j);
+                a[i] -= s * uij;
+                self.set_u(i, j, uij + beta * a[i]);
+            }
+            self.d[j] = d_new;
+            c = c_next;
+        }
+        self.d[0] += c * a[0] * a[0];
+    }
+
+    /// Time update of a straight track with a constant or Gauss–Markov SVME state:
+    /// `P ← Φ·P·Φᵀ` with `Φ = [[φ, 0, 0], [0, 1, Δt], [0, 0, 1]]` (state order `[β, U, U̇]`),
+    /// exact in the factor (`Φ·U` is upper triangular).
+    #[inline(always)]
+    pub fn predict(&mut self, dt_s: f64, phi_bias: f64) {
+        // Row 1 of Φ·U: [0, 1, U₁₂ + Δt]; row 0 scaled by φ, which moves into D₀.
+        self.u[2] += dt_s;
+        if phi_bias != 1.0 {
+            // Φ·U = diag(φ,1,1)·U' with U'₀ⱼ = U₀ⱼ; then diag(φ,1,1)·U'·D·U'ᵀ·diag(φ,1,1) =
+            // U''·D''·U''ᵀ with U''₀ⱼ = φ·U₀ⱼ and D''₀ = φ²·D₀.
+            self.u[0] *= phi_bias;
+            self.u[1] *= phi_bias;
+            self.d[0] *= phi_bias * phi_bias;
+        }
+    }
+
+    /// Bierman's measurement update for a scalar measurement `z = h·x + n`, `Var n = r > 0`,
+    /// with the optimal gain. Returns the gain `K` and the innovation variance `hᵀ·P·h + r`.
+    #[inline(always)]
+    pub fn update(&mut self, h: [f64; 3], r: f64) -> ([f64; 3], f64) {
+        // f = Uᵀh, v = D·f.
+        let f = [h[0], self.u[0] * h[0] + h[1], self.u[1] * h[0] + self.u[2] * h[1] + h[2]];
+        let v = [self.d[0] * f[0], self.d[1] * f[1], self.d[2] * f[2]];
+        let mut alpha = r + v[0] * f[0];
+        self.d[0] *= r / alpha;
+        let mut b = [v[0], 0.0, 0.0];
+        for j in 1..3 {
+            let alpha_prev = alpha;
+            alpha += v[j] * f[j];
+            self.d[j] *= alpha_prev / alpha;
+            let lambda = -f[j] / alpha_prev;
+            for i in 0..j {
+                let uij = self.get_u(i, j);
+                self.set_u(i, j, uij + b[i] * lambda);
+                b[i] += uij * v[j];
+            }
+            b[j] = v[j];
+        }
+        ([b[0] / alpha, b[1] / alpha, b[2] / alpha], alpha)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Ud3;
+
+    fn close(a: f64, b: f64, scale: f64) -> bool {
+        (a - b).abs() <= 1e-13 * scale
+    }
+
+    fn plain_add(p: &mut [[f64; 3]; 3], c: f64, a: [f64; 3]) {
+        for i in 0..3 {
+            for j in 0..3 {
+                p[i][j] += c * a[i] * a[j];
+            }
+        }
+    }
+
+    #[test]
+    fn rank_one_updates_sum_to_the_plain_matrix() {
+        let mut ud = Ud3::default();
+        let mut p = [[0.0; 3]; 3];
+        for (c, a) in [(2.0, [1.0, -0.5, 0.25]), (0.5, [0.0, 1.0, 3.0]), (1.5, [0.3, 0.0, -1.0]), (0.0, [9.0, 9.0, 9.0])]
+        {
+            ud.rank_one(c, a);
+            plain_add(&mut p, c, a);
+        }
+        let q = ud.cov();
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!(close(q[i][j], p[i][j], 10.0), "{i}{j}: {} vs {}", q[i][j], p[i][j]);
+            }
+        }
+    }
+
+    #[test]
+    fn update_matches_the_textbook_kalman_update() {
+        let mut ud = Ud3::default();
+        for (c, a) in [(2.0, [1.0, -0.5, 0.25]), (0.5, [0.0, 1.0, 3.0]), (1.5, [0.3, 0.0, -1.0])] {
+            ud.rank_one(c, a);
+        }
+        ud.predict(0.1, 0.9);
+        let p = ud.cov();
+        // Plain: P⁻ = Φ P Φᵀ computed from the factor before predict, checked below via the
+        // update only: K = P h / S, P⁺ = P − K S Kᵀ.
+        let h = [0.7, 1.0, 0.0];
+        let r = 0.3;
+        let ph: Vec<f64> = (0..3).map(|i| (0..3).map(|j| p[i][j] * h[j]).sum()).collect();
+        let s: f64 = r + (0..3).map(|i| h[i] * ph[i]).sum::<f64>();
+        let (k, s_ud) = ud.update(h, r);
+        assert!(close(s, s_ud, 10.0));
+        let post = ud.cov();
+        for i in 0..3 {
+            assert!(close(k[i], ph[i] / s, 10.0));
+            for j in 0..3 {
+                assert!(close(post[i][j], p[i][j] - ph[i] * ph[j] / s, 10.0), "{i}{j}");
+            }
+        }
+    }
+
+    #[test]
+    fn predict_is_phi_p_phi_transposed() {
+        let mut ud = Ud3::default();
+        for (c, a) in [(2.0, [1.0, -0.5, 0.25]), (0.5, [0.0, 1.0, 3.0]), (1.5, [0.3, 0.0, -1.0])] {
+            ud.rank_one(c, a);
+        }
+        let p = ud.cov();
+        let (dt, phi) = (0.25, 0.8);
+        let f = [[phi, 0.0, 0.0], [0.0, 1.0, dt], [0.0, 0.0, 1.0]];
+        ud.predict(dt, phi);
+        let q = ud.cov();
+        for i in 0..3 {
+            for j in 0..3 {
+                let mut acc = 0.0;
+                for k in 0..3 {
+                    for l in 0..3 {
+                        acc += f[i][k] * p[k][l] * f[j][l];
+                    }
+                }
+                assert!(close(q[i][j], acc, 10.0), "{i}{j}");
+            }
+        }
+    }
+}
