@@ -4,7 +4,9 @@
 //! Every recursive filter's gains depend on the scenario only through the ratios of
 //! `σ_am²`, `q` and `σ_cal²` to its design variance `r` (`σ_n²`). The monitor designs the
 //! same filter a second time at `r·(1 + δ)` ([`PERTURBATION`]) and propagates its curves
-//! beside the first; the sensitivity of a point is the largest change of its total error
+//! beside the first, with every input of the propagation (the true noise variance, the
+//! SVME response at the start) also times `1 + δ`, so that rounding amplified in either
+//! the design or the propagation shows; the sensitivity of a point is the largest change of its total error
 //! covariance (and of the SVME response, and of the filter's reported covariance), each
 //! relative to the scale of that covariance, divided by `δ`. A well-conditioned filter
 //! has a sensitivity of order 1 (its gains depend smoothly on the ratio); a recursion that
@@ -17,31 +19,29 @@ use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 use crate::model::Scenario;
 
-/// Relative change `δ` of the design variance in the monitor's second computation: far
-/// above rounding (so rounding noise contributes ~1e-16·growth/δ), small enough that a
-/// well-conditioned curve responds linearly.
-pub const PERTURBATION: f64 = 1e-7;
+/// Relative change `δ` of the design variance in the monitor's second computation. It is
+/// the issue's own test size: a curve is reliable when a relative input change of 1e-11
+/// moves it by at most ~1e-9. Rounding noise `ε` of either computation shows as a
+/// sensitivity `ε/δ`, so a curve that rounding moves by more than `5·δ = 5e-11` is
+/// flagged too; a well-conditioned curve's rounding (~1e-14) shows as ~1e-3.
+pub const PERTURBATION: f64 = 1e-11;
 
 /// Largest sensitivity of a point still marked reliable. A relative input change `ε`
 /// (`σ_n → σ_n·(1 + ε)`, which moves `r` by `2ε`) then changes the point by at most
-/// about `2·(SENSITIVITY_LIMIT + 1)·ε`: 1e-9 for `ε = 1e-11`, and rounding (`ε ~ 1e-16`)
-/// cannot move it by more than ~1e-14 per step.
-pub const SENSITIVITY_LIMIT: f64 = 30.0;
+/// about `2·(SENSITIVITY_LIMIT + 1)·ε` (below 1e-9 for `ε = 1e-11`); the legitimate
+/// dependence of a well-conditioned curve on `r` is of order 1 (measured: ≤ 2).
+pub const SENSITIVITY_LIMIT: f64 = 5.0;
 
 /// True when a point with this sensitivity is reliable.
 pub fn is_reliable(sensitivity: f64) -> bool {
     sensitivity <= SENSITIVITY_LIMIT
 }
 
-/// Largest relative difference of two covariances, each entry against `√(Tᵢᵢ·Tⱼⱼ)` of `t`.
-fn cov_change(t: &Sym2, other: &Sym2) -> f64 {
+/// Largest change between two covariances, each entry against `√(Eᵢᵢ·Eⱼⱼ)` of the scale `e`.
+fn cov_change(e: [f64; 2], a: &Sym2, b: &Sym2) -> f64 {
+    let (s1, s2) = (e[0].sqrt(), e[1].sqrt());
     let mut worst: f64 = 0.0;
-    let (s1, s2) = (t.p11.max(0.0).sqrt(), t.p22.max(0.0).sqrt());
-    for (d, scale) in [
-        (other.p11 - t.p11, s1 * s1),
-        (other.p22 - t.p22, s2 * s2),
-        (other.p12 - t.p12, s1 * s2),
-    ] {
+    for (d, scale) in [(b.p11 - a.p11, e[0]), (b.p22 - a.p22, e[1]), (b.p12 - a.p12, s1 * s2)] {
         if scale > 0.0 && scale.is_finite() {
             let r = d.abs() / scale;
             worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
@@ -50,21 +50,49 @@ fn cov_change(t: &Sym2, other: &Sym2) -> f64 {
     worst
 }
 
-/// The sensitivity of point `a` given the same point `b` of the filter designed at
-/// `r·(1 + PERTURBATION)`: the largest relative change over the total covariance at the
-/// current time, the SVME response (against the total RMS) and the reported covariance,
-/// divided by the perturbation.
-pub fn sensitivity(s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
-    let t = a.total_psin();
-    let mut worst = cov_change(&t, &b.total_psin()).max(cov_change(&a.reported_psin, &b.reported_psin));
-    let sigma = s.sigma_am;
-    for (d, var) in [(b.en - a.en, t.p11), (b.v - a.v, t.p22)] {
-        if var > 0.0 {
-            let r = (d * sigma).abs() / var.sqrt();
-            worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
+fn diag(p: &Sym2) -> [f64; 2] {
+    [p.p11, p.p22]
+}
+
+/// The monitor's state along one curve: the envelope of the SVME part, the largest value
+/// over the past discounted by `(t'/t)⁴`. The SVME part of a shape model is a rank-one
+/// `σ_am²·e·eᵀ` whose entries cross zero, where a change relative to the entry itself means
+/// nothing; the envelope bridges those crossings and follows the curve down (the discount
+/// is faster than any error variance here decays: position ∝ 1/t, velocity ∝ 1/t³). The
+/// noise part, the total (with noise) and the reported covariance are positive definite
+/// and are measured against their own diagonal.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Monitor {
+    t_prev_s: f64,
+    svme: [f64; 2],
+}
+
+impl Monitor {
+    /// The sensitivity of point `a` given the same point `b` of the filter designed at
+    /// `r·(1 + PERTURBATION)`: the largest relative change over the total covariance at the
+    /// current time, its SVME and noise parts, the SVME response and the reported
+    /// covariance, divided by the perturbation.
+    pub fn sensitivity(&mut self, s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
+        let decay = if self.t_prev_s > 0.0 && a.t_s > self.t_prev_s { (self.t_prev_s / a.t_s).powi(4) } else { 1.0 };
+        self.svme = [(self.svme[0] * decay).max(a.svme_psin.p11), (self.svme[1] * decay).max(a.svme_psin.p22)];
+        self.t_prev_s = a.t_s;
+        let t = a.total_psin();
+        let total_scale = if s.sigma_n > 0.0 { diag(&t) } else { self.svme };
+        let mut worst = cov_change(total_scale, &t, &b.total_psin())
+            .max(cov_change(self.svme, &a.svme_psin, &b.svme_psin))
+            .max(cov_change(diag(&a.noise_psin), &a.noise_psin, &b.noise_psin))
+            .max(cov_change(diag(&a.reported_psin), &a.reported_psin, &b.reported_psin));
+        if s.svme.is_shape() {
+            let sigma = s.sigma_am;
+            for (d, var) in [(b.en - a.en, self.svme[0]), (b.v - a.v, self.svme[1])] {
+                if var > 0.0 && var.is_finite() {
+                    let r = (d * sigma).abs() / var.sqrt();
+                    worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
+                }
+            }
         }
+        (worst / PERTURBATION).min(f64::MAX)
     }
-    (worst / PERTURBATION).min(f64::MAX)
 }
 
 /// What the monitor found over one estimator's curve.
@@ -235,7 +263,8 @@ pub fn short_number(x: f64) -> String {
     if (1e-3..1e6).contains(&a) {
         let digits = 4usize.saturating_sub((a.log10().floor() as i64 + 1).max(0) as usize);
         let text = format!("{x:.digits$}");
-        let trimmed = if text.contains('.') { text.trim_end_matches('0').trim_end_matches('.').to_owned() } else { text };
+        let trimmed =
+            if text.contains('.') { text.trim_end_matches('0').trim_end_matches('.').to_owned() } else { text };
         return trimmed;
     }
     let text = format!("{x:.3e}");

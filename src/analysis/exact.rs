@@ -13,6 +13,7 @@
 
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
+use super::conditioning::Monitor;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{
     CovarianceForm, DesignStart, DesignSteps, Event, FilterDesign, Sym2, mul3, sandwich3, two_point_gain,
@@ -139,17 +140,20 @@ struct RecursiveState {
     c: Matrix3<f64>,
     /// White-noise covariance.
     noise: Matrix3<f64>,
+    /// Multiplier of every input (1; `1 + δ` in the monitor's second computation, so that
+    /// rounding in this propagation shows there too).
+    factor: f64,
 }
 
 impl RecursiveState {
     /// The state after the second sample, and its point.
-    fn start(s: &Scenario, d: &DesignStart) -> (Self, CurvePoint) {
+    fn start(s: &Scenario, d: &DesignStart, factor: f64) -> (Self, CurvePoint) {
         let g = two_point_gain(d.dt_s);
         let [h0, h1] = d.h01;
         let var_n = s.sigma_n * s.sigma_n;
         let gm = s.svme == SvmeModel::GaussMarkov;
         let e_uv = g * Vector2::new(h0, h1);
-        let e = Vector3::new(e_uv[0], e_uv[1], -1.0);
+        let mut e = Vector3::new(e_uv[0], e_uv[1], -1.0);
         let mut c = Matrix3::zeros();
         if gm {
             let cov_b = Matrix2::new(h0 * h0, d.rho01 * h0 * h1, d.rho01 * h0 * h1, h1 * h1);
@@ -170,7 +174,10 @@ impl RecursiveState {
         let nuv = g * g.transpose() * var_n;
         let mut noise = Matrix3::zeros();
         noise.fixed_view_mut::<2, 2>(0, 0).copy_from(&nuv);
-        let st = Self { gm, e, c, noise };
+        if factor != 1.0 {
+            (e, c, noise) = (e * factor, c * factor, noise * factor);
+        }
+        let st = Self { gm, e, c, noise, factor };
         let pt = st.point(s, s.t_s(1), d.p1_filter);
         (st, pt)
     }
@@ -190,12 +197,12 @@ impl RecursiveState {
         let kkt = ev.gain * ev.gain.transpose();
         if self.gm {
             let mut pred = sandwich3(&f, &self.c);
-            pred[(2, 2)] += 1.0 - ev.phi_bias * ev.phi_bias;
+            pred[(2, 2)] += (1.0 - ev.phi_bias * ev.phi_bias) * self.factor;
             self.c = sandwich3(&a, &pred);
         } else {
             self.e = af * self.e;
         }
-        self.noise = sandwich3(&af, &self.noise) + kkt * ev.r_true;
+        self.noise = sandwich3(&af, &self.noise) + kkt * (ev.r_true * self.factor);
     }
 }
 
@@ -208,7 +215,7 @@ fn recursive_curves(s: &Scenario, d: &FilterDesign, last_only: bool) -> Vec<Curv
         rho01: d.rho01,
         p1_filter: d.p1_filter,
     };
-    let (mut st, first) = RecursiveState::start(s, &start);
+    let (mut st, first) = RecursiveState::start(s, &start, 1.0);
     let last = d.n_samples.saturating_sub(1);
     let mut out = Vec::with_capacity(if last_only { 1 } else { last });
     if !last_only || last == 1 {
@@ -326,7 +333,7 @@ enum StreamKind {
         state: RecursiveState,
         first: Option<CurvePoint>,
         /// The same filter designed at `r·(1 + δ)`: the monitor's second computation.
-        shadow: Option<(DesignSteps, RecursiveState, CurvePoint)>,
+        shadow: Option<(DesignSteps, RecursiveState, CurvePoint, Monitor)>,
     },
 }
 
@@ -355,13 +362,14 @@ impl CurveStream {
         let inner = match DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0) {
             None => StreamKind::Fixed(FixedState::new(s)),
             Some(steps) => {
-                let (state, first) = RecursiveState::start(s, &steps.start);
+                let (state, first) = RecursiveState::start(s, &steps.start, 1.0);
                 let shadow = if monitor {
-                    DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0 + super::conditioning::PERTURBATION)
-                        .map(|sh| {
-                            let (st, p) = RecursiveState::start(s, &sh.start);
-                            (sh, st, p)
-                        })
+                    DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0 + super::conditioning::PERTURBATION).map(
+                        |sh| {
+                            let (st, p) = RecursiveState::start(s, &sh.start, 1.0 + super::conditioning::PERTURBATION);
+                            (sh, st, p, Monitor::default())
+                        },
+                    )
                 } else {
                     None
                 };
@@ -394,21 +402,20 @@ impl Iterator for CurveStream {
             },
             StreamKind::Recursive { steps, state, first, shadow } => {
                 if let Some(point) = first.take() {
-                    let sensitivity = shadow.as_ref().map_or(0.0, |(_, _, p)| super::conditioning::sensitivity(s, &point, p));
+                    let sensitivity = shadow.as_mut().map_or(0.0, |(_, _, p, m)| m.sensitivity(s, &point, p));
                     return Some(StreamPoint { point, sensitivity });
                 }
                 loop {
                     let ev = steps.next()?;
                     state.advance(&ev);
-                    let shadow_point = shadow.as_mut().and_then(|(sh, st, _)| {
+                    let shadow_point = shadow.as_mut().and_then(|(sh, st, _, m)| {
                         let e2 = sh.next()?;
                         st.advance(&e2);
-                        Some(st.point(s, e2.t_s, e2.p_filter))
+                        Some((st.point(s, e2.t_s, e2.p_filter), m))
                     });
                     if ev.sample.is_some() {
                         let point = state.point(s, ev.t_s, ev.p_filter);
-                        let sensitivity =
-                            shadow_point.map_or(0.0, |p2| super::conditioning::sensitivity(s, &point, &p2));
+                        let sensitivity = shadow_point.map_or(0.0, |(p2, m)| m.sensitivity(s, &point, &p2));
                         return Some(StreamPoint { point, sensitivity });
                     }
                 }

@@ -1,8 +1,8 @@
 //! Error curves: the paper's closed forms, exact discrete curves, Monte Carlo.
 
 pub mod closed_form;
-pub mod conditioning;
 pub mod conclusions;
+pub mod conditioning;
 pub mod contour;
 pub mod csv;
 pub mod digest;

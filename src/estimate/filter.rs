@@ -304,10 +304,8 @@ impl DesignSteps {
         // (variances 1 + q·Δt³/3 and 1, in units of r) through the two-point gain, and
         // the SVME state (β₁, and for Gauss–Markov its innovation since β₀).
         let n0_var = 1.0 + q_hat * dt * dt * dt / 3.0;
-        let mut sources: Vec<(f64, [f64; 3])> = vec![
-            (n0_var, [g[(0, 0)], g[(1, 0)], 0.0]),
-            (1.0, [g[(0, 1)], g[(1, 1)], 0.0]),
-        ];
+        let mut sources: Vec<(f64, [f64; 3])> =
+            vec![(n0_var, [g[(0, 0)], g[(1, 0)], 0.0]), (1.0, [g[(0, 1)], g[(1, 1)], 0.0])];
         if m.models_bias {
             let a = g * Vector2::new(rho01 * h0, h1);
             sources.push((var_am_hat, [a[0], a[1], -1.0]));
@@ -516,7 +514,8 @@ impl FilterDesign {
         let steps = DesignSteps::new(s, kind, form, 1.0)?;
         let st = steps.start;
         let cal = s.estimators.calibration.map_or(0, |c| (c.rate_hz * s.t_max_s) as usize + 1);
-        let mut events = Vec::with_capacity(st.n_samples.saturating_sub(2) + if kind == EstimatorKind::Augmented { cal } else { 0 });
+        let mut events =
+            Vec::with_capacity(st.n_samples.saturating_sub(2) + if kind == EstimatorKind::Augmented { cal } else { 0 });
         events.extend(steps);
         Some(Self {
             kind,

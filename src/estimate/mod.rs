@@ -6,8 +6,8 @@
 //!   once per scenario and applied to any measurement stream.
 
 pub mod filter;
-pub mod ud;
 pub mod fixed_sample;
+pub mod ud;
 
 use serde::{Deserialize, Serialize};
 

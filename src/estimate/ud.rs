@@ -143,7 +143,8 @@ mod tests {
     fn rank_one_updates_sum_to_the_plain_matrix() {
         let mut ud = Ud3::default();
         let mut p = [[0.0; 3]; 3];
-        for (c, a) in [(2.0, [1.0, -0.5, 0.25]), (0.5, [0.0, 1.0, 3.0]), (1.5, [0.3, 0.0, -1.0]), (0.0, [9.0, 9.0, 9.0])]
+        for (c, a) in
+            [(2.0, [1.0, -0.5, 0.25]), (0.5, [0.0, 1.0, 3.0]), (1.5, [0.3, 0.0, -1.0]), (0.0, [9.0, 9.0, 9.0])]
         {
             ud.rank_one(c, a);
             plain_add(&mut p, c, a);

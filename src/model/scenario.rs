@@ -11,8 +11,12 @@ use super::svme::SvmeModel;
 /// Monte Carlo run within memory and within seconds).
 pub const MAX_SAMPLES: usize = 2_000_000;
 
-/// Largest ratio `σ_am / σ_n` (with `σ_n` taken as 1 when it is 0).
-pub const MAX_SVME_TO_NOISE: f64 = 1e6;
+/// Largest ratio `σ_am / σ_n` (with `σ_n` taken as 1 when it is 0). The filters'
+/// square-root (`U·D·Uᵀ`) covariances keep their small entries up to here (measured against
+/// 90-digit references: the curves within 1e-5 up to 1e12, where the plain form is off by
+/// 1e8); past it `σ_am²/σ_n²` exceeds 1e24 and `D` spans more than double precision.
+/// Points that rounding decides are flagged by `analysis::conditioning`.
+pub const MAX_SVME_TO_NOISE: f64 = 1e12;
 
 /// Largest Monte Carlo workload, in run × sample steps (a few seconds on one core).
 pub const MAX_RUN_SAMPLES: f64 = 2.0e10;
@@ -143,14 +147,14 @@ impl Scenario {
                 range: "t_max_s × rate_hz must be below 2,000,000 samples",
             });
         }
-        // The SVME-aware filters carry σ_am² and σ_n² in one covariance; past a ratio of
-        // 1e12 their small entries are lost to rounding.
+        // The SVME-aware filters carry σ_am² and σ_n² in one covariance; their square-root
+        // form keeps the small entries up to a ratio of 1e12 (see MAX_SVME_TO_NOISE).
         let noise_floor = if self.sigma_n > 0.0 { self.sigma_n } else { 1.0 };
         if self.sigma_am > MAX_SVME_TO_NOISE * noise_floor {
             return Err(ScenarioError {
                 field: "sigma_am",
                 value: format!("{}", self.sigma_am),
-                range: "must be ≤ 1e6 × sigma_n (≤ 1e6 when sigma_n = 0): beyond that the filters' covariances exceed double precision",
+                range: "must be ≤ 1e12 × sigma_n (≤ 1e12 when sigma_n = 0): beyond that the filters' square-root covariances exceed double precision",
             });
         }
         let e = &self.estimators;
@@ -173,7 +177,7 @@ impl Scenario {
                 "calibration.sigma",
                 cal.sigma,
                 cal.sigma > 0.0 && cal.sigma <= 1e9 && cal.sigma * MAX_SVME_TO_NOISE >= self.sigma_am,
-                "must be > 0, ≥ sigma_am / 1e6 and ≤ 1e9 u",
+                "must be > 0, ≥ sigma_am / 1e12 and ≤ 1e9 u",
             )?;
             if cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {
                 return Err(ScenarioError {
