@@ -8,12 +8,14 @@ use std::io::{IsTerminal as _, Write};
 use clap::{Args, Parser, Subcommand};
 
 use crate::analysis::closed_form::{self, ClosedForm};
+use crate::analysis::conditioning::{self, CurvesMonitor};
 use crate::analysis::csv;
-use crate::analysis::exact::exact_curves;
+use crate::analysis::exact::CurveStream;
 use crate::analysis::monte_carlo::McJob;
 use crate::analysis::sweep::{Metric, SweepAxis, SweepError, SweepJob, SweepSpec};
 use crate::estimate::EstimatorKind;
-use crate::model::{Calibration, Scenario, SvmeModel};
+use crate::model::scenario::{MAX_SAMPLES, SizeCheck, number_text};
+use crate::model::{Calibration, Scenario, ScenarioError, SvmeModel};
 
 /// Exit code for bad arguments.
 pub const EXIT_USAGE: i32 = 2;
@@ -260,6 +262,11 @@ fn flag_of(field: &str) -> &'static str {
 impl ScenarioArgs {
     /// The scenario these options describe, validated.
     pub fn scenario(&self) -> Result<Scenario, UsageError> {
+        self.scenario_with(SizeCheck::Stored)
+    }
+
+    /// The scenario these options describe, validated with the size limits of one use.
+    pub fn scenario_with(&self, size: SizeCheck) -> Result<Scenario, UsageError> {
         let mut s = Scenario {
             tn_s: self.tn,
             sigma_am: self.sigma_am,
@@ -275,7 +282,7 @@ impl ScenarioArgs {
         s.estimators.q = self.q;
         s.estimators.n_max = self.n_max;
         s.estimators.calibration = self.cal_rate.map(|rate_hz| Calibration { rate_hz, sigma: self.cal_noise });
-        s.validate().map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
+        s.validate_with(size).map_err(|e| usage(size_message(&s, &e)))?;
         Ok(s)
     }
 }
@@ -286,40 +293,143 @@ fn estimator_of(name: &str, flag: &str) -> Result<EstimatorKind, UsageError> {
     })
 }
 
-/// Writes the `curves` CSV.
-pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
-    let s = args.scenario.scenario()?;
-    let closed: Option<fn(f64, f64) -> ClosedForm> = match (args.method.as_str(), s.svme) {
-        ("continuous", SvmeModel::Sine) => Some(closed_form::sine_corrected),
-        ("printed", SvmeModel::Sine) => Some(closed_form::sine_printed),
-        ("continuous", SvmeModel::Linear) => Some(closed_form::linear_corrected),
-        ("printed", SvmeModel::Linear) => Some(closed_form::linear_printed),
-        ("continuous" | "printed", SvmeModel::Constant) => Some(closed_form::constant),
-        ("continuous" | "printed", SvmeModel::GaussMarkov) => {
-            return Err(usage(
-                "--method continuous|printed: closed forms exist for --shape sine, linear and constant only",
-            ));
+/// A scenario error as one line naming the flag; a track too long to hold in memory says
+/// what would fit and that `curves` streams any length.
+fn size_message(s: &Scenario, e: &ScenarioError) -> String {
+    let base = format!("{} = {}: {}", flag_of(e.field), e.value, e.range);
+    if e.field == "t_max_s" && s.t_max_s * s.rate_hz + 1.0 > MAX_SAMPLES as f64 {
+        let fits = (MAX_SAMPLES as f64 - 1.0) / s.rate_hz;
+        return format!(
+            "{base} (this command holds the track in memory: at --rate {} that is --t-max ≤ {} s; `curves` streams any length)",
+            number_text(s.rate_hz),
+            conditioning::short_number(fits)
+        );
+    }
+    base
+}
+
+/// Output that ends quietly when its reader has gone (a closed pipe, as `head` leaves it):
+/// the command then stops computing and exits 0, as Unix tools do.
+struct Sink<'a> {
+    out: std::io::BufWriter<&'a mut dyn Write>,
+    closed: bool,
+}
+
+impl<'a> Sink<'a> {
+    fn new(out: &'a mut dyn Write) -> Self {
+        Self { out: std::io::BufWriter::with_capacity(1 << 16, out), closed: false }
+    }
+
+    fn check(&mut self, r: std::io::Result<()>) -> Result<(), UsageError> {
+        match r {
+            Ok(()) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+                self.closed = true;
+                Ok(())
+            }
+            Err(e) => Err(usage(format!("cannot write output: {e}"))),
         }
-        _ => None,
+    }
+
+    /// Writes `text` (and clears it); nothing once the reader has gone.
+    fn write(&mut self, text: &mut String) -> Result<(), UsageError> {
+        if !self.closed {
+            let r = self.out.write_all(text.as_bytes());
+            self.check(r)?;
+        }
+        text.clear();
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<(), UsageError> {
+        if self.closed {
+            return Ok(());
+        }
+        let r = self.out.flush();
+        self.check(r)
+    }
+}
+
+/// Writes the whole of `text`, quietly stopping at a closed pipe.
+fn write_all(out: &mut dyn Write, text: &str) -> Result<(), UsageError> {
+    let mut sink = Sink::new(out);
+    let mut owned = text.to_owned();
+    sink.write(&mut owned)?;
+    sink.finish()
+}
+
+/// Writes the `curves` CSV: the closed forms (any tracking time, the rate only sets their
+/// noise), or an estimator's exact curves streamed row by row in constant memory, with
+/// the conditioning monitor's `reliable` column and its warning on stderr.
+pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    let method = args.method.as_str();
+    let closed_method = matches!(method, "continuous" | "printed");
+    let kind = if closed_method {
+        None
+    } else {
+        Some(EstimatorKind::from_name(method).ok_or_else(|| {
+            usage(format!(
+                "--method '{method}' is unknown: one of continuous, printed, ls, recursive, memory, kalman, augmented, consider"
+            ))
+        })?)
     };
-    let text = if let Some(f) = closed {
+    let s = args.scenario.scenario_with(if closed_method { SizeCheck::ClosedForm } else { SizeCheck::Streamed })?;
+    let mut sink = Sink::new(out);
+    let mut text = String::with_capacity(1 << 12);
+    let Some(kind) = kind else {
+        let f: fn(f64, f64) -> ClosedForm = match (method, s.svme) {
+            ("continuous", SvmeModel::Sine) => closed_form::sine_corrected,
+            ("printed", SvmeModel::Sine) => closed_form::sine_printed,
+            ("continuous", SvmeModel::Linear) => closed_form::linear_corrected,
+            ("printed", SvmeModel::Linear) => closed_form::linear_printed,
+            (_, SvmeModel::Constant) => closed_form::constant,
+            _ => {
+                return Err(usage(
+                    "--method continuous|printed: closed forms exist for --shape sine, linear and constant only",
+                ));
+            }
+        };
         if args.points == 0 || args.points > 1_000_000 {
             return Err(usage(format!("--points = {}: must be between 1 and 1,000,000", args.points)));
         }
-        csv::closed_form_csv(&s, f, args.points)
-    } else {
-        let kind = EstimatorKind::from_name(&args.method).ok_or_else(|| {
-            usage(format!(
-                "--method '{}' is unknown: one of continuous, printed, ls, recursive, memory, kalman, augmented, consider",
-                args.method
-            ))
-        })?;
-        if args.every == 0 {
-            return Err(usage("--every = 0: must be a whole number ≥ 1"));
+        text.push_str(csv::CURVES_HEADER);
+        text.push('\n');
+        for k in 1..=args.points {
+            csv::closed_form_row(&mut text, &s, f, k, args.points);
+            if text.len() > 1 << 15 {
+                sink.write(&mut text)?;
+                if sink.closed {
+                    return Ok(());
+                }
+            }
         }
-        csv::curves_csv(&exact_curves(&s, kind), args.every)
+        sink.write(&mut text)?;
+        return sink.finish();
     };
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    if args.every == 0 {
+        return Err(usage("--every = 0: must be a whole number ≥ 1"));
+    }
+    let mut monitor = CurvesMonitor::new(&s, kind);
+    text.push_str(csv::CURVES_RELIABLE_HEADER);
+    text.push('\n');
+    let stream = CurveStream::monitored(&s, kind);
+    let last = stream.len_points().saturating_sub(1);
+    for (j, p) in stream.enumerate() {
+        monitor.add(p.point.t_s, p.sensitivity);
+        if j % args.every == 0 || j == last {
+            csv::curve_row(&mut text, &p.point);
+            csv::push_flag(&mut text, conditioning::is_reliable(p.sensitivity));
+            if text.len() > 1 << 15 {
+                sink.write(&mut text)?;
+                if sink.closed {
+                    break;
+                }
+            }
+        }
+    }
+    sink.write(&mut text)?;
+    monitor.warn();
+    sink.finish()
 }
 
 /// A progress bar on stderr, drawn only when stderr is a terminal.
@@ -351,17 +461,38 @@ impl Progress {
     }
 }
 
-/// Runs the Monte Carlo and writes its CSV.
+/// Runs the Monte Carlo and writes its CSV, with the monitor's `reliable` column (the
+/// estimator's exact curve at that sample: the runs use the same rounded gains).
 pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let s = args.scenario.scenario()?;
     let kind = estimator_of(&args.estimator, "--estimator")?;
-    let mut job = McJob::new(&s, kind, args.runs, args.every)
-        .map_err(|e| usage(format!("{} = {}: {}", flag_of(e.field), e.value, e.range)))?;
+    let mut job = McJob::new(&s, kind, args.runs, args.every).map_err(|e| usage(size_message(&s, &e)))?;
     let mut bar = Progress::new(job.runs(), "runs");
     job.run_all(!args.serial, |done| bar.show(done));
     bar.finish();
-    let text = csv::mc_csv(&job.result());
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    let cond = conditioning::conditioning(&s, kind);
+    let mut sink = Sink::new(out);
+    let mut text = String::with_capacity(1 << 12);
+    text.push_str(csv::MC_RELIABLE_HEADER);
+    text.push('\n');
+    for p in &job.result().points {
+        csv::mc_row(&mut text, p);
+        // Sample k is at k / rate (the same arithmetic as the Monte Carlo's times); point k − 1.
+        let k = (p.t_s * s.rate_hz).round() as usize;
+        let sens = k.checked_sub(1).and_then(|i| cond.sensitivity.get(i)).copied().unwrap_or(0.0);
+        csv::push_flag(&mut text, conditioning::is_reliable(sens));
+        if text.len() > 1 << 15 {
+            sink.write(&mut text)?;
+            if sink.closed {
+                break;
+            }
+        }
+    }
+    sink.write(&mut text)?;
+    if let Some(w) = cond.summary.warning() {
+        eprintln!("{w}");
+    }
+    sink.finish()
 }
 
 /// The sweep these options describe, validated at every grid point.
@@ -396,15 +527,48 @@ pub fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec, UsageError> {
     Ok(spec)
 }
 
-/// Runs a sweep and writes its CSV.
+/// Runs a sweep and writes its CSV, with a `reliable` column: 0 where the monitor finds
+/// the estimator's end point decided by rounding (the value is still written), 1
+/// otherwise (also for `NaN` cells, whose scenario is invalid); the count goes to stderr.
 pub fn sweep(args: &SweepArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    use rayon::prelude::*;
     let spec = sweep_spec(args)?;
-    let mut job = SweepJob::new(spec).map_err(|e| usage(e.to_string()))?;
+    let mut job = SweepJob::new(spec.clone()).map_err(|e| usage(e.to_string()))?;
     let mut bar = Progress::new(job.cells(), "grid points");
     job.run_all(!args.serial, |done| bar.show(done));
     bar.finish();
-    let text = csv::sweep_csv(&job.result());
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    let r = job.result();
+    let cells: Vec<(f64, f64)> = r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| (x, y))).collect();
+    let flag = |&(x, y): &(f64, f64)| {
+        let sc = spec.scenario_at(x, y);
+        sc.validate().is_err() || conditioning::is_reliable(conditioning::end_sensitivity(&sc, spec.estimator))
+    };
+    let flags: Vec<bool> =
+        if args.serial { cells.iter().map(flag).collect() } else { cells.par_iter().map(flag).collect() };
+    let mut sink = Sink::new(out);
+    let mut text = String::with_capacity(1 << 12);
+    text.push_str(csv::SWEEP_RELIABLE_HEADER);
+    text.push('\n');
+    let mut unreliable = 0;
+    for (iy, &y) in r.ys.iter().enumerate() {
+        for (ix, &x) in r.xs.iter().enumerate() {
+            let ok = flags.get(iy * r.xs.len() + ix).copied().unwrap_or(true);
+            unreliable += usize::from(!ok);
+            text.push_str(&format!("{x},{y},{},{}\n", r.get(ix, iy), u8::from(ok)));
+        }
+        sink.write(&mut text)?;
+        if sink.closed {
+            return Ok(());
+        }
+    }
+    if unreliable > 0 {
+        eprintln!(
+            "warning: {} is unstable at {unreliable} of {} grid points: rounding decides their value (reliable = 0)",
+            spec.estimator.label(),
+            cells.len()
+        );
+    }
+    sink.finish()
 }
 
 /// The command-line flag of a radar scenario field.
@@ -492,7 +656,7 @@ pub fn plan(args: &PlanArgs, out: &mut dyn Write) -> Result<(), UsageError> {
         rows(name, &mut std::iter::repeat(e.t_s), &ellipse(e.centre, cov, k, 72));
     }
     rows("mc_scatter", &mut std::iter::repeat(e.t_s), &p.scatter);
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    write_all(out, &text)
 }
 
 /// Parses the arguments and runs a subcommand; returns the process exit code.
@@ -527,10 +691,8 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Mc(a) => mc(a, &mut lock),
         Command::Sweep(a) => sweep(a, &mut lock),
         Command::Plan(a) => plan(a, &mut lock),
-        Command::Digest => writeln!(lock, "{}", crate::analysis::digest::reference_digest())
-            .map_err(|e| usage(format!("cannot write output: {e}"))),
-        Command::Errata => writeln!(lock, "{}", crate::paper::errata::markdown())
-            .map_err(|e| usage(format!("cannot write output: {e}"))),
+        Command::Digest => write_all(&mut lock, &format!("{}\n", crate::analysis::digest::reference_digest())),
+        Command::Errata => write_all(&mut lock, &format!("{}\n", crate::paper::errata::markdown())),
     };
     Some(match result {
         Ok(()) => 0,

@@ -69,7 +69,7 @@ fn mc_header_and_values() {
     let (header, rows) = parse(&out);
     assert_eq!(
         header.join(","),
-        "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi"
+        "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi,reliable"
     );
     for r in &rows {
         assert!(r[3] <= r[2] && r[2] <= r[4], "RMS inside its limits");
@@ -92,7 +92,7 @@ fn bad_arguments_give_one_line_exit_2_and_no_stdout() {
         (&["curves", "--method", "magic"], "--method"),
         (&["curves", "--points", "0"], "--points"),
         (&["curves", "--shape", "gauss-markov"], "--method"),
-        (&["curves", "--rate", "1000", "--tn", "36000"], "--t-max"),
+        (&["mc", "--rate", "1000", "--tn", "36000"], "--t-max"),
         (&["mc", "--estimator", "oracle"], "--estimator"),
         (&["mc", "--runs", "0"], "--runs"),
         (&["mc", "--runs", "1000000", "--rate", "1000", "--tn", "600"], "--runs"),
@@ -139,7 +139,7 @@ fn sweep_long_format_rows_match_single_curves() {
     let (code, out, err) = run(&["sweep", "--x", "tn:10..600:log:4", "--y", "rate:1..10:lin:3", "--noise", "0.3"]);
     assert_eq!(code, 0, "{err}");
     let (header, rows) = parse(&out);
-    assert_eq!(header, ["x", "y", "value"]);
+    assert_eq!(header, ["x", "y", "value", "reliable"]);
     assert_eq!(rows.len(), 12);
     // x varies fastest; the log axis hits both ends.
     assert_eq!((rows[0][0], rows[0][1]), (10.0, 1.0));

@@ -247,6 +247,42 @@ pub fn conditioning(s: &Scenario, kind: EstimatorKind) -> Conditioning {
     out
 }
 
+/// The sensitivity of the last point of the curve of `kind` (the end of tracking), for a
+/// valid scenario: what a sweep cell's value depends on.
+pub fn end_sensitivity(s: &Scenario, kind: EstimatorKind) -> f64 {
+    CurveStream::monitored(s, kind).last().map_or(0.0, |p| p.sensitivity)
+}
+
+/// A summary collected while curves are streamed, with the command line's warning.
+#[derive(Clone, Debug)]
+pub struct CurvesMonitor {
+    summary: ConditioningSummary,
+}
+
+impl CurvesMonitor {
+    /// An empty monitor of `kind` in `s`.
+    pub fn new(s: &Scenario, kind: EstimatorKind) -> Self {
+        Self { summary: ConditioningSummary::new(s, kind) }
+    }
+
+    /// Adds one point.
+    pub fn add(&mut self, t_s: f64, sensitivity: f64) {
+        self.summary.add(t_s, sensitivity);
+    }
+
+    /// The summary so far.
+    pub fn summary(&self) -> &ConditioningSummary {
+        &self.summary
+    }
+
+    /// Writes the one-line warning to stderr when some point was unreliable.
+    pub fn warn(&self) {
+        if let Some(w) = self.summary.warning() {
+            eprintln!("{w}");
+        }
+    }
+}
+
 /// A number in short form for messages: up to 4 significant digits, exponent form outside
 /// 1e-3 … 1e6 (`1e-300`, `2.5e12`, `233`, `0.3`), `∞` for infinity.
 pub fn short_number(x: f64) -> String {

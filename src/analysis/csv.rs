@@ -29,6 +29,38 @@ fn row(text: &mut String, values: &[f64]) {
     text.push('\n');
 }
 
+/// Header of a curves file with the conditioning monitor's flag: [`CURVES_HEADER`] then
+/// `reliable` (1, or 0 where rounding decides the row: `analysis::conditioning`).
+pub const CURVES_RELIABLE_HEADER: &str = "t,e0,v,en,psi0_11,psi0_12,psi0_22,psin_11,psin_12,psin_22,\
+noise_psin_11,noise_psin_12,noise_psin_22,total_psin_11,total_psin_12,total_psin_22,reliable";
+
+/// Header of a Monte Carlo file with the flag: [`MC_HEADER`] then `reliable`.
+pub const MC_RELIABLE_HEADER: &str = "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,\
+exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi,reliable";
+
+/// Header of a sweep file with the flag: [`SWEEP_HEADER`] then `reliable`.
+pub const SWEEP_RELIABLE_HEADER: &str = "x,y,value,reliable";
+
+/// One curves row (the [`CURVES_HEADER`] columns), with its line end.
+pub fn curve_row(text: &mut String, p: &super::exact::CurvePoint) {
+    let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
+    row(
+        text,
+        &[
+            p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
+            tot.p12, tot.p22,
+        ],
+    );
+}
+
+/// Ends a row just written by [`curve_row`] or [`mc_row`] with the flag column.
+pub fn push_flag(text: &mut String, reliable: bool) {
+    if text.ends_with('\n') {
+        text.pop();
+    }
+    text.push_str(if reliable { ",1\n" } else { ",0\n" });
+}
+
 /// Exact curves: every `every`-th point (and the last).
 pub fn curves_csv(curves: &ErrorCurves, every: usize) -> String {
     let every = every.max(1);
@@ -40,14 +72,7 @@ pub fn curves_csv(curves: &ErrorCurves, every: usize) -> String {
         if j % every != 0 && j != last {
             continue;
         }
-        let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
-        row(
-            &mut text,
-            &[
-                p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22,
-                tot.p11, tot.p12, tot.p22,
-            ],
-        );
+        curve_row(&mut text, p);
     }
     text
 }
@@ -58,22 +83,27 @@ pub fn closed_form_csv(s: &Scenario, f: fn(f64, f64) -> ClosedForm, points: usiz
     let mut text = String::with_capacity(points * 250 + 256);
     text.push_str(CURVES_HEADER);
     text.push('\n');
-    let var = s.sigma_am * s.sigma_am;
     for k in 1..=points {
-        let t = s.t_max_s * k as f64 / points as f64;
-        let cf = f(t, s.tn_s);
-        let (_, nn) = noise_continuous(t, s.rate_hz, s.sigma_n);
-        let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
-        let tot = pn.plus(&nn);
-        row(
-            &mut text,
-            &[
-                t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
-                tot.p12, tot.p22,
-            ],
-        );
+        closed_form_row(&mut text, s, f, k, points);
     }
     text
+}
+
+/// Row `k` (1 … `points`) of [`closed_form_csv`].
+pub fn closed_form_row(text: &mut String, s: &Scenario, f: fn(f64, f64) -> ClosedForm, k: usize, points: usize) {
+    let var = s.sigma_am * s.sigma_am;
+    let t = s.t_max_s * k as f64 / points as f64;
+    let cf = f(t, s.tn_s);
+    let (_, nn) = noise_continuous(t, s.rate_hz, s.sigma_n);
+    let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
+    let tot = pn.plus(&nn);
+    row(
+        text,
+        &[
+            t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
+            tot.p12, tot.p22,
+        ],
+    );
 }
 
 /// Monte Carlo statistics.
@@ -82,8 +112,16 @@ pub fn mc_csv(res: &McResult) -> String {
     text.push_str(MC_HEADER);
     text.push('\n');
     for p in &res.points {
+        mc_row(&mut text, p);
+    }
+    text
+}
+
+/// One Monte Carlo row (the [`MC_HEADER`] columns), with its line end.
+pub fn mc_row(text: &mut String, p: &super::monte_carlo::McPoint) {
+    {
         row(
-            &mut text,
+            text,
             &[
                 p.t_s,
                 p.mean_pos,
@@ -102,7 +140,6 @@ pub fn mc_csv(res: &McResult) -> String {
             ],
         );
     }
-    text
 }
 
 /// Header of a sweep file (long format, one row per grid point, x varying fastest).

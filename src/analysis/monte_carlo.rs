@@ -138,9 +138,11 @@ pub struct McJob {
 fn inverse(p: &Sym2, scale: &Sym2) -> [f64; 3] {
     let p11 = p.p11.max(1e-12 * scale.p11).max(1e-200);
     let p22 = p.p22.max(1e-12 * scale.p22).max(1e-200);
-    let rho = (p.p12 / (p11 * p22).sqrt()).clamp(-1.0 + 1e-12, 1.0 - 1e-12);
+    // √p11·√p22, not √(p11·p22): the product of two tiny variances underflows.
+    let s12 = p11.sqrt() * p22.sqrt();
+    let rho = (p.p12 / s12).clamp(-1.0 + 1e-12, 1.0 - 1e-12);
     let one_minus = 1.0 - rho * rho;
-    [1.0 / (p11 * one_minus), -rho / ((p11 * p22).sqrt() * one_minus), 1.0 / (p22 * one_minus)]
+    [1.0 / (p11 * one_minus), -rho / (s12 * one_minus), 1.0 / (p22 * one_minus)]
 }
 
 impl McJob {

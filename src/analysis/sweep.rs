@@ -8,6 +8,7 @@
 use super::exact::{CurvePoint, exact_end_point};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
+use crate::model::scenario::number_text;
 use crate::model::{Scenario, ScenarioError};
 
 /// Largest number of points on one sweep axis.
@@ -190,7 +191,7 @@ pub enum AxisProblem {
     #[error("the range must be finite numbers")]
     NotFinite,
     /// `lo ≥ hi`.
-    #[error("range {lo}..{hi}: lo must be below hi")]
+    #[error("range {}..{}: lo must be below hi", number_text(*.lo), number_text(*.hi))]
     Reversed {
         /// Start of the range.
         lo: f64,
@@ -198,7 +199,7 @@ pub enum AxisProblem {
         hi: f64,
     },
     /// A log axis that starts at or below zero.
-    #[error("range {lo}..{hi}: a log axis needs lo > 0")]
+    #[error("range {}..{}: a log axis needs lo > 0", number_text(*.lo), number_text(*.hi))]
     LogNonPositive {
         /// Start of the range.
         lo: f64,
@@ -439,6 +440,12 @@ impl Metric {
 /// `tr(P⁻¹ Σ)`: the expected NEES of errors with covariance `Σ` judged by `P`; `NaN`
 /// when `P` is not positive definite.
 pub fn mean_nees(p: &Sym2, sigma: &Sym2) -> f64 {
+    // Scale-free: both matrices divided by P's largest variance (tiny σ would underflow det).
+    let k = p.p11.max(p.p22);
+    if !(k > 0.0 && k.is_finite()) {
+        return f64::NAN;
+    }
+    let (p, sigma) = (&p.scaled(1.0 / k), &sigma.scaled(1.0 / k));
     let det = p.p11 * p.p22 - p.p12 * p.p12;
     if !(det > 0.0 && p.p11 > 0.0) {
         return f64::NAN;
@@ -504,7 +511,7 @@ impl SweepSpec {
     }
 
     fn at(&self, x: f64, y: f64) -> String {
-        format!("{} = {x}, {} = {y}", self.x.param.name(), self.y.param.name())
+        format!("{} = {}, {} = {}", self.x.param.name(), number_text(x), self.y.param.name(), number_text(y))
     }
 
     /// The metric at one grid point; `NaN` if its scenario is invalid.

@@ -261,6 +261,7 @@ pub struct DesignSteps {
     var_am_hat: f64,
     q_hat: f64,
     cal_r: f64,
+    cal_r_hat: f64,
     cal: Option<CalClock>,
     frozen_gain: Option<Vector3<f64>>,
     /// The design's start (after the second sample).
@@ -293,9 +294,12 @@ impl DesignSteps {
         let m = model_of(kind, s)?;
         let n = s.n_samples();
         let dt = s.dt_s();
-        let unit = s.design_r() * r_factor;
-        let var_am_hat = s.sigma_am * s.sigma_am / unit;
-        let q_hat = m.q / unit;
+        // Ratios first, squares after: σ_n² alone may underflow (σ_n = 1e-200).
+        let sd = if s.sigma_n > 0.0 { s.sigma_n } else { 1.0 };
+        let unit = sd * sd * r_factor;
+        let var_am_hat = (s.sigma_am / sd) * (s.sigma_am / sd) / r_factor;
+        let q_hat = m.q / sd / sd / r_factor;
+        let cal_r_hat = s.estimators.calibration.map_or(1.0, |c| (c.sigma / sd) * (c.sigma / sd) / r_factor);
         let h0 = s.svme.shape(0.0, s.tn_s);
         let h1 = s.svme.shape(dt, s.tn_s);
         let rho01 = s.svme.correlation(dt, s.tn_s);
@@ -360,6 +364,7 @@ impl DesignSteps {
             var_am_hat,
             q_hat,
             cal_r,
+            cal_r_hat,
             cal,
             frozen_gain: None,
             start: DesignStart { kind, n_samples: n, dt_s: dt, h01: [h0, h1], rho01, p1_filter: Sym2::default() },
@@ -461,7 +466,7 @@ impl Iterator for DesignSteps {
             clock.next_j += 1;
             let h = Vector3::new(0.0, 0.0, self.s.svme.shape(tc, self.s.tn_s));
             let dt_s = tc - self.t_prev;
-            let r_hat = self.cal_r / self.unit;
+            let r_hat = self.cal_r_hat;
             let gain = self.step(dt_s, h, r_hat, None);
             self.t_prev = tc;
             let phi_bias = self.s.svme.transition(dt_s, self.s.tn_s);

@@ -18,6 +18,10 @@ pub const MAX_SAMPLES: usize = 2_000_000;
 /// Points that rounding decides are flagged by `analysis::conditioning`.
 pub const MAX_SVME_TO_NOISE: f64 = 1e12;
 
+/// Smallest non-zero `σ_am`, `σ_n` or calibration σ: its square, 1e-200, and the
+/// variances derived from it stay far above double precision's underflow (1e-308).
+pub const MIN_SIGMA: f64 = 1e-100;
+
 /// Largest Monte Carlo workload, in run × sample steps (a few seconds on one core).
 pub const MAX_RUN_SAMPLES: f64 = 2.0e10;
 
@@ -114,36 +118,71 @@ pub struct ScenarioError {
 }
 
 fn check(field: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ScenarioError> {
-    if value.is_finite() && ok { Ok(()) } else { Err(ScenarioError { field, value: format!("{value}"), range }) }
+    if value.is_finite() && ok { Ok(()) } else { Err(ScenarioError { field, value: number_text(value), range }) }
+}
+
+/// A number for a message, exactly as parsed but never long: Rust's shortest round-trip
+/// form when that is short (`0.3`, `1000000`), its exponent form otherwise (`1e-300`,
+/// `1.5e300`, not 300 digits).
+pub fn number_text(value: f64) -> String {
+    let plain = format!("{value}");
+    if plain.len() <= 18 { plain } else { format!("{value:e}") }
+}
+
+/// Which size limits [`Scenario::validate_with`] applies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SizeCheck {
+    /// Everything, with the memory caps of a track held in memory ([`MAX_SAMPLES`]): the
+    /// app, the Monte Carlo, the sweep, the plan.
+    Stored,
+    /// Exact curves streamed one sample at a time: at least two samples, no cap.
+    Streamed,
+    /// The closed forms: no sample-count condition at all (they need no sample rate).
+    ClosedForm,
 }
 
 impl Scenario {
     /// Checks every parameter; the first bad one is reported with its valid range.
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        self.validate_with(SizeCheck::Stored)
+    }
+
+    /// [`Scenario::validate`] with the size limits of one use.
+    pub fn validate_with(&self, size: SizeCheck) -> Result<(), ScenarioError> {
         check("tn_s", self.tn_s, self.tn_s >= 1e-3 && self.tn_s <= 1e7, "must be between 0.001 s and 1e7 s")?;
-        check("sigma_am", self.sigma_am, (0.0..=1e9).contains(&self.sigma_am), "must be between 0 and 1e9 u")?;
+        check(
+            "sigma_am",
+            self.sigma_am,
+            self.sigma_am == 0.0 || (MIN_SIGMA..=1e9).contains(&self.sigma_am),
+            "must be 0 or between 1e-100 and 1e9 u (smaller σ² underflow double precision)",
+        )?;
         check(
             "rate_hz",
             self.rate_hz,
             self.rate_hz >= 1e-3 && self.rate_hz <= 1e5,
             "must be between 0.001 Hz and 1e5 Hz",
         )?;
-        check("sigma_n", self.sigma_n, (0.0..=1e9).contains(&self.sigma_n), "must be between 0 and 1e9 u")?;
+        check(
+            "sigma_n",
+            self.sigma_n,
+            self.sigma_n == 0.0 || (MIN_SIGMA..=1e9).contains(&self.sigma_n),
+            "must be 0 or between 1e-100 and 1e9 u (smaller σ² underflow double precision)",
+        )?;
         check("t_max_s", self.t_max_s, self.t_max_s > 0.0 && self.t_max_s <= 1e8, "must be > 0 s and ≤ 1e8 s")?;
         check("u0", self.u0, self.u0.abs() <= 1e12, "must be a finite number with |u0| ≤ 1e12 u")?;
         check("u_dot", self.u_dot, self.u_dot.abs() <= 1e9, "must be a finite number with |u_dot| ≤ 1e9 u/s")?;
         let samples = self.t_max_s * self.rate_hz;
-        if samples < 1.0 - 1e-9 {
+        if size != SizeCheck::ClosedForm && samples < 1.0 - 1e-9 {
             return Err(ScenarioError {
                 field: "t_max_s",
-                value: format!("{}", self.t_max_s),
+                value: number_text(self.t_max_s),
                 range: "must span at least two samples (t_max_s ≥ 1 / rate_hz)",
             });
         }
-        if samples + 1.0 > MAX_SAMPLES as f64 {
+        if size == SizeCheck::Stored && samples + 1.0 > MAX_SAMPLES as f64 {
             return Err(ScenarioError {
                 field: "t_max_s",
-                value: format!("{}", self.t_max_s),
+                value: number_text(self.t_max_s),
                 range: "t_max_s × rate_hz must be below 2,000,000 samples",
             });
         }
@@ -153,7 +192,7 @@ impl Scenario {
         if self.sigma_am > MAX_SVME_TO_NOISE * noise_floor {
             return Err(ScenarioError {
                 field: "sigma_am",
-                value: format!("{}", self.sigma_am),
+                value: number_text(self.sigma_am),
                 range: "must be ≤ 1e12 × sigma_n (≤ 1e12 when sigma_n = 0): beyond that the filters' square-root covariances exceed double precision",
             });
         }
@@ -165,7 +204,14 @@ impl Scenario {
                 range: "must be a whole number between 2 and 1e9 samples",
             });
         }
-        check("q", e.q, (0.0..=1e12).contains(&e.q), "must be between 0 and 1e12 u²/s³")?;
+        // The filters work with q/σ_n² and σ_cal/σ_n (see `estimate::filter::DesignSteps`).
+        let sd = if self.sigma_n > 0.0 { self.sigma_n } else { 1.0 };
+        check(
+            "q",
+            e.q,
+            (0.0..=1e12).contains(&e.q) && e.q / sd / sd <= 1e100,
+            "must be between 0 and 1e12 u²/s³ and ≤ 1e100 × sigma_n²",
+        )?;
         if let Some(cal) = &e.calibration {
             check(
                 "calibration.rate_hz",
@@ -176,13 +222,16 @@ impl Scenario {
             check(
                 "calibration.sigma",
                 cal.sigma,
-                cal.sigma > 0.0 && cal.sigma <= 1e9 && cal.sigma * MAX_SVME_TO_NOISE >= self.sigma_am,
-                "must be > 0, ≥ sigma_am / 1e12 and ≤ 1e9 u",
+                cal.sigma >= MIN_SIGMA
+                    && cal.sigma <= 1e9
+                    && cal.sigma * MAX_SVME_TO_NOISE >= self.sigma_am
+                    && cal.sigma / sd <= 1e100,
+                "must be between 1e-100 and 1e9 u, ≥ sigma_am / 1e12 and ≤ 1e100 × sigma_n",
             )?;
-            if cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {
+            if size == SizeCheck::Stored && cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {
                 return Err(ScenarioError {
                     field: "calibration.rate_hz",
-                    value: format!("{}", cal.rate_hz),
+                    value: number_text(cal.rate_hz),
                     range: "calibration.rate_hz × t_max_s must be below 2,000,000 measurements",
                 });
             }

@@ -115,6 +115,8 @@ impl RadarScenario {
                     "t_max_s" => "t_max_s",
                     "sigma_am" if which == Which::Range => "range.sigma_am",
                     "sigma_am" => "azimuth.sigma_am",
+                    "sigma_n" if which == Which::Range => "range.sigma_n",
+                    "sigma_n" => "azimuth.sigma_n",
                     other => other,
                 },
                 ..e
