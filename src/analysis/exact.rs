@@ -325,6 +325,8 @@ pub struct CurveStream {
     inner: StreamKind,
 }
 
+// One stream per curve, never in a collection: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 enum StreamKind {
     Fixed(FixedState),

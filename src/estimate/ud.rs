@@ -61,6 +61,7 @@ impl Ud3 {
     /// `P ← P + c·a·aᵀ` for `c ≥ 0` (Agee–Turner rank-one update; every step adds
     /// non-negative terms to `D`, so it cannot lose positivity).
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // Index arithmetic over U's entries, as in Bierman's listing.
     pub fn rank_one(&mut self, c: f64, a: [f64; 3]) {
         let mut a = a;
         let mut c = c;
@@ -100,6 +101,7 @@ impl Ud3 {
     /// Bierman's measurement update for a scalar measurement `z = h·x + n`, `Var n = r > 0`,
     /// with the optimal gain. Returns the gain `K` and the innovation variance `hᵀ·P·h + r`.
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // Index arithmetic over U's entries, as in Bierman's listing.
     pub fn update(&mut self, h: [f64; 3], r: f64) -> ([f64; 3], f64) {
         // f = Uᵀh, v = D·f.
         let f = [h[0], self.u[0] * h[0] + h[1], self.u[1] * h[0] + self.u[2] * h[1] + h[2]];
