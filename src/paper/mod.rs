@@ -4,3 +4,4 @@
 
 pub mod diff;
 pub mod errata;
+pub mod stability;
