@@ -470,17 +470,25 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let mut bar = Progress::new(job.runs(), "runs");
     job.run_all(!args.serial, |done| bar.show(done));
     bar.finish();
-    let cond = conditioning::conditioning(&s, kind);
+    let result = job.result();
+    // The monitor streamed; kept only at the output times (the same arithmetic as the
+    // Monte Carlo's times, so equal floats).
+    let mut monitor = CurvesMonitor::new(&s, kind);
+    let mut flags = Vec::with_capacity(result.points.len());
+    let mut wanted = result.points.iter().map(|p| p.t_s).peekable();
+    for p in CurveStream::monitored(&s, kind) {
+        monitor.add(p.point.t_s, p.sensitivity);
+        if wanted.next_if(|&t| t == p.point.t_s).is_some() {
+            flags.push(conditioning::is_reliable(p.sensitivity));
+        }
+    }
     let mut sink = Sink::new(out);
     let mut text = String::with_capacity(1 << 12);
     text.push_str(csv::MC_RELIABLE_HEADER);
     text.push('\n');
-    for p in &job.result().points {
+    for (i, p) in result.points.iter().enumerate() {
         csv::mc_row(&mut text, p);
-        // Sample k is at k / rate (the same arithmetic as the Monte Carlo's times); point k − 1.
-        let k = (p.t_s * s.rate_hz).round() as usize;
-        let sens = k.checked_sub(1).and_then(|i| cond.sensitivity.get(i)).copied().unwrap_or(0.0);
-        csv::push_flag(&mut text, conditioning::is_reliable(sens));
+        csv::push_flag(&mut text, flags.get(i).copied().unwrap_or(true));
         if text.len() > 1 << 15 {
             sink.write(&mut text)?;
             if sink.closed {
@@ -489,9 +497,7 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
         }
     }
     sink.write(&mut text)?;
-    if let Some(w) = cond.summary.warning() {
-        eprintln!("{w}");
-    }
+    monitor.warn();
     sink.finish()
 }
 

@@ -8,7 +8,7 @@
 
 use std::sync::Arc;
 
-use super::exact::{ErrorCurves, exact_curves};
+use super::exact::{CurvePoint, CurveStream};
 use super::stats::chi2_quantile;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{FilterDesign, Sym2};
@@ -104,7 +104,9 @@ struct Prepared {
     slot: Vec<u32>,
     /// `P⁻¹` of the estimator's reported covariance at each output, as (i11, i12, i22).
     p_inv: Vec<[f64; 3]>,
-    exact: ErrorCurves,
+    /// The exact curves at the output samples only (streamed: a long track with a sparse
+    /// output holds only what is written).
+    exact: Vec<CurvePoint>,
     /// The plain-filter kernel's per-sample table, when that kernel applies.
     plain: Option<Vec<PlainStep>>,
 }
@@ -170,7 +172,6 @@ impl McJob {
             });
         }
         let design = FilterDesign::new(s, kind);
-        let exact = exact_curves(s, kind);
         let mut slot = vec![u32::MAX; n];
         let mut out_samples = Vec::new();
         for (k, slot_k) in slot.iter_mut().enumerate().skip(1) {
@@ -179,10 +180,13 @@ impl McJob {
                 out_samples.push(k);
             }
         }
-        let p_inv = out_samples
-            .iter()
-            .map(|&k| inverse(&exact.points[k - 1].reported_psin, &exact.points[k - 1].total_psin()))
+        // Point j of the stream is sample j + 1.
+        let exact: Vec<CurvePoint> = CurveStream::new(s, kind)
+            .enumerate()
+            .filter(|(j, _)| slot.get(j + 1).is_some_and(|&sl| sl != u32::MAX))
+            .map(|(_, p)| p.point)
             .collect();
+        let p_inv = exact.iter().map(|p| inverse(&p.reported_psin, &p.total_psin())).collect();
         let kernel = s.svme != SvmeModel::GaussMarkov
             && s.estimators.calibration.is_none()
             && matches!(kind, EstimatorKind::Recursive | EstimatorKind::MemoryLimited | EstimatorKind::Kalman);
@@ -271,8 +275,8 @@ impl McJob {
             .iter()
             .zip(&self.total.data)
             .zip(&prep.p_inv)
-            .map(|((&k, sums), p_inv)| {
-                let ex = &prep.exact.points[k - 1];
+            .zip(&prep.exact)
+            .map(|(((&k, sums), p_inv), ex)| {
                 let total = ex.total_psin();
                 let [se, see, sv, svv, sev] = *sums;
                 let [i11, i12, i22] = *p_inv;
