@@ -377,8 +377,9 @@ impl DesignSteps {
     fn p_filter(&self) -> Sym2 {
         match &self.cov {
             Cov::Ud(ud) => {
-                let p = ud.cov();
-                Sym2 { p11: p[1][1].max(0.0), p12: p[1][2], p22: p[2][2].max(0.0) }.scaled(self.unit)
+                // The [U, U̇] block of U·D·Uᵀ (factor indices 1, 2): P₁₁ = D₁ + U₁₂²·D₂, P₁₂ = U₁₂·D₂, P₂₂ = D₂.
+                let (u12, d1, d2) = (ud.u[2], ud.d[1], ud.d[2]);
+                Sym2 { p11: (d1 + u12 * u12 * d2).max(0.0), p12: u12 * d2, p22: d2.max(0.0) }.scaled(self.unit)
             }
             Cov::Plain(p) => Sym2::from_uv_block(p).scaled(self.unit),
         }
