@@ -7,12 +7,15 @@ use std::io::{IsTerminal as _, Write};
 
 use clap::{Args, Parser, Subcommand};
 
+use crate::analysis::conditioning::{self, CurvesMonitor};
 use crate::analysis::csv;
+use crate::analysis::exact::CurveStream;
 use crate::analysis::sweep::{SweepJob, SweepSpec};
+use crate::model::scenario::SizeCheck;
 use crate::model::{Scenario, SvmeModel};
 use crate::study::Study;
 use crate::study::flags::{PlanFlags, ScenarioFlags};
-use crate::study::run::{self, SweepFlags, read_study};
+use crate::study::run::{self, CurvesMethod, SweepFlags, read_study};
 
 /// Exit code for bad arguments.
 pub const EXIT_USAGE: i32 = 2;
@@ -279,11 +282,98 @@ impl ScenarioArgs {
     }
 }
 
-/// Writes the `curves` CSV.
+/// Output that ends quietly when its reader has gone (a closed pipe, as `head` leaves it):
+/// the command then stops computing and exits 0, as Unix tools do.
+struct Sink<'a> {
+    out: std::io::BufWriter<&'a mut dyn Write>,
+    closed: bool,
+}
+
+impl<'a> Sink<'a> {
+    fn new(out: &'a mut dyn Write) -> Self {
+        Self { out: std::io::BufWriter::with_capacity(1 << 16, out), closed: false }
+    }
+
+    fn check(&mut self, r: std::io::Result<()>) -> Result<(), UsageError> {
+        match r {
+            Ok(()) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+                self.closed = true;
+                Ok(())
+            }
+            Err(e) => Err(usage(format!("cannot write output: {e}"))),
+        }
+    }
+
+    /// Writes `text` (and clears it); nothing once the reader has gone.
+    fn write(&mut self, text: &mut String) -> Result<(), UsageError> {
+        if !self.closed {
+            let r = self.out.write_all(text.as_bytes());
+            self.check(r)?;
+        }
+        text.clear();
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<(), UsageError> {
+        if self.closed {
+            return Ok(());
+        }
+        let r = self.out.flush();
+        self.check(r)
+    }
+}
+
+/// Writes the whole of `text`, quietly stopping at a closed pipe.
+fn write_all(out: &mut dyn Write, text: &str) -> Result<(), UsageError> {
+    let mut sink = Sink::new(out);
+    let mut owned = text.to_owned();
+    sink.write(&mut owned)?;
+    sink.finish()
+}
+
+/// Writes the `curves` CSV: the closed forms (any tracking time, the rate only sets their
+/// noise), or an estimator's exact curves streamed row by row in constant memory, with
+/// the conditioning monitor's `reliable` column and its warning on stderr.
 pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
-    let s = args.scenario.scenario()?;
-    let text = run::curves(&s, &args.method, args.points, args.every).map_err(UsageError)?.to_csv();
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    let study = args.scenario.study()?;
+    let shape = args.scenario.shape.or(study.as_ref().map(|st| st.scenario.svme)).unwrap_or(SvmeModel::Sine);
+    let method = run::curves_method(&args.method, shape).map_err(UsageError)?;
+    let size = if matches!(method, CurvesMethod::Closed(_)) { SizeCheck::ClosedForm } else { SizeCheck::Streamed };
+    let s = args.scenario.flags().resolve_with(study.as_ref(), size).map_err(UsageError)?.scenario;
+    let kind = match method {
+        CurvesMethod::Closed(_) => {
+            let text = run::curves(&s, &args.method, args.points, args.every).map_err(UsageError)?.to_csv();
+            return write_all(out, &text);
+        }
+        CurvesMethod::Exact(kind) => kind,
+    };
+    if args.every == 0 {
+        return Err(usage("--every = 0: must be a whole number ≥ 1"));
+    }
+    let mut sink = Sink::new(out);
+    let mut text = String::with_capacity(1 << 12);
+    let mut monitor = CurvesMonitor::new(&s, kind);
+    text.push_str(csv::CURVES_RELIABLE_HEADER);
+    text.push('\n');
+    let stream = CurveStream::monitored(&s, kind);
+    let last = stream.len_points().saturating_sub(1);
+    for (j, p) in stream.enumerate() {
+        monitor.add(p.point.t_s, p.sensitivity);
+        if j % args.every == 0 || j == last {
+            csv::curve_row(&mut text, &p.point);
+            csv::push_flag(&mut text, conditioning::is_reliable(p.sensitivity));
+            if text.len() > 1 << 15 {
+                sink.write(&mut text)?;
+                if sink.closed {
+                    break;
+                }
+            }
+        }
+    }
+    sink.write(&mut text)?;
+    monitor.warn();
+    sink.finish()
 }
 
 /// A progress bar on stderr, drawn only when stderr is a terminal.
@@ -323,8 +413,12 @@ pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let mut bar = Progress::new(job.runs(), "runs");
     job.run_all(!args.serial, |done| bar.show(done));
     bar.finish();
-    let text = csv::mc_csv(&job.result());
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    let result = job.result();
+    let (table, monitor) = run::mc_table(&s, &result);
+    let text = table.to_csv();
+    write_all(out, &text)?;
+    monitor.warn();
+    Ok(())
 }
 
 /// The sweep these options describe, validated at every grid point.
@@ -343,12 +437,42 @@ pub fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec, UsageError> {
 /// Runs a sweep and writes its CSV.
 pub fn sweep(args: &SweepArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let spec = sweep_spec(args)?;
-    let mut job = SweepJob::new(spec).map_err(|e| usage(e.to_string()))?;
+    let mut job = SweepJob::new(spec.clone()).map_err(|e| usage(e.to_string()))?;
     let mut bar = Progress::new(job.cells(), "grid points");
     job.run_all(!args.serial, |done| bar.show(done));
     bar.finish();
-    let text = csv::sweep_csv(&job.result());
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    let r = job.result();
+    let flags = run::sweep_reliable(&spec, &r, !args.serial);
+    let mut sink = Sink::new(out);
+    let mut text = String::with_capacity(1 << 12);
+    text.push_str(csv::SWEEP_RELIABLE_HEADER);
+    text.push('\n');
+    let mut unreliable = 0;
+    for (iy, &y) in r.ys.iter().enumerate() {
+        for (ix, &x) in r.xs.iter().enumerate() {
+            let ok = flags.get(iy * r.xs.len() + ix).copied().unwrap_or(true);
+            unreliable += usize::from(!ok);
+            for (i, v) in [x, y, r.get(ix, iy)].into_iter().enumerate() {
+                if i > 0 {
+                    text.push(',');
+                }
+                csv::write_number(&mut text, v);
+            }
+            text.push_str(if ok { ",1\n" } else { ",0\n" });
+        }
+        sink.write(&mut text)?;
+        if sink.closed {
+            return Ok(());
+        }
+    }
+    if unreliable > 0 {
+        eprintln!(
+            "warning: {} is unstable at {unreliable} of {} grid points: rounding decides their value (reliable = 0)",
+            spec.estimator.label(),
+            flags.len()
+        );
+    }
+    sink.finish()
 }
 
 impl PlanArgs {
@@ -383,7 +507,7 @@ pub fn plan(args: &PlanArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let study = args.scenario.as_deref().map(read_study).transpose().map_err(UsageError)?;
     let req = args.flags().resolve(study.as_ref()).map_err(UsageError)?;
     let text = run::plan_series(&req).to_csv();
-    out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write output: {e}")))
+    write_all(out, &text)
 }
 
 /// Parses the arguments and runs a subcommand; returns the process exit code.
@@ -418,10 +542,8 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Mc(a) => mc(a, &mut lock),
         Command::Sweep(a) => sweep(a, &mut lock),
         Command::Plan(a) => plan(a, &mut lock),
-        Command::Digest => writeln!(lock, "{}", crate::analysis::digest::reference_digest())
-            .map_err(|e| usage(format!("cannot write output: {e}"))),
-        Command::Errata => writeln!(lock, "{}", crate::paper::errata::markdown())
-            .map_err(|e| usage(format!("cannot write output: {e}"))),
+        Command::Digest => write_all(&mut lock, &format!("{}\n", crate::analysis::digest::reference_digest())),
+        Command::Errata => write_all(&mut lock, &format!("{}\n", crate::paper::errata::markdown())),
     };
     Some(match result {
         Ok(()) => 0,

@@ -194,9 +194,12 @@ fn numeric_flags_take_any_number_a_user_types() {
     // Accepted by the parser, then range-checked by name.
     for (args, want) in [
         (&["curves", "--tn", "-inf"][..], "error: --tn = -inf: must be between 0.001 s and 1e7 s"),
-        (&["curves", "--noise", "-1e-3"][..], "error: --noise = -0.001: must be between 0 and 1e9 u"),
+        (
+            &["curves", "--noise", "-1e-3"][..],
+            "error: --noise = -0.001: must be 0 or between 1e-100 and 1e9 u (smaller σ² underflow double precision)",
+        ),
         (&["plan", "--heading", "-400.5"][..], "error: --heading = -400.5: must be between −360° and 360°"),
-        (&["mc", "--q", "NaN"][..], "error: --q = NaN: must be between 0 and 1e12 u²/s³"),
+        (&["mc", "--q", "NaN"][..], "error: --q = NaN: must be between 0 and 1e12 u²/s³ and ≤ 1e100 × sigma_n²"),
     ] {
         let (code, out, err) = run(args);
         assert_eq!((code, out.as_str()), (2, ""), "{args:?}");
@@ -206,9 +209,10 @@ fn numeric_flags_take_any_number_a_user_types() {
 
 #[test]
 fn a_too_short_tracking_time_names_the_flag_the_user_gave() {
-    let (code, _, err) = run(&["curves", "--tn", "0.001"]);
+    // (The closed forms need no sample rate, so an estimator's exact curves.)
+    let (code, _, err) = run(&["curves", "--method", "recursive", "--tn", "0.001"]);
     assert_eq!(code, 2);
     assert!(err.starts_with("error: --t-max (default: --tn) = 0.001: must span at least two samples"), "{err}");
-    let (_, _, err) = run(&["curves", "--tn", "60", "--t-max", "0.01"]);
+    let (_, _, err) = run(&["curves", "--method", "recursive", "--tn", "60", "--t-max", "0.01"]);
     assert!(err.starts_with("error: --t-max = 0.01: must span at least two samples"), "{err}");
 }

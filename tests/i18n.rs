@@ -31,6 +31,13 @@ fn variants(lang: Lang) -> Vec<Settings> {
     }
     out.push(Settings { view: View::Errors, normalised: true, ..base.clone() });
     out.push(Settings { view: View::Paper, paper_page: PaperPage::Figure, ..base.clone() });
+    out.push(Settings { view: View::Paper, paper_page: PaperPage::Stability, ..base.clone() });
+    // A curve decided by rounding: the shading's caption.
+    out.push(Settings {
+        view: View::Errors,
+        scenario: svme_lab::paper::stability::lecture_scenario(300.0),
+        ..base.clone()
+    });
     // Tracking shorter than 40 s: the conclusion table's other branch.
     let mut short = Settings { view: View::Paper, paper_page: PaperPage::Figure, ..base.clone() };
     short.scenario.tn_s = 20.0;
@@ -115,6 +122,8 @@ const LATIN_ALLOWED: &[&str] = &[
     "Pyskunov",
     "errata",
     "docs",
+    "conditioning",
+    "reliable",
     "Gauss",
     "Markov",
     "tn_s",

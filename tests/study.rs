@@ -106,7 +106,7 @@ fn bad_files_name_the_field_and_its_range() {
         (r#"{"estimators": {"n_max": 1}}"#, "estimators.n_max = 1: must be a whole number between 2 and 1e9"),
         (
             r#"{"estimators": {"calibration": {"rate_hz": 0.1, "sigma": 0}}}"#,
-            "estimators.calibration.sigma = 0: must be > 0",
+            "estimators.calibration.sigma = 0: must be between 1e-100 and 1e9 u",
         ),
         (r#"{"radar": {"cursor_s": 61}}"#, "radar.cursor_s = 61: must be > 0 s and ≤ radar.scenario.t_max_s (60 s)"),
         (r#"{"radar": {"runs": 100001}}"#, "radar.runs = 100001: must be between 0 and 100,000"),

@@ -125,3 +125,34 @@ fn step_7_fig3_at_50_s_gives_the_verdicts_the_step_states() {
     let d = fig.conclusions.expect("discrete");
     assert!(d.position_claim_holds() && !d.rate_claim_holds_per_tn() && d.rate_claim_holds_per_second());
 }
+
+#[test]
+fn step_8_rounding_decides_the_consider_filter_at_300_and_not_at_3() {
+    use svme_lab::analysis::conditioning::conditioning;
+    let s = step(7);
+    assert_eq!(s.view, View::Errors);
+    assert!((s.scenario.sigma_am / s.scenario.sigma_n - 300.0).abs() < 1e-9);
+    assert!(!conditioning(&s.scenario, EstimatorKind::Consider).summary.is_reliable(), "flagged at 300");
+    assert!(conditioning(&s.scenario, EstimatorKind::Kalman).summary.is_reliable(), "plain Kalman well-conditioned");
+    // The same scenario at σ_am/σ_n = 3, as the Paper view's note offers.
+    let calm = svme_lab::paper::stability::lecture_scenario(3.0);
+    assert!(conditioning(&calm, EstimatorKind::Consider).summary.is_reliable(), "not flagged at 3");
+    // Independently of the monitor: a relative 1e-11 change of σ_n moves the consider
+    // filter's total RMS position error by far more than 1e-9 somewhere at 300 …
+    let moved = |sc: &svme_lab::model::Scenario| {
+        let mut p = sc.clone();
+        p.sigma_n *= 1.0 + 1e-11;
+        let (a, b) = (exact_curves(sc, EstimatorKind::Consider), exact_curves(&p, EstimatorKind::Consider));
+        a.points
+            .iter()
+            .zip(&b.points)
+            .map(|(x, y)| {
+                let (u, v) = (x.total_psin().p11.sqrt(), y.total_psin().p11.sqrt());
+                (u - v).abs() / u.abs().max(1e-300)
+            })
+            .fold(0.0, f64::max)
+    };
+    assert!(moved(&s.scenario) > 1e-6, "at 300: {}", moved(&s.scenario));
+    // … and by less than 1e-9 everywhere at 3.
+    assert!(moved(&calm) < 1e-9, "at 3: {}", moved(&calm));
+}

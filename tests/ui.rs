@@ -313,10 +313,12 @@ fn the_guided_tour_sets_up_each_step_and_closes() {
         assert_eq!(h.state().tour.step, Some(i));
         let _ = h.get_by_label(step.title);
     }
-    assert_eq!(h.state().settings.view, View::Paper);
+    // The last step: the consider filter's shaded stretch in the error view.
+    assert_eq!(h.state().settings.view, View::Errors);
     h.get_by_label("◀ Back").click();
     h.run_steps(3);
     assert_eq!(h.state().tour.step, Some(STEPS.len() - 2));
+    assert_eq!(h.state().settings.view, View::Paper);
     // Changing the scenario by hand, then "Set up again", restores the step's.
     h.state_mut().settings.scenario.rate_hz = 3.0;
     h.get_by_label("Set up again").click();

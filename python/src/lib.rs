@@ -160,7 +160,7 @@ fn mc<'py>(
         py.detach(|| job.run_all(true, |_| false));
         py.check_signals()?;
     }
-    columns(py, &table::mc_table(&job.result()))
+    columns(py, &run::mc_table(&s, &job.result()).0)
 }
 
 fn sweep_flags(kw: &Bound<'_, PyDict>) -> PyResult<SweepFlags> {

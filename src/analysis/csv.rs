@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 
-use super::closed_form::ClosedForm;
+use super::closed_form::{ClosedForm, noise_continuous};
 use super::exact::ErrorCurves;
 use super::monte_carlo::McResult;
 use super::table;
@@ -21,6 +21,16 @@ noise_psin_11,noise_psin_12,noise_psin_22,total_psin_11,total_psin_12,total_psin
 pub const MC_HEADER: &str = "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,\
 exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi";
 
+fn row(text: &mut String, values: &[f64]) {
+    for (i, v) in values.iter().enumerate() {
+        if i > 0 {
+            text.push(',');
+        }
+        write_number(text, *v);
+    }
+    text.push('\n');
+}
+
 /// One number, shortest round-trip: plain between 1e-4 and 1e16, else in exponent form.
 pub fn write_number(text: &mut String, v: f64) {
     let a = v.abs();
@@ -29,6 +39,38 @@ pub fn write_number(text: &mut String, v: f64) {
     } else {
         let _ = write!(text, "{v:e}");
     }
+}
+
+/// Header of a curves file with the conditioning monitor's flag: [`CURVES_HEADER`] then
+/// `reliable` (1, or 0 where rounding decides the row: `analysis::conditioning`).
+pub const CURVES_RELIABLE_HEADER: &str = "t,e0,v,en,psi0_11,psi0_12,psi0_22,psin_11,psin_12,psin_22,\
+noise_psin_11,noise_psin_12,noise_psin_22,total_psin_11,total_psin_12,total_psin_22,reliable";
+
+/// Header of a Monte Carlo file with the flag: [`MC_HEADER`] then `reliable`.
+pub const MC_RELIABLE_HEADER: &str = "t,mean_pos,rms_pos,rms_pos_lo,rms_pos_hi,mean_vel,rms_vel,rms_vel_lo,rms_vel_hi,\
+exact_rms_pos,exact_rms_vel,nees,nees_lo,nees_hi,reliable";
+
+/// Header of a sweep file with the flag: [`SWEEP_HEADER`] then `reliable`.
+pub const SWEEP_RELIABLE_HEADER: &str = "x,y,value,reliable";
+
+/// One curves row (the [`CURVES_HEADER`] columns), with its line end.
+pub fn curve_row(text: &mut String, p: &super::exact::CurvePoint) {
+    let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
+    row(
+        text,
+        &[
+            p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
+            tot.p12, tot.p22,
+        ],
+    );
+}
+
+/// Ends a row just written by [`curve_row`] or [`mc_row`] with the flag column.
+pub fn push_flag(text: &mut String, reliable: bool) {
+    if text.ends_with('\n') {
+        text.pop();
+    }
+    text.push_str(if reliable { ",1\n" } else { ",0\n" });
 }
 
 /// Exact curves: every `every`-th point (and the last).
@@ -42,9 +84,49 @@ pub fn closed_form_csv(s: &Scenario, f: fn(f64, f64) -> ClosedForm, points: usiz
     table::closed_form_table(s, f, points).to_csv()
 }
 
+/// Row `k` (1 … `points`) of [`closed_form_csv`].
+pub fn closed_form_row(text: &mut String, s: &Scenario, f: fn(f64, f64) -> ClosedForm, k: usize, points: usize) {
+    let var = s.sigma_am * s.sigma_am;
+    let t = s.t_max_s * k as f64 / points as f64;
+    let cf = f(t, s.tn_s);
+    let (_, nn) = noise_continuous(t, s.rate_hz, s.sigma_n);
+    let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
+    let tot = pn.plus(&nn);
+    row(
+        text,
+        &[
+            t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
+            tot.p12, tot.p22,
+        ],
+    );
+}
+
 /// Monte Carlo statistics.
 pub fn mc_csv(res: &McResult) -> String {
     table::mc_table(res).to_csv()
+}
+
+/// One Monte Carlo row (the [`MC_HEADER`] columns), with its line end.
+pub fn mc_row(text: &mut String, p: &super::monte_carlo::McPoint) {
+    row(
+        text,
+        &[
+            p.t_s,
+            p.mean_pos,
+            p.rms_pos,
+            p.rms_pos_lo,
+            p.rms_pos_hi,
+            p.mean_vel,
+            p.rms_vel,
+            p.rms_vel_lo,
+            p.rms_vel_hi,
+            p.exact_rms_pos,
+            p.exact_rms_vel,
+            p.nees,
+            p.nees_lo,
+            p.nees_hi,
+        ],
+    );
 }
 
 /// Header of a sweep file (long format, one row per grid point, x varying fastest).

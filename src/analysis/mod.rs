@@ -2,6 +2,7 @@
 
 pub mod closed_form;
 pub mod conclusions;
+pub mod conditioning;
 pub mod contour;
 pub mod csv;
 pub mod digest;

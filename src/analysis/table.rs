@@ -1,7 +1,6 @@
 //! Results as named columns of numbers: the CLI writes them as CSV, the Python package
 //! hands them over as arrays. One builder per result, so both see the same numbers.
 
-
 use super::closed_form::{ClosedForm, noise_continuous};
 use super::exact::ErrorCurves;
 use super::monte_carlo::McResult;
@@ -18,13 +17,15 @@ pub struct Table {
 }
 
 impl Table {
-    fn new(header: &'static str) -> Self {
+    /// An empty table with the columns of a CSV header (`a,b,c`).
+    pub fn new(header: &'static str) -> Self {
         let header: Vec<&'static str> = header.split(',').collect();
         let columns = vec![Vec::new(); header.len()];
         Self { header, columns }
     }
 
-    fn push(&mut self, row: &[f64]) {
+    /// Appends one row (one value per column).
+    pub fn push(&mut self, row: &[f64]) {
         for (c, &v) in self.columns.iter_mut().zip(row) {
             c.push(v);
         }
@@ -124,4 +125,60 @@ pub fn sweep_table(r: &SweepResult) -> Table {
         }
     }
     t
+}
+
+/// An estimator's exact curves, every `every`-th point (and the last), with the
+/// conditioning monitor's `reliable` column (1, or 0 where rounding decides the row) and
+/// the monitor itself, for its warning: the `curves` CSV of an estimator.
+pub fn monitored_curves_table(
+    s: &Scenario,
+    kind: crate::estimate::EstimatorKind,
+    every: usize,
+) -> (Table, super::conditioning::CurvesMonitor) {
+    let every = every.max(1);
+    let mut t = Table::new(super::csv::CURVES_RELIABLE_HEADER);
+    let mut monitor = super::conditioning::CurvesMonitor::new(s, kind);
+    let stream = super::exact::CurveStream::monitored(s, kind);
+    let last = stream.len_points().saturating_sub(1);
+    for (j, m) in stream.enumerate() {
+        monitor.add(m.point.t_s, m.sensitivity);
+        if j % every != 0 && j != last {
+            continue;
+        }
+        let p = &m.point;
+        let (p0, pn, nn, tot) = (p.svme_psi0, p.svme_psin, p.noise_psin, p.total_psin());
+        let ok = if super::conditioning::is_reliable(m.sensitivity) { 1.0 } else { 0.0 };
+        t.push(&[
+            p.t_s, p.e0, p.v, p.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
+            tot.p12, tot.p22, ok,
+        ]);
+    }
+    (t, monitor)
+}
+
+/// Monte Carlo statistics with the `reliable` column of the estimator's exact curve at each
+/// sample (the runs use the same rounded gains), and the monitor for its warning: the `mc`
+/// CSV.
+pub fn monitored_mc_table(s: &Scenario, res: &McResult) -> (Table, super::conditioning::CurvesMonitor) {
+    let plain = mc_table(res);
+    let mut monitor = super::conditioning::CurvesMonitor::new(s, res.kind);
+    // The monitor streams; its flags are kept only at the output times (the same
+    // arithmetic as the Monte Carlo's times, so equal floats).
+    let mut flags = Vec::with_capacity(res.points.len());
+    let mut wanted = res.points.iter().map(|p| p.t_s).peekable();
+    for m in super::exact::CurveStream::monitored(s, res.kind) {
+        monitor.add(m.point.t_s, m.sensitivity);
+        if wanted.next_if(|&t| t == m.point.t_s).is_some() {
+            flags.push(if super::conditioning::is_reliable(m.sensitivity) { 1.0 } else { 0.0 });
+        }
+    }
+    let mut t = Table::new(super::csv::MC_RELIABLE_HEADER);
+    t.columns = plain.columns;
+    flags.resize(plain_rows(&t), 1.0);
+    t.columns.push(flags);
+    (t, monitor)
+}
+
+fn plain_rows(t: &Table) -> usize {
+    t.columns.first().map_or(0, Vec::len)
 }

@@ -67,6 +67,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
     });
     // The legend sits above the plots, so it never covers a curve.
     legend_ui(ui, series, &mut settings.hidden);
+    unreliable_ui(ui, series, settings);
     let x_label = if sc.normalised { t("t / Tn") } else { t("tracking time t (s)") };
     let avail = ui.available_size();
     let plot_h = ((avail.y - 40.0) / 3.0).max(120.0);
@@ -136,6 +137,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
                                 );
                             }
                         }
+                        shade_unreliable(pu, series, settings);
                         if settings.show_paper {
                             let paper = match q {
                                 Quantity::Pos0 => &series.paper[0],
@@ -214,6 +216,38 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
             ui.visuals().warn_fg_color,
             t("Monte Carlo: faded points and NEES are of earlier settings (see the status bar)"),
         );
+    }
+}
+
+/// Shades the stretches where rounding decides a shown estimator's curve.
+fn shade_unreliable(pu: &mut egui_plot::PlotUi<'_>, series: &ErrorSeries, settings: &Settings) {
+    for u in series.unreliable.iter().filter(|u| !settings.hidden.contains(&u.kind)) {
+        let col = style::colour(u.kind);
+        for &[a, b] in &u.spans {
+            pu.add(
+                egui_plot::Span::new(t("rounding decides this part"), a..=b)
+                    .fill(col.gamma_multiply(0.12))
+                    .border_color(col.gamma_multiply(0.5)),
+            );
+        }
+    }
+}
+
+/// Says which estimators' curves rounding decides (the shaded stretches), and where to
+/// read why.
+fn unreliable_ui(ui: &mut Ui, series: &ErrorSeries, settings: &mut Settings) {
+    for u in series.unreliable.iter().filter(|u| !settings.hidden.contains(&u.kind)) {
+        ui.horizontal_wrapped(|ui| {
+            let text = fill(
+                "⚠ rounding decides the shaded part of the {name} curve (σ_am/σ_n = {ratio}): a change of 1e-11 in an input moves it visibly",
+                &[("name", &t(style::short(u.kind))), ("ratio", &u.ratio)],
+            );
+            ui.colored_label(ui.visuals().warn_fg_color, text);
+            if ui.link(t("Why? (Paper view)")).clicked() {
+                settings.view = super::settings::View::Paper;
+                settings.paper_page = super::paper_view::PaperPage::Stability;
+            }
+        });
     }
 }
 

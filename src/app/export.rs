@@ -1,11 +1,12 @@
-//! Files out and in: curves as CSV (the CLI's columns), the scenario as JSON, a PNG of the window.
+//! Files out and in: curves as CSV (the CLI's columns), the study (scenario and every
+//! view's settings) as JSON, a PNG of the window.
 
 use std::path::{Path, PathBuf};
 
 use super::results::Results;
 use crate::analysis::csv;
 use crate::analysis::monte_carlo::McResult;
-use crate::model::Scenario;
+use crate::study::{FileKind, Study};
 
 /// Writes one CSV per estimator (and per Monte Carlo), returns the files written.
 pub fn write_curves(dir: &Path, results: &Results, mc: Option<&[McResult]>) -> std::io::Result<Vec<PathBuf>> {
@@ -24,15 +25,15 @@ pub fn write_curves(dir: &Path, results: &Results, mc: Option<&[McResult]>) -> s
     Ok(written)
 }
 
-/// Writes the scenario as JSON.
-pub fn write_scenario(path: &Path, s: &Scenario) -> std::io::Result<()> {
-    std::fs::write(path, s.to_json())
+/// Writes the study (everything a design study needs) as JSON.
+pub fn write_study(path: &Path, study: &Study) -> std::io::Result<()> {
+    std::fs::write(path, study.to_json())
 }
 
-/// Reads and checks a scenario file; the message names the bad field.
-pub fn read_scenario(path: &Path) -> Result<Scenario, String> {
+/// Reads and checks a study or a plain scenario file; the message names the bad field.
+pub fn read_study(path: &Path) -> Result<(Study, FileKind), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    Scenario::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))
+    Study::from_json_kind(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Encodes an egui screenshot as PNG.

@@ -379,7 +379,7 @@ impl SvmeApp {
             }
             if ui
                 .button(t("Guided tour"))
-                .on_hover_text(t("Seven steps through the paper's points, each setting up a scenario"))
+                .on_hover_text(t("Eight steps through the paper's points, each setting up a scenario"))
                 .clicked()
             {
                 self.tour.go(0, &mut self.settings);
@@ -514,9 +514,13 @@ impl SvmeApp {
                 ui.text_edit_singleline(&mut self.scenario_path).labelled_by(label.id);
             });
             ui.horizontal(|ui| {
-                if ui.button(t("Save scenario")).clicked() {
+                if ui
+                    .button(t("Save scenario"))
+                    .on_hover_text(t("The scenario and every view's settings (estimators, Monte Carlo, radar plan, sweep), as the CLI's --scenario and the Python package read it"))
+                    .clicked()
+                {
                     let path = std::path::PathBuf::from(&self.scenario_path);
-                    let msg = match export::write_scenario(&path, &self.settings.scenario) {
+                    let msg = match export::write_study(&path, &self.settings.to_study()) {
                         Ok(()) => Message::new("Saved {path}", vec![("path", Arg::Plain(path.display().to_string()))]),
                         Err(e) => Message::error("Save failed: {e}", vec![("e", Arg::Plain(e.to_string()))]),
                     };
@@ -532,12 +536,15 @@ impl SvmeApp {
         ui.weak(t("Files are available in the desktop app."));
     }
 
-    /// Loads a scenario file; a bad one changes nothing and says which field is wrong.
+    /// Loads a study or a plain scenario file; a bad one changes nothing and says which
+    /// field is wrong.
     #[cfg(not(target_arch = "wasm32"))]
     pub fn open_scenario(&mut self, path: &std::path::Path) {
-        match export::read_scenario(path) {
+        let loaded = export::read_study(path)
+            .and_then(|(study, kind)| self.settings.with_study(study, kind).map_err(|e| i18n::scenario_error(&e)));
+        match loaded {
             Ok(s) => {
-                self.settings.scenario = s;
+                self.settings = s;
                 self.reset_view = true;
                 self.messages
                     .push(Message::new("Opened {path}", vec![("path", Arg::Plain(path.display().to_string()))]));

@@ -37,6 +37,8 @@ pub enum PaperPage {
     Equations,
     /// Fig. 3 and the conclusion's figures.
     Figure,
+    /// Why rounding decides the consider filter's curve when σ_am ≫ σ_n.
+    Stability,
 }
 
 /// The Fig. 3 scenario: the current `Tn` and rate, sine SVME, fixed sample, `t ≤ Tn`.
@@ -152,6 +154,10 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, fit: s
         ui.selectable_value(&mut settings.paper_page, PaperPage::Figure, t("Fig. 3 and the conclusion")).on_hover_text(
             t("The three curves of Fig. 3 and the conclusion's figures, computed for the current Tn and rate"),
         );
+        ui.selectable_value(&mut settings.paper_page, PaperPage::Stability, t("When rounding decides a curve"))
+            .on_hover_text(t(
+                "Why the consider filter's curve is decided by rounding when σ_am ≫ σ_n, with two scenarios to compare",
+            ));
     });
     ui.weak(t("I.O. Kovalenko, A.I. Kovalenko, O.M. Mykhailutin, S.M. Pyskunov, “The influence of measurement errors on the estimates of target trajectory parameters”. Every correction is derived in docs/errata.md."));
     ui.separator();
@@ -169,7 +175,40 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, fit: s
             }
             figure_ui(ui, &state.fig3, fit);
         }
+        PaperPage::Stability => stability_ui(ui, settings),
     }
+}
+
+/// The teaching note on the consider filter's instability (`paper::stability`), with the
+/// two lecture scenarios one click away.
+fn stability_ui(ui: &mut Ui, settings: &mut Settings) {
+    use crate::paper::stability;
+    let uk = super::i18n::lang() == super::i18n::Lang::Uk;
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading(stability::TITLE.get(uk));
+        for p in &stability::PARAGRAPHS {
+            ui.add_space(4.0);
+            ui.label(p.get(uk));
+        }
+        ui.add_space(8.0);
+        ui.horizontal_wrapped(|ui| {
+            for s in stability::lecture_scenarios() {
+                let ratio = s.sigma_am / s.sigma_n;
+                let text = fill("Show σ_am/σ_n = {ratio} in Error components", &[("ratio", &ratio)]);
+                if ui.button(text).clicked() {
+                    let keep = settings.preferences();
+                    *settings = Settings {
+                        scenario: s,
+                        enabled: super::presets::only(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
+                        view: super::settings::View::Errors,
+                        ..Settings::default()
+                    };
+                    settings.restore(keep);
+                }
+            }
+        });
+        ui.weak(t("The shaded stretches of a curve are where its conditioning monitor finds it decided by rounding; docs/conditioning.md derives the monitor."));
+    });
 }
 
 fn equations_ui(ui: &mut Ui) {

@@ -6,6 +6,7 @@ use web_time::Instant;
 use super::i18n::fill;
 use super::settings::Settings;
 use crate::analysis::closed_form::{self, ClosedForm};
+use crate::analysis::conditioning::{Conditioning, conditioning};
 use crate::analysis::exact::{ErrorCurves, exact_curves_with};
 use crate::analysis::monte_carlo::McResult;
 use crate::estimate::filter::FilterDesign;
@@ -48,6 +49,9 @@ pub struct Results {
     pub estimates: Vec<TrackEstimates>,
     /// Faded Monte Carlo tracks: position estimates of each enabled estimator.
     pub faded: Vec<Vec<TrackEstimates>>,
+    /// How much each enabled estimator's exact curve depends on rounding
+    /// ([`crate::analysis::conditioning`]): the stretches it decides are shaded.
+    pub conditioning: Vec<Conditioning>,
     /// Time the computation took, ms.
     pub compute_ms: f64,
     /// Caps applied, for the status bar.
@@ -197,6 +201,7 @@ pub fn compute(settings: &Settings) -> Results {
         kinds.iter().map(|&k| (k, FilterDesign::new(&s, k))).collect();
     // One gain schedule per estimator, for the exact curves and every track.
     let curves = designs.iter().map(|(k, d)| exact_curves_with(&s, *k, d.as_ref())).collect();
+    let conditioning = kinds.iter().map(|&k| conditioning(&s, k)).collect();
     let track = simulate(&s, settings.highlighted_run);
     let estimates = designs.iter().map(|(k, d)| estimate_track(*k, d.as_ref(), &track)).collect();
     let faded = (1..=FADED_TRACKS as u64)
@@ -222,6 +227,7 @@ pub fn compute(settings: &Settings) -> Results {
         track,
         estimates,
         faded,
+        conditioning,
         compute_ms: start.elapsed().as_secs_f64() * 1e3,
         notices,
     }

@@ -116,6 +116,20 @@ pub struct ErrorSeries {
     /// The Monte Carlo overlays are of earlier settings (a new run is under way or was
     /// cancelled): drawn faded.
     pub mc_stale: bool,
+    /// Stretches of time (in the plot's x unit) where rounding decides an estimator's
+    /// curve, with `σ_am/σ_n` for the caption.
+    pub unreliable: Vec<Unreliable>,
+}
+
+/// Where rounding decides one estimator's curve.
+#[derive(Clone, Debug)]
+pub struct Unreliable {
+    /// The estimator.
+    pub kind: EstimatorKind,
+    /// `[from, to]` in the plot's x unit.
+    pub spans: Vec<[f64; 2]>,
+    /// `σ_am/σ_n`, in short form.
+    pub ratio: String,
 }
 
 fn stride(n: usize) -> usize {
@@ -260,7 +274,17 @@ pub fn error_series(settings: &Settings, results: &Results, mc: &McShown) -> Err
             m
         })
         .collect();
-    ErrorSeries { estimators, paper, mc, mc_stale }
+    let unreliable = results
+        .conditioning
+        .iter()
+        .filter(|c| !c.summary.is_reliable())
+        .map(|c| Unreliable {
+            kind: c.summary.kind,
+            spans: c.unreliable_spans().into_iter().map(|(a, b)| [a / sc.t, b / sc.t]).collect(),
+            ratio: c.summary.ratio_text(),
+        })
+        .collect();
+    ErrorSeries { estimators, paper, mc, mc_stale, unreliable }
 }
 
 /// Series of the tracks view.

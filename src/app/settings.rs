@@ -7,6 +7,20 @@ use super::paper_view::PaperPage;
 use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam, SweepSpec};
 use crate::estimate::EstimatorKind;
 use crate::model::{Calibration, Scenario, ScenarioError, ranges};
+use crate::study::{FileKind, McSettings, PlanSettings, Study, SweepSettings as StudySweep};
+
+/// Faded Monte Carlo tracks of the plan view (a study file's `radar.tracks`).
+pub const PLAN_TRACKS: usize = 8;
+
+/// Contour levels typed as text (numbers separated by commas, semicolons or spaces): the
+/// valid ones, at most a study's [`crate::study::MAX_CONTOUR_LEVELS`].
+pub fn levels_of(text: &str) -> Vec<f64> {
+    text.split([',', ';', ' '])
+        .filter_map(|t| t.trim().parse::<f64>().ok())
+        .filter(|v| v.is_finite())
+        .take(crate::study::MAX_CONTOUR_LEVELS)
+        .collect()
+}
 use crate::radar::RadarScenario;
 
 /// Which view fills the central area.
@@ -24,8 +38,9 @@ pub enum View {
     Paper,
 }
 
-/// Most Monte Carlo runs of the plan view's scatter.
-pub const RADAR_MAX_RUNS: usize = 5000;
+/// Most Monte Carlo runs of the plan view's scatter (as in a study file; the view caps
+/// the work per frame with a notice).
+pub const RADAR_MAX_RUNS: usize = crate::study::MAX_PLAN_RUNS;
 
 /// What the plan view shows.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -208,7 +223,7 @@ impl Settings {
             return Err(ScenarioError {
                 field: "radar.runs",
                 value: r.runs.to_string(),
-                range: "must be a whole number between 0 and 5,000",
+                range: "must be a whole number between 0 and 100,000",
             });
         }
         let spec = SweepSpec {
@@ -234,6 +249,60 @@ impl Settings {
         let de = &mut serde_json::Deserializer::from_str(text);
         let s: Self = serde_path_to_error::deserialize(de).map_err(|e| format!("{}: {}", e.path(), e.inner()))?;
         s.validate().map_err(|e| super::i18n::scenario_error(&e))?;
+        Ok(s)
+    }
+
+    /// Everything a study needs, as the file "Save scenario" writes (and the CLI's
+    /// `--scenario` and the Python package read).
+    pub fn to_study(&self) -> Study {
+        Study {
+            scenario: self.scenario.clone(),
+            estimators: self.enabled_kinds(),
+            mc: McSettings { runs: self.mc_runs },
+            radar: PlanSettings {
+                scenario: self.radar.scenario.clone(),
+                estimator: self.radar.ellipse_kind,
+                cursor_s: Some(self.radar.cursor_s),
+                runs: self.radar.runs,
+                tracks: PLAN_TRACKS,
+            },
+            sweep: StudySweep {
+                x: self.sweep.x,
+                y: self.sweep.y,
+                metric: self.sweep.metric,
+                estimator: self.sweep.estimator,
+                levels: levels_of(&self.sweep.levels),
+            },
+        }
+    }
+
+    /// These settings with a loaded file applied: a plain scenario file sets the scenario
+    /// alone; a study sets everything it holds. Refused (by name, nothing changed) when the
+    /// result is outside the app's ranges.
+    pub fn with_study(&self, study: Study, kind: FileKind) -> Result<Self, ScenarioError> {
+        let mut s = self.clone();
+        if let Some(cal) = study.scenario.estimators.calibration {
+            s.calibration = cal;
+        }
+        s.scenario = study.scenario;
+        if kind == FileKind::Study {
+            s.enabled = EstimatorKind::ALL.map(|k| study.estimators.contains(&k));
+            s.mc_runs = study.mc.runs;
+            let r = study.radar;
+            s.radar = RadarSettings {
+                cursor_s: r.cursor_s.unwrap_or(r.scenario.t_max_s),
+                scenario: r.scenario,
+                ellipse_kind: r.estimator,
+                runs: r.runs,
+            };
+            let w = study.sweep;
+            s.sweep.x = w.x;
+            s.sweep.y = w.y;
+            s.sweep.metric = w.metric;
+            s.sweep.estimator = w.estimator;
+            s.sweep.levels = w.levels.iter().map(|v| format!("{v}")).collect::<Vec<_>>().join(", ");
+        }
+        s.validate()?;
         Ok(s)
     }
 

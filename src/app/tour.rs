@@ -51,7 +51,7 @@ fn sine(rate_hz: f64, sigma_n: f64) -> Scenario {
 }
 
 /// The tour, in order.
-pub const STEPS: [Step; 7] = [
+pub const STEPS: [Step; 8] = [
     Step {
         title: "1. A linear drift cannot be seen",
         text: "The SVME here is a linear drift ΔUmax·(1 − 2t/Tn): itself a straight line. Truth plus drift is just another straight trajectory, so every line tracker (fixed sample, memory-limited, Kalman) follows it, whatever its gains.",
@@ -120,6 +120,21 @@ pub const STEPS: [Step; 7] = [
                 enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::Recursive]),
                 view: View::Paper,
                 paper_page: PaperPage::Figure,
+                ..Settings::default()
+            };
+        },
+    },
+    Step {
+        title: "8. When rounding decides the curve",
+        text: "The consider (Schmidt) filter at σ_am/σ_n = 300: it knows the SVME is there but does not estimate it, and its gains grow until the recursion amplifies any rounding. The shaded stretch is where a change of 1e-11 in an input moves its curve visibly: no precision makes that part meaningful. The plain Kalman filter beside it, which ignores the SVME, stays well-conditioned: only its error is large.",
+        look: "Current position error: the shaded stretch of the brown curve and the warning above the plots; the Paper view's note has the same scenario at σ_am/σ_n = 3, where nothing is shaded.",
+        target: Target::PositionNow,
+        apply: |s| {
+            use crate::paper::stability;
+            *s = Settings {
+                scenario: stability::lecture_scenario(300.0),
+                enabled: only(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
+                view: View::Errors,
                 ..Settings::default()
             };
         },

@@ -19,6 +19,9 @@ pub struct ParamRange {
     pub lo_open: bool,
     /// Only whole numbers are valid.
     pub integer: bool,
+    /// Values between 0 and this are refused (their squares would underflow); 0 itself is
+    /// valid when `lo` is 0.
+    pub tiny: f64,
     /// The valid range in words with units (also the key of its translation).
     pub text: &'static str,
     /// The unit, as shown beside a value.
@@ -35,6 +38,7 @@ impl ParamRange {
         value.is_finite()
             && (if self.lo_open { value > self.lo } else { value >= self.lo })
             && value <= self.hi
+            && (value == 0.0 || value.abs() >= self.tiny)
             && (!self.integer || value.fract() == 0.0)
     }
 
@@ -56,7 +60,7 @@ impl ParamRange {
 
 /// A number in short form for messages: `1e-300`, not 300 digits.
 pub fn short_number(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
+    super::scenario::number_text(v)
 }
 
 /// SVME correlation interval `Tn`, s.
@@ -66,6 +70,7 @@ pub const TN_S: ParamRange = ParamRange {
     hi: 1e7,
     lo_open: false,
     integer: false,
+    tiny: 0.0,
     text: "must be between 0.001 s and 1e7 s",
     unit: "s",
     slider: [1.0, 36_000.0],
@@ -79,7 +84,8 @@ pub const SIGMA_AM: ParamRange = ParamRange {
     hi: 1e9,
     lo_open: false,
     integer: false,
-    text: "must be between 0 and 1e9 u",
+    tiny: 1e-100,
+    text: "must be 0 or between 1e-100 and 1e9 u (smaller σ² underflow double precision)",
     unit: "u",
     slider: [0.0, 100.0],
     log: true,
@@ -92,6 +98,7 @@ pub const RATE_HZ: ParamRange = ParamRange {
     hi: 1e5,
     lo_open: false,
     integer: false,
+    tiny: 0.0,
     text: "must be between 0.001 Hz and 1e5 Hz",
     unit: "Hz",
     slider: [0.1, 1000.0],
@@ -105,7 +112,8 @@ pub const SIGMA_N: ParamRange = ParamRange {
     hi: 1e9,
     lo_open: false,
     integer: false,
-    text: "must be between 0 and 1e9 u",
+    tiny: 1e-100,
+    text: "must be 0 or between 1e-100 and 1e9 u (smaller σ² underflow double precision)",
     unit: "u",
     slider: [0.0, 100.0],
     log: true,
@@ -118,6 +126,7 @@ pub const T_MAX_S: ParamRange = ParamRange {
     hi: 1e8,
     lo_open: true,
     integer: false,
+    tiny: 0.0,
     text: "must be > 0 s and ≤ 1e8 s",
     unit: "s",
     slider: [0.1, 36_000.0],
@@ -131,6 +140,7 @@ pub const U0: ParamRange = ParamRange {
     hi: 1e12,
     lo_open: false,
     integer: false,
+    tiny: 0.0,
     text: "must be a finite number with |u0| ≤ 1e12 u",
     unit: "u",
     slider: [-1e6, 1e6],
@@ -144,6 +154,7 @@ pub const U_DOT: ParamRange = ParamRange {
     hi: 1e9,
     lo_open: false,
     integer: false,
+    tiny: 0.0,
     text: "must be a finite number with |u_dot| ≤ 1e9 u/s",
     unit: "u/s",
     slider: [-1e4, 1e4],
@@ -157,6 +168,7 @@ pub const N_MAX: ParamRange = ParamRange {
     hi: 1e9,
     lo_open: false,
     integer: true,
+    tiny: 0.0,
     text: "must be a whole number between 2 and 1e9 samples",
     unit: "samples",
     slider: [2.0, 10_000.0],
@@ -170,7 +182,8 @@ pub const Q: ParamRange = ParamRange {
     hi: 1e12,
     lo_open: false,
     integer: false,
-    text: "must be between 0 and 1e12 u²/s³",
+    tiny: 0.0,
+    text: "must be between 0 and 1e12 u²/s³ and ≤ 1e100 × sigma_n²",
     unit: "u²/s³",
     slider: [0.0, 100.0],
     log: true,
@@ -183,20 +196,23 @@ pub const CAL_RATE_HZ: ParamRange = ParamRange {
     hi: 1e5,
     lo_open: false,
     integer: false,
+    tiny: 0.0,
     text: "must be between 0.0001 Hz and 1e5 Hz",
     unit: "Hz",
     slider: [0.001, 10.0],
     log: true,
 };
 
-/// RMS noise of a calibration measurement, u (the ratio to `σ_am` is checked separately).
+/// RMS noise of a calibration measurement, u (the ratios to `σ_am` and `σ_n` are checked
+/// separately).
 pub const CAL_SIGMA: ParamRange = ParamRange {
     field: "calibration.sigma",
-    lo: 0.0,
+    lo: 1e-100,
     hi: 1e9,
-    lo_open: true,
+    lo_open: false,
     integer: false,
-    text: "must be > 0, ≥ sigma_am / 1e6 and ≤ 1e9 u",
+    tiny: 0.0,
+    text: "must be between 1e-100 and 1e9 u, ≥ sigma_am / 1e12 and ≤ 1e100 × sigma_n",
     unit: "u",
     slider: [0.001, 10.0],
     log: true,
@@ -209,6 +225,7 @@ pub const MC_RUNS: ParamRange = ParamRange {
     hi: 10_000.0,
     lo_open: false,
     integer: true,
+    tiny: 0.0,
     text: "must be a whole number between 0 and 10,000",
     unit: "runs",
     slider: [0.0, 10_000.0],
@@ -222,6 +239,7 @@ pub const HIGHLIGHTED_RUN: ParamRange = ParamRange {
     hi: 1e6,
     lo_open: false,
     integer: true,
+    tiny: 0.0,
     text: "must be a whole number between 0 and 1,000,000",
     unit: "",
     slider: [0.0, 1e6],
@@ -302,6 +320,7 @@ mod tests {
         assert_eq!(short_number(1e-300), "1e-300");
         assert_eq!(short_number(3.009e-15), "3.009e-15");
         assert_eq!(short_number(60.0), "60");
+        assert!(SIGMA_N.contains(0.0) && !SIGMA_N.contains(1e-162) && SIGMA_N.contains(1e-100));
         assert_eq!(quote(&"x".repeat(100_000)).chars().count(), 41);
     }
 }

@@ -12,8 +12,16 @@ use super::svme::SvmeModel;
 /// Monte Carlo run within memory and within seconds).
 pub const MAX_SAMPLES: usize = 2_000_000;
 
-/// Largest ratio `σ_am / σ_n` (with `σ_n` taken as 1 when it is 0).
-pub const MAX_SVME_TO_NOISE: f64 = 1e6;
+/// Largest ratio `σ_am / σ_n` (with `σ_n` taken as 1 when it is 0). The filters'
+/// square-root (`U·D·Uᵀ`) covariances keep their small entries up to here (measured against
+/// 90-digit references: the curves within 1e-5 up to 1e12, where the plain form is off by
+/// 1e8); past it `σ_am²/σ_n²` exceeds 1e24 and `D` spans more than double precision.
+/// Points that rounding decides are flagged by `analysis::conditioning`.
+pub const MAX_SVME_TO_NOISE: f64 = 1e12;
+
+/// Smallest non-zero `σ_am`, `σ_n` or calibration σ: its square, 1e-200, and the
+/// variances derived from it stay far above double precision's underflow (1e-308).
+pub const MIN_SIGMA: f64 = 1e-100;
 
 /// Largest Monte Carlo workload, in run × sample steps (a few seconds on one core).
 pub const MAX_RUN_SAMPLES: f64 = 2.0e10;
@@ -110,10 +118,34 @@ pub struct ScenarioError {
     pub range: &'static str,
 }
 
+/// A number for a message, exactly as parsed but never long: Rust's shortest round-trip
+/// form when that is short (`0.3`, `1000000`), its exponent form otherwise (`1e-300`,
+/// `1.5e300`, not 300 digits).
+pub fn number_text(value: f64) -> String {
+    let plain = format!("{value}");
+    if plain.len() <= 18 { plain } else { format!("{value:e}") }
+}
+
+/// Which size limits [`Scenario::validate_with`] applies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SizeCheck {
+    /// Everything, with the memory caps of a track held in memory ([`MAX_SAMPLES`]): the
+    /// app, the Monte Carlo, the sweep, the plan.
+    Stored,
+    /// Exact curves streamed one sample at a time: at least two samples, no cap.
+    Streamed,
+    /// The closed forms: no sample-count condition at all (they need no sample rate).
+    ClosedForm,
+}
+
 impl Scenario {
-    /// Checks every parameter against [`ranges`] and the limits between them; the first bad
-    /// one is reported with its valid range.
+    /// Checks every parameter; the first bad one is reported with its valid range.
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        self.validate_with(SizeCheck::Stored)
+    }
+
+    /// [`Scenario::validate`] with the size limits of one use.
+    pub fn validate_with(&self, size: SizeCheck) -> Result<(), ScenarioError> {
         ranges::TN_S.check(self.tn_s)?;
         ranges::SIGMA_AM.check(self.sigma_am)?;
         ranges::RATE_HZ.check(self.rate_hz)?;
@@ -122,43 +154,48 @@ impl Scenario {
         ranges::U0.check(self.u0)?;
         ranges::U_DOT.check(self.u_dot)?;
         let samples = self.t_max_s * self.rate_hz;
-        if samples < 1.0 - 1e-9 {
+        if size != SizeCheck::ClosedForm && samples < 1.0 - 1e-9 {
             return Err(ScenarioError {
                 field: "t_max_s",
-                value: ranges::short_number(self.t_max_s),
+                value: number_text(self.t_max_s),
                 range: "must span at least two samples (t_max_s ≥ 1 / rate_hz)",
             });
         }
-        if samples + 1.0 > MAX_SAMPLES as f64 {
+        if size == SizeCheck::Stored && samples + 1.0 > MAX_SAMPLES as f64 {
             return Err(ScenarioError {
                 field: "t_max_s",
-                value: ranges::short_number(self.t_max_s),
+                value: number_text(self.t_max_s),
                 range: "t_max_s × rate_hz must be below 2,000,000 samples",
             });
         }
-        // The SVME-aware filters carry σ_am² and σ_n² in one covariance; past a ratio of
-        // 1e12 their small entries are lost to rounding.
+        // The SVME-aware filters carry σ_am² and σ_n² in one covariance; their square-root
+        // form keeps the small entries up to a ratio of 1e12 (see MAX_SVME_TO_NOISE).
         let noise_floor = if self.sigma_n > 0.0 { self.sigma_n } else { 1.0 };
         if self.sigma_am > MAX_SVME_TO_NOISE * noise_floor {
             return Err(ScenarioError {
                 field: "sigma_am",
-                value: ranges::short_number(self.sigma_am),
-                range: "must be ≤ 1e6 × sigma_n (≤ 1e6 when sigma_n = 0): beyond that the filters' covariances exceed double precision",
+                value: number_text(self.sigma_am),
+                range: "must be ≤ 1e12 × sigma_n (≤ 1e12 when sigma_n = 0): beyond that the filters' square-root covariances exceed double precision",
             });
         }
         let e = &self.estimators;
         ranges::N_MAX.check(e.n_max as f64)?;
+        // The filters work with q/σ_n² and σ_cal/σ_n (see `estimate::filter::DesignSteps`).
+        let sd = if self.sigma_n > 0.0 { self.sigma_n } else { 1.0 };
         ranges::Q.check(e.q)?;
+        if e.q / sd / sd > 1e100 {
+            return Err(ranges::Q.error(e.q));
+        }
         if let Some(cal) = &e.calibration {
             ranges::CAL_RATE_HZ.check(cal.rate_hz)?;
             ranges::CAL_SIGMA.check(cal.sigma)?;
-            if cal.sigma * MAX_SVME_TO_NOISE < self.sigma_am {
+            if cal.sigma * MAX_SVME_TO_NOISE < self.sigma_am || cal.sigma / sd > 1e100 {
                 return Err(ranges::CAL_SIGMA.error(cal.sigma));
             }
-            if cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {
+            if size == SizeCheck::Stored && cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {
                 return Err(ScenarioError {
                     field: "calibration.rate_hz",
-                    value: ranges::short_number(cal.rate_hz),
+                    value: number_text(cal.rate_hz),
                     range: "calibration.rate_hz × t_max_s must be below 2,000,000 measurements",
                 });
             }

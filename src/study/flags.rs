@@ -8,6 +8,7 @@
 use super::names::{ESTIMATOR_NAMES, estimator_from_name};
 use super::{PlanSettings, Study};
 use crate::estimate::EstimatorKind;
+use crate::model::scenario::{MAX_SAMPLES, SizeCheck, number_text};
 use crate::model::{Calibration, Scenario, ScenarioError, SvmeModel};
 use crate::radar::{Channel, RadarScenario};
 
@@ -103,6 +104,21 @@ fn origin<T>(flag: &Option<T>, file: bool) -> Origin {
     }
 }
 
+/// [`message`]; a track too long to hold in memory also says what would fit and that
+/// `curves` streams any length.
+fn size_message(s: &Scenario, e: &ScenarioError, name: String) -> String {
+    let base = message(e, name);
+    if e.field == "t_max_s" && s.t_max_s * s.rate_hz + 1.0 > MAX_SAMPLES as f64 {
+        let fits = (MAX_SAMPLES as f64 - 1.0) / s.rate_hz;
+        return format!(
+            "{base} (this command holds the track in memory: at --rate {} that is --t-max ≤ {} s; `curves` streams any length)",
+            number_text(s.rate_hz),
+            crate::analysis::conditioning::short_number(fits)
+        );
+    }
+    base
+}
+
 /// The one-line message of a scenario field out of range.
 fn message(e: &ScenarioError, name: String) -> String {
     format!("{name} = {}: {}", e.value, e.range)
@@ -114,6 +130,12 @@ impl ScenarioFlags {
     /// with one, to the file's `t_max_s`, which follows `--tn` when the file has
     /// `t_max_s = tn_s` (the app's rule for the paper's setting).
     pub fn resolve(&self, study: Option<&Study>) -> Result<Resolved, String> {
+        self.resolve_with(study, SizeCheck::Stored)
+    }
+
+    /// [`Self::resolve`] with the size limits of one use (streamed curves have no sample
+    /// cap, closed forms no sample condition at all).
+    pub fn resolve_with(&self, study: Option<&Study>, size: SizeCheck) -> Result<Resolved, String> {
         let file = study.is_some();
         let base = study.map_or_else(Scenario::default, |st| st.scenario.clone());
         let base_follows = !file || (base.t_max_s - base.tn_s).abs() <= 1e-9 * base.tn_s;
@@ -145,7 +167,7 @@ impl ScenarioFlags {
             (None, Some(cal)) => Some(Calibration { sigma: self.cal_noise.unwrap_or(cal.sigma), ..cal }),
             (None, None) => None,
         };
-        s.validate().map_err(|e| message(&e, self.name_of(e.field, file, t_max_follows_tn)))?;
+        s.validate_with(size).map_err(|e| size_message(&s, &e, self.name_of(e.field, file, t_max_follows_tn)))?;
         Ok(Resolved { scenario: s, t_max_follows_tn })
     }
 

@@ -4,7 +4,6 @@
 use super::Study;
 use super::flags::{Origin, Resolved, estimator_flag, flag_of, named};
 use crate::analysis::closed_form::{self, ClosedForm};
-use crate::analysis::exact::exact_curves;
 use crate::analysis::monte_carlo::McJob;
 use crate::analysis::sweep::{Metric, SweepAxis, SweepError, SweepSpec};
 use crate::analysis::table::{self, Table};
@@ -64,7 +63,7 @@ pub fn curves(s: &Scenario, method: &str, points: usize, every: usize) -> Result
             if every == 0 {
                 return Err("--every = 0: must be a whole number ≥ 1".to_owned());
             }
-            Ok(table::curves_table(&exact_curves(s, kind), every))
+            Ok(table::monitored_curves_table(s, kind, every).0)
         }
     }
 }
@@ -217,4 +216,30 @@ pub fn read_study(path: &std::path::Path) -> Result<Study, String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("--scenario '{}': cannot read the file: {e}", path.display()))?;
     Study::from_json(&text).map_err(|e| format!("--scenario '{}': {e}", path.display()))
+}
+
+/// The `mc` table (with its `reliable` column) and the monitor, for its warning.
+pub fn mc_table(
+    s: &Scenario,
+    result: &crate::analysis::monte_carlo::McResult,
+) -> (Table, crate::analysis::conditioning::CurvesMonitor) {
+    table::monitored_mc_table(s, result)
+}
+
+/// Whether each sweep cell (x fastest) is reliable: its scenario is invalid (`NaN`, nothing
+/// to decide) or the monitor finds its end point not decided by rounding.
+pub fn sweep_reliable(spec: &SweepSpec, r: &crate::analysis::sweep::SweepResult, parallel: bool) -> Vec<bool> {
+    use crate::analysis::conditioning;
+    let cells: Vec<(f64, f64)> = r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| (x, y))).collect();
+    let flag = |&(x, y): &(f64, f64)| {
+        let sc = spec.scenario_at(x, y);
+        sc.validate().is_err() || conditioning::is_reliable(conditioning::end_sensitivity(&sc, spec.estimator))
+    };
+    #[cfg(not(target_arch = "wasm32"))]
+    if parallel {
+        use rayon::prelude::*;
+        return cells.par_iter().map(flag).collect();
+    }
+    let _ = parallel;
+    cells.iter().map(flag).collect()
 }

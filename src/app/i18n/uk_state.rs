@@ -67,6 +67,52 @@ pub static UK: &[(&str, &str)] = &[
     ("calibration", "калібрування"),
     ("seed", "зерно"),
     ("{text}", "{text}"),
+    (
+        "Eight steps through the paper's points, each setting up a scenario",
+        "Вісім кроків через положення статті, кожен налаштовує сценарій",
+    ),
+    (
+        "The scenario and every view's settings (estimators, Monte Carlo, radar plan, sweep), as the CLI's --scenario and the Python package read it",
+        "Сценарій і налаштування всіх виглядів (алгоритми, Монте-Карло, план РЛС, простір параметрів) — так, як їх читають --scenario у CLI і пакет Python",
+    ),
+    ("rounding decides this part", "цю частину визначає округлення"),
+    (
+        "⚠ rounding decides the shaded part of the {name} curve (σ_am/σ_n = {ratio}): a change of 1e-11 in an input moves it visibly",
+        "⚠ заштриховану частину кривої «{name}» визначає округлення (σ_ам/σ_n = {ratio}): зміна вхідних даних на 1e-11 помітно її зсуває",
+    ),
+    ("Why? (Paper view)", "Чому? (вигляд «Стаття»)"),
+    ("When rounding decides a curve", "Коли криву визначає округлення"),
+    (
+        "Why the consider filter's curve is decided by rounding when σ_am ≫ σ_n, with two scenarios to compare",
+        "Чому криву фільтра Шмідта визначає округлення, коли σ_ам ≫ σ_n, — з двома сценаріями для порівняння",
+    ),
+    ("Show σ_am/σ_n = {ratio} in Error components", "Показати σ_ам/σ_n = {ratio} у «Складових похибок»"),
+    (
+        "The shaded stretches of a curve are where its conditioning monitor finds it decided by rounding; docs/conditioning.md derives the monitor.",
+        "Заштриховані ділянки кривої — там, де монітор обумовленості знаходить, що її визначає округлення; виведення монітора — у docs/conditioning.md.",
+    ),
+    ("8. When rounding decides the curve", "8. Коли криву визначає округлення"),
+    (
+        "The consider (Schmidt) filter at σ_am/σ_n = 300: it knows the SVME is there but does not estimate it, and its gains grow until the recursion amplifies any rounding. The shaded stretch is where a change of 1e-11 in an input moves its curve visibly: no precision makes that part meaningful. The plain Kalman filter beside it, which ignores the SVME, stays well-conditioned: only its error is large.",
+        "Фільтр Шмідта (consider) за σ_ам/σ_n = 300: він знає про ПВПЗ, але не оцінює її, і його коефіцієнти підсилення зростають, доки рекурсія не підсилює будь-яке округлення. Заштрихована ділянка — там, де зміна вхідних даних на 1e-11 помітно зсуває криву: жодна точність не робить цю частину змістовною. Звичайний фільтр Калмана поруч, який ігнорує ПВПЗ, лишається добре обумовленим: велика лише його похибка.",
+    ),
+    (
+        "Current position error: the shaded stretch of the brown curve and the warning above the plots; the Paper view's note has the same scenario at σ_am/σ_n = 3, where nothing is shaded.",
+        "Поточна похибка координати: заштрихована ділянка коричневої кривої та попередження над графіками; у примітці вигляду «Стаття» — той самий сценарій за σ_ам/σ_n = 3, де нічого не заштриховано.",
+    ),
+    (
+        "must be 0 or between 1e-100 and 1e9 u (smaller σ² underflow double precision)",
+        "має бути 0 або від 1e-100 до 1e9 u (менші σ² виходять за межі подвійної точності)",
+    ),
+    (
+        "must be ≤ 1e12 × sigma_n (≤ 1e12 when sigma_n = 0): beyond that the filters' square-root covariances exceed double precision",
+        "має бути ≤ 1e12 × sigma_n (≤ 1e12, якщо sigma_n = 0): за цією межею квадратно-кореневі коваріації фільтрів виходять за межі подвійної точності",
+    ),
+    ("must be between 0 and 1e12 u²/s³ and ≤ 1e100 × sigma_n²", "має бути від 0 до 1e12 u²/с³ і ≤ 1e100 × sigma_n²"),
+    (
+        "must be between 1e-100 and 1e9 u, ≥ sigma_am / 1e12 and ≤ 1e100 × sigma_n",
+        "має бути від 1e-100 до 1e9 u, ≥ sigma_am / 1e12 і ≤ 1e100 × sigma_n",
+    ),
     ("{a} = {b} (rings)", "{a} = {b} (кільця)"),
     (
         "Click to hide or show this estimator's curves in every plot",
