@@ -309,3 +309,14 @@ fn every_linear_axis_gets_at_least_three_labelled_ticks() {
         assert!(labelled.iter().all(|v| (a..=b).contains(v)));
     }
 }
+
+#[test]
+fn tick_labels_carry_the_decimals_their_step_needs() {
+    let label = |value: f64, step_size: f64| style::tick_label(egui_plot::GridMark { value, step_size });
+    assert_eq!(label(0.5, 0.5), "0.5");
+    assert_eq!(label(1.0, 0.5), "1.0");
+    assert_eq!(label(0.30000000000000004, 0.1), "0.3");
+    assert_eq!(label(40.0, 20.0), "40");
+    assert_eq!(label(-0.15, 0.05), "-0.15");
+    assert_eq!(label(0.0, 0.2), "0");
+}

@@ -189,6 +189,7 @@ pub fn errors_ui(ui: &mut Ui, settings: &mut Settings, series: &ErrorSeries, sc:
     ui.label(egui::RichText::new(t("Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator")).strong());
     let mut plot = Plot::new("nees")
         .x_grid_spacer(style::nice_grid(62.0))
+        .x_axis_formatter(|m, _| style::tick_label(m))
         .y_grid_spacer(style::log_grid)
         .height(plot_h - 10.0)
         .y_axis_formatter(|mark, _| style::format_pow10(mark.value))
@@ -225,9 +226,8 @@ fn shade_unreliable(pu: &mut egui_plot::PlotUi<'_>, series: &ErrorSeries, settin
         let col = style::colour(u.kind);
         for &[a, b] in &u.spans {
             pu.add(
-                egui_plot::Span::new(t("rounding decides this part"), a..=b)
-                    .fill(col.gamma_multiply(0.12))
-                    .border_color(col.gamma_multiply(0.5)),
+                // No name: a label per stretch would pile up; the caption above says it.
+                egui_plot::Span::new("", a..=b).fill(col.gamma_multiply(0.12)).border_color(col.gamma_multiply(0.5)),
             );
         }
     }

@@ -220,9 +220,27 @@ pub fn nice_grid(label_px: f64) -> impl Fn(egui_plot::GridInput) -> Vec<egui_plo
     }
 }
 
-/// A plot with 1-2-5 grids on both (linear) axes.
+/// A plot with 1-2-5 grids on both (linear) axes, their ticks labelled with as many
+/// decimals as the step needs.
 pub fn linear_grids(plot: egui_plot::Plot<'_>) -> egui_plot::Plot<'_> {
-    plot.x_grid_spacer(nice_grid(62.0)).y_grid_spacer(nice_grid(22.0))
+    plot.x_grid_spacer(nice_grid(62.0))
+        .y_grid_spacer(nice_grid(22.0))
+        .x_axis_formatter(|m, _| tick_label(m))
+        .y_axis_formatter(|m, _| tick_label(m))
+}
+
+/// A tick's label: decimals from its step (0.5 → "0.5", 20 → "20"), the short
+/// scientific form for very large or very fine steps.
+pub fn tick_label(m: egui_plot::GridMark) -> String {
+    let step = m.step_size.abs();
+    if m.value == 0.0 {
+        return "0".to_owned();
+    }
+    if !(1e-4..1e6).contains(&step) || m.value.abs() >= 1e7 {
+        return format_value(m.value);
+    }
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    format!("{:.*}", decimals, m.value)
 }
 
 /// A short sample of a line pattern, for a legend drawn outside a plot.
