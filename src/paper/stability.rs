@@ -39,15 +39,17 @@ pub const PARAGRAPHS: [Bilingual; 4] = [
     Bilingual {
         en: "SVME Lab checks every curve: it designs each filter a second time with its inputs changed by one part \
              in 10¹¹ and compares. Where a point moves by more than 5 × 10⁻¹¹ (a sensitivity above 5) the curve is \
-             marked: shaded in the app, reliable = 0 in the CLI. The growing-memory, Kalman and bias-augmented filters \
-             are well-conditioned at these settings (their points move by ~10⁻¹¹); the bias-augmented filter is \
-             marked only from σ_am/σ_n ≈ 10³, where rounding moves its noise part by 10⁻⁹ and more.",
+             marked: shaded in the app, reliable = 0 in the CLI. The growing-memory and Kalman filters stay \
+             well-conditioned at these settings (their points move by ~10⁻¹¹). The bias-augmented filter's noise \
+             part is marked too from σ_am/σ_n of a few hundred (300 in the lecture scenario), where rounding moves \
+             it by 10⁻⁹ and more; its error stays small, the consider filter's jumps.",
         uk: "SVME Lab перевіряє кожну криву: кожен фільтр розраховується вдруге зі зміненими на одну 10¹¹-ту \
              вхідними даними, і результати порівнюються. Там, де точка зміщується більше ніж на 5 × 10⁻¹¹ \
              (чутливість понад 5), крива позначається: затінюється в застосунку, reliable = 0 у командному рядку. \
-             Рекурентний фільтр зі зростаючою пам'яттю, фільтр Калмана та фільтр з оцінюванням ПВПЗ за цих умов \
-             добре обумовлені (їхні точки зміщуються на ~10⁻¹¹); фільтр з оцінюванням ПВПЗ позначається лише від \
-             σ_ам/σ_n ≈ 10³, де округлення зміщує його шумову складову на 10⁻⁹ і більше.",
+             Рекурентний фільтр зі зростаючою пам'яттю і фільтр Калмана за цих умов лишаються добре обумовленими \
+             (їхні точки зміщуються на ~10⁻¹¹). Шумова складова фільтра з оцінюванням ПВПЗ також позначається від \
+             σ_ам/σ_n у кілька сотень (300 у лекційному сценарії), де округлення зміщує її на 10⁻⁹ і більше; його \
+             похибка лишається малою, а в фільтра Шмідта — стрибає.",
     },
     Bilingual {
         en: "In a lecture, show the same scenario twice: at σ_am/σ_n = 3 the consider filter's curve is smooth and \
