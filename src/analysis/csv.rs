@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 
-use super::closed_form::{ClosedForm, noise_continuous};
+use super::closed_form::ClosedForm;
 use super::exact::ErrorCurves;
 use super::monte_carlo::McResult;
 use super::table;
@@ -65,7 +65,7 @@ pub fn curve_row(text: &mut String, p: &super::exact::CurvePoint) {
     );
 }
 
-/// Ends a row just written by [`curve_row`] or [`mc_row`] with the flag column.
+/// Ends a row just written by [`curve_row`] with the flag column.
 pub fn push_flag(text: &mut String, reliable: bool) {
     if text.ends_with('\n') {
         text.pop();
@@ -84,49 +84,9 @@ pub fn closed_form_csv(s: &Scenario, f: fn(f64, f64) -> ClosedForm, points: usiz
     table::closed_form_table(s, f, points).to_csv()
 }
 
-/// Row `k` (1 … `points`) of [`closed_form_csv`].
-pub fn closed_form_row(text: &mut String, s: &Scenario, f: fn(f64, f64) -> ClosedForm, k: usize, points: usize) {
-    let var = s.sigma_am * s.sigma_am;
-    let t = s.t_max_s * k as f64 / points as f64;
-    let cf = f(t, s.tn_s);
-    let (_, nn) = noise_continuous(t, s.rate_hz, s.sigma_n);
-    let (p0, pn) = (cf.psi0.scaled(var), cf.psin.scaled(var));
-    let tot = pn.plus(&nn);
-    row(
-        text,
-        &[
-            t, cf.e0, cf.v, cf.en, p0.p11, p0.p12, p0.p22, pn.p11, pn.p12, pn.p22, nn.p11, nn.p12, nn.p22, tot.p11,
-            tot.p12, tot.p22,
-        ],
-    );
-}
-
 /// Monte Carlo statistics.
 pub fn mc_csv(res: &McResult) -> String {
     table::mc_table(res).to_csv()
-}
-
-/// One Monte Carlo row (the [`MC_HEADER`] columns), with its line end.
-pub fn mc_row(text: &mut String, p: &super::monte_carlo::McPoint) {
-    row(
-        text,
-        &[
-            p.t_s,
-            p.mean_pos,
-            p.rms_pos,
-            p.rms_pos_lo,
-            p.rms_pos_hi,
-            p.mean_vel,
-            p.rms_vel,
-            p.rms_vel_lo,
-            p.rms_vel_hi,
-            p.exact_rms_pos,
-            p.exact_rms_vel,
-            p.nees,
-            p.nees_lo,
-            p.nees_hi,
-        ],
-    );
 }
 
 /// Header of a sweep file (long format, one row per grid point, x varying fastest).
