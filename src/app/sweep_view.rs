@@ -556,21 +556,7 @@ fn contour_legend_ui(ui: &mut Ui, metric: Metric, unit: &str, contours: &[Contou
     let ink = if dark { Color32::WHITE } else { Color32::BLACK };
     for (i, c) in contours.iter().enumerate() {
         ui.horizontal(|ui| {
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(34.0, 14.0), egui::Sense::hover());
-            let y = rect.center().y;
-            let (a, b) = (egui::pos2(rect.left(), y), egui::pos2(rect.right(), y));
-            let stroke = egui::Stroke::new(2.0, ink);
-            match CONTOUR_STYLES[i % CONTOUR_STYLES.len()] {
-                LineStyle::Solid => {
-                    ui.painter().line_segment([a, b], stroke);
-                }
-                LineStyle::Dashed { length } => {
-                    ui.painter().extend(egui::Shape::dashed_line(&[a, b], stroke, length, length * 0.6));
-                }
-                LineStyle::Dotted { spacing } => {
-                    ui.painter().extend(egui::Shape::dotted_line(&[a, b], ink, spacing * 0.6, 1.3));
-                }
-            }
+            style::pattern_sample(ui, CONTOUR_STYLES[i % CONTOUR_STYLES.len()], ink);
             let name = contour_name(metric, c.level, unit);
             let name = if c.lines.is_empty() { fill("{name} (not reached)", &[("name", &name)]) } else { name };
             ui.small(name);
