@@ -9,7 +9,7 @@ use egui_kittest::kittest::{NodeT as _, Queryable as _, by};
 use svme_lab::analysis::sweep::{Metric, SweepParam};
 use svme_lab::app::SvmeApp;
 use svme_lab::app::i18n::{self, Lang};
-use svme_lab::app::paper_view::PaperPage;
+use svme_lab::app::settings::PaperPage;
 use svme_lab::app::settings::{Settings, View};
 use svme_lab::app::tour::STEPS;
 use svme_lab::estimate::EstimatorKind;
@@ -24,7 +24,7 @@ fn harness(settings: Settings) -> Harness<'static, SvmeApp> {
 
 /// Every combination of view and option the walk visits.
 fn variants(lang: Lang) -> Vec<Settings> {
-    let base = Settings { lang, enabled: [true; 6], ..Settings::default() };
+    let base = Settings { lang, enabled: svme_lab::estimate::EstimatorSet::ALL, ..Settings::default() };
     let mut out = Vec::new();
     for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper] {
         out.push(Settings { view, ..base.clone() });

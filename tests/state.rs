@@ -320,3 +320,103 @@ fn tick_labels_carry_the_decimals_their_step_needs() {
     assert_eq!(label(-0.15, 0.05), "-0.15");
     assert_eq!(label(0.0, 0.2), "0");
 }
+
+/// Steps until the sweep has a result (the sweep runs on background threads).
+fn wait_for_sweep(h: &mut Harness<'static, SvmeApp>) {
+    for _ in 0..3000 {
+        if h.state().sweep.result().is_some() && !h.state().sweep.is_running() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        h.step();
+    }
+}
+
+#[test]
+fn a_cancelled_sweep_keeps_the_last_map_and_says_so() {
+    let mut st = Settings { view: View::Sweep, ..Settings::default() };
+    st.sweep.x.n = 8;
+    st.sweep.y.n = 6;
+    let mut h = harness(st);
+    wait_for_sweep(&mut h);
+    let values = h.state().sweep.result().expect("the first sweep finished").values.clone();
+    // A grid that takes seconds: cancelled at once.
+    h.state_mut().settings.sweep.x.n = 400;
+    h.state_mut().settings.sweep.y.n = 400;
+    h.run_steps(1);
+    assert!(h.state().sweep.is_running(), "the new sweep started");
+    assert!(h.query_by_label_contains("updating…: the map shown is of the previous sweep").is_some());
+    h.get_by_label("Cancel").click();
+    h.run_steps(3);
+    assert!(!h.state().sweep.is_running());
+    assert_eq!(h.state().sweep.result().map(|r| &r.values), Some(&values), "the last complete map stays");
+    assert!(h.query_by_label_contains("Sweep cancelled").is_some(), "and the view says so");
+}
+
+#[test]
+fn pause_stops_the_cursor_at_once() {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1000.0))
+        .with_step_dt(0.05)
+        .with_context_setup(svme_lab::app::fonts::install)
+        .build_ui_state(
+            |ui, app: &mut SvmeApp| app.ui_root(ui),
+            SvmeApp::new(Settings { view: View::Tracks, cursor_s: 0.0, ..Settings::default() }),
+        );
+    h.run_steps(2);
+    h.get_by_label("▶ Play").click();
+    h.run_steps(6);
+    let playing_at = h.state().settings.cursor_s;
+    assert!(playing_at > 0.0, "the cursor moves while playing");
+    h.get_by_label("■ Pause").click();
+    h.run_steps(1);
+    let paused_at = h.state().settings.cursor_s;
+    h.run_steps(10);
+    assert_eq!(h.state().settings.cursor_s, paused_at, "one click pauses: the cursor stays");
+    assert!(h.query_by_label("▶ Play").is_some());
+    // The readout is of the cursor's own sample (no frame ahead of the field).
+    let k = (paused_at * h.state().results.scenario.rate_hz + 1e-9).floor() as usize;
+    let t_k = h.state().results.scenario.t_s(k.max(1));
+    assert!(h.query_by_label_contains(&format!("at t = {t_k:.3} s")).is_some(), "readout at {t_k:.3} s");
+}
+
+#[test]
+fn coinciding_estimators_are_named_together() {
+    // Tour step 2: the recursive filter is the fixed sample computed sample by sample.
+    let mut app = SvmeApp::new(Settings::default());
+    app.tour.go(1, &mut app.settings);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1000.0))
+        .with_context_setup(svme_lab::app::fonts::install)
+        .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), app);
+    h.run_steps(3);
+    assert!(
+        h.query_by_label_contains("recursive = fixed sample (rings)").is_some(),
+        "the legend names the coinciding pair"
+    );
+    assert!(h.query_by_label_contains("memory-limited = ").is_none(), "the memory-limited filter departs");
+}
+
+#[test]
+fn calibration_switched_off_and_on_comes_back_as_it_was() {
+    let mut st = Settings::default();
+    st.scenario.estimators.calibration = Some(svme_lab::model::Calibration { rate_hz: 0.5, sigma: 0.07 });
+    let mut h = harness(st);
+    h.get_by_label("Calibration measurements").click();
+    h.run_steps(2);
+    assert_eq!(h.state().settings.scenario.estimators.calibration, None, "off: the scenario has none");
+    h.get_by_label("Calibration measurements").click();
+    h.run_steps(2);
+    let cal = h.state().settings.scenario.estimators.calibration.expect("on again");
+    assert_eq!((cal.rate_hz, cal.sigma), (0.5, 0.07), "the values it had");
+}
+
+#[test]
+fn a_language_switch_refits_and_keeps_the_data() {
+    let mut h = harness(Settings { mc_runs: 0, ..Settings::default() });
+    let want = max_total_velocity(h.state());
+    h.state_mut().settings.lang = svme_lab::app::i18n::Lang::Uk;
+    h.run_steps(3);
+    let b = y_bounds(&h, "errors-vel");
+    assert!(b[1] >= want && b[0] <= 0.0, "the velocity plot holds its data after the switch: {b:?}");
+}

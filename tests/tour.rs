@@ -6,9 +6,10 @@
 use svme_lab::analysis::closed_form::sine_corrected;
 use svme_lab::analysis::exact::{CurvePoint, exact_curves};
 use svme_lab::app::i18n::Lang;
-use svme_lab::app::paper_view::{Fig3, PaperPage, fig3_scenario};
+use svme_lab::app::settings::PaperPage;
 use svme_lab::app::settings::{Settings, View};
 use svme_lab::app::tour::{STEPS, Tour};
+use svme_lab::app::views::paper::{Fig3, fig3_scenario};
 use svme_lab::estimate::EstimatorKind;
 use svme_lab::model::SvmeModel;
 

@@ -332,7 +332,7 @@ fn the_guided_tour_sets_up_each_step_and_closes() {
 
 #[test]
 fn the_paper_view_follows_tn_and_its_verdicts_change_at_48_s() {
-    use svme_lab::app::paper_view::PaperPage;
+    use svme_lab::app::settings::PaperPage;
     let mut h = harness(Settings::default());
     h.get_by_label("Paper").click();
     h.run_steps(2);

@@ -7,17 +7,9 @@ use super::param;
 use super::presets::PRESETS;
 use super::settings::{Settings, View};
 use super::style;
+use super::views::{Action, Changes};
 use crate::estimate::EstimatorKind;
-use crate::model::{SvmeModel, ranges};
-
-/// What the user asked for besides changing the settings.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct ControlActions {
-    /// Reset to defaults was pressed.
-    pub reset: bool,
-    /// A preset was applied (its index).
-    pub preset: Option<usize>,
-}
+use crate::model::{Calibration, SvmeModel, ranges};
 
 /// The English name of an SVME model (draw it through `t`).
 pub(crate) fn model_label(m: SvmeModel) -> &'static str {
@@ -29,24 +21,23 @@ pub(crate) fn model_label(m: SvmeModel) -> &'static str {
     }
 }
 
-/// Draws the controls; returns the buttons pressed.
-pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
-    let mut actions = ControlActions::default();
+/// Draws the controls into the settings being edited; presets and "Reset to defaults"
+/// are asked for as actions.
+pub fn controls_ui(ui: &mut Ui, out: &mut Changes) {
     ui.heading(t("Scenario"));
     ui.horizontal_wrapped(|ui| {
         ui.label(t("Presets:"));
         for (i, p) in PRESETS.iter().enumerate() {
             if ui.button(t(p.name)).on_hover_text(t(p.hint)).clicked() {
-                (p.apply)(st);
-                actions.preset = Some(i);
+                out.push(Action::Preset(i));
             }
         }
     });
     if ui.button(t("Reset to defaults")).on_hover_text(t("Every parameter back to its default")).clicked() {
-        *st = Settings::default();
-        actions.reset = true;
+        out.push(Action::ResetDefaults);
     }
     ui.separator();
+    let st = &mut out.settings;
     let in_plan = st.view == View::Plan;
     if in_plan {
         ui.weak(t("The radar plan view uses its own settings (above its plots); these apply to the other views."));
@@ -54,7 +45,6 @@ pub fn controls_ui(ui: &mut Ui, st: &mut Settings) -> ControlActions {
     ui.add_enabled_ui(!in_plan, |ui| scenario_ui(ui, st));
     ui.add_enabled_ui(!in_plan, |ui| estimators_ui(ui, st));
     ui.add_enabled_ui(!in_plan, |ui| monte_carlo_ui(ui, st));
-    actions
 }
 
 /// The scenario's parameters.
@@ -104,12 +94,13 @@ fn scenario_ui(ui: &mut Ui, st: &mut Settings) {
 fn estimators_ui(ui: &mut Ui, st: &mut Settings) {
     ui.separator();
     ui.heading(t("Estimators"));
-    for (i, kind) in EstimatorKind::ALL.into_iter().enumerate() {
+    for kind in EstimatorKind::ALL {
         ui.horizontal(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
             ui.painter().rect_filled(rect, 2.0, style::colour(kind));
-            if let Some(on) = st.enabled.get_mut(i) {
-                ui.checkbox(on, t(kind.label())).on_hover_text(t(estimator_hint(kind)));
+            let mut on = st.enabled.contains(kind);
+            if ui.checkbox(&mut on, t(kind.label())).on_hover_text(t(estimator_hint(kind))).changed() {
+                st.enabled.set(kind, on);
             }
         });
     }
@@ -128,13 +119,23 @@ fn estimators_ui(ui: &mut Ui, st: &mut Settings) {
         t("White-acceleration density of the Kalman, augmented and consider filters"),
         &mut e.q,
     );
+    // The calibration while it is off is the control's memory, not a setting: the
+    // scenario holds the one calibration in use.
+    let memory = ui.make_persistent_id("calibration-off");
     let mut cal_on = e.calibration.is_some();
     if ui
         .checkbox(&mut cal_on, t("Calibration measurements"))
         .on_hover_text(t("A reference target of known position, measured at its own rate: it sees the SVME alone"))
         .changed()
     {
-        e.calibration = cal_on.then_some(st.calibration);
+        e.calibration = if cal_on {
+            Some(ui.data(|d| d.get_temp::<Calibration>(memory)).unwrap_or_default())
+        } else {
+            if let Some(cal) = e.calibration {
+                ui.data_mut(|d| d.insert_temp(memory, cal));
+            }
+            None
+        };
     }
     if let Some(cal) = e.calibration.as_mut() {
         param::number_ui(
@@ -151,7 +152,6 @@ fn estimators_ui(ui: &mut Ui, st: &mut Settings) {
             t("RMS noise of a calibration measurement"),
             &mut cal.sigma,
         );
-        st.calibration = *cal;
     }
 }
 

@@ -6,7 +6,7 @@
 
 use super::i18n::{Lang, fill, scenario_error};
 use super::settings::{Settings, View};
-use crate::estimate::EstimatorKind;
+use crate::estimate::{EstimatorKind, EstimatorSet};
 use crate::model::ranges::{self, quote};
 use crate::model::{Calibration, SvmeModel};
 
@@ -102,7 +102,7 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
             "runs" => st.mc_runs = whole_in(&ranges::MC_RUNS, value)? as usize,
             "run" => st.highlighted_run = whole_in(&ranges::HIGHLIGHTED_RUN, value)?,
             "est" => {
-                let mut enabled = [false; 6];
+                let mut enabled = EstimatorSet::NONE;
                 for name in value.split(',').filter(|n| !n.is_empty()) {
                     let kind = EstimatorKind::from_name(name).ok_or_else(|| {
                         fill(
@@ -110,9 +110,7 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                             &[("name", &quote(name))],
                         )
                     })?;
-                    if let Some(i) = EstimatorKind::ALL.iter().position(|&k| k == kind) {
-                        enabled[i] = true;
-                    }
+                    enabled.set(kind, true);
                 }
                 st.enabled = enabled;
             }
@@ -139,9 +137,6 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
             _ => return Err(fill("unknown key '{key}'", &[("key", &quote(key))])),
         }
     }
-    if let Some(c) = st.scenario.estimators.calibration {
-        st.calibration = c;
-    }
     st.validate().map_err(|e| scenario_error(&e))?;
     Ok(st)
 }
@@ -165,11 +160,10 @@ mod tests {
         st.scenario.tn_s = 123.5;
         st.scenario.svme = SvmeModel::GaussMarkov;
         st.scenario.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.25 });
-        st.calibration = Calibration { rate_hz: 0.5, sigma: 0.25 };
         st.view = View::Tracks;
         st.normalised = true;
         st.lang = Lang::Uk;
-        st.enabled = [false, true, false, true, true, false];
+        st.enabled = EstimatorSet::of(&[EstimatorKind::Recursive, EstimatorKind::Kalman, EstimatorKind::Augmented]);
         let back = from_fragment(&to_fragment(&st)).expect("round trip");
         assert_eq!(back.scenario, st.scenario);
         assert_eq!(back.enabled, st.enabled);

@@ -1,7 +1,7 @@
 //! Ready-made scenarios, each showing one point of the paper.
 
 use super::settings::{Settings, View};
-use crate::estimate::EstimatorKind;
+use crate::estimate::{EstimatorKind, EstimatorSet};
 use crate::model::{Calibration, Scenario, SvmeModel};
 
 /// A named preset.
@@ -14,9 +14,9 @@ pub struct Preset {
     pub apply: fn(&mut Settings),
 }
 
-/// The `enabled` flags showing exactly these estimators.
-pub(crate) fn only(kinds: &[EstimatorKind]) -> [bool; 6] {
-    EstimatorKind::ALL.map(|k| kinds.contains(&k))
+/// The set showing exactly these estimators.
+pub(crate) fn only(kinds: &[EstimatorKind]) -> EstimatorSet {
+    EstimatorSet::of(kinds)
 }
 
 /// "Linear drift": the fixed-sample, memory-limited and Kalman trackers on a linear SVME,
@@ -41,9 +41,7 @@ pub(crate) fn bias_augmented(s: &mut Settings) {
         view: View::Errors,
         ..Settings::default()
     };
-    let cal = Calibration { rate_hz: 0.2, sigma: 0.2 };
-    s.calibration = cal;
-    s.scenario.estimators.calibration = Some(cal);
+    s.scenario.estimators.calibration = Some(Calibration { rate_hz: 0.2, sigma: 0.2 });
 }
 
 /// The presets, in menu order.

@@ -3,10 +3,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::i18n::Lang;
-use super::paper_view::PaperPage;
 use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam, SweepSpec};
-use crate::estimate::EstimatorKind;
-use crate::model::{Calibration, Scenario, ScenarioError, ranges};
+use crate::estimate::{EstimatorKind, EstimatorSet};
+use crate::model::{Scenario, ScenarioError, ranges};
 use crate::study::{FileKind, McSettings, PlanSettings, Study, SweepSettings as StudySweep};
 
 /// Faded Monte Carlo tracks of the plan view (a study file's `radar.tracks`).
@@ -22,6 +21,18 @@ pub fn levels_of(text: &str) -> Vec<f64> {
         .collect()
 }
 use crate::radar::RadarScenario;
+
+/// Which page of the Paper view is shown.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PaperPage {
+    /// Equations 1–13 and the ψn lines, printed beside corrected.
+    #[default]
+    Equations,
+    /// Fig. 3 and the conclusion's figures.
+    Figure,
+    /// Why rounding decides the consider filter's curve when σ_am ≫ σ_n.
+    Stability,
+}
 
 /// Which view fills the central area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -101,10 +112,8 @@ impl Default for SweepSettings {
 pub struct Settings {
     /// The scenario.
     pub scenario: Scenario,
-    /// Which estimators are shown, in [`EstimatorKind::ALL`] order.
-    pub enabled: [bool; 6],
-    /// Calibration settings, kept while calibration is off.
-    pub calibration: Calibration,
+    /// Which estimators are shown.
+    pub enabled: EstimatorSet,
     /// Monte Carlo runs (0 = none).
     pub mc_runs: usize,
     /// The run shown in the tracks view.
@@ -127,6 +136,8 @@ pub struct Settings {
     pub cursor_s: f64,
     /// Folder that exports are written to (desktop).
     pub export_dir: String,
+    /// The scenario file of "Save scenario" and "Open scenario" (desktop).
+    pub scenario_file: String,
     /// The sweep view.
     pub sweep: SweepSettings,
     /// The plan view.
@@ -141,8 +152,7 @@ impl Default for Settings {
     fn default() -> Self {
         Self {
             scenario: Scenario { u0: 0.0, u_dot: 0.2, sigma_n: 0.3, ..Scenario::default() },
-            enabled: [true, true, true, false, true, true],
-            calibration: Calibration::default(),
+            enabled: EstimatorSet::ALL.without(EstimatorKind::Kalman),
             mc_runs: 200,
             highlighted_run: 0,
             view: View::Errors,
@@ -154,6 +164,7 @@ impl Default for Settings {
             hidden: Vec::new(),
             cursor_s: 30.0,
             export_dir: ".".to_owned(),
+            scenario_file: "scenario.json".to_owned(),
             sweep: SweepSettings::default(),
             radar: RadarSettings::default(),
             lang: Lang::En,
@@ -170,28 +181,31 @@ pub struct Preferences {
     pub lang: Lang,
     /// The export folder.
     pub export_dir: String,
+    /// The scenario file.
+    pub scenario_file: String,
 }
 
 impl Settings {
     /// The user's preferences in these settings.
     pub fn preferences(&self) -> Preferences {
-        Preferences { lang: self.lang, export_dir: self.export_dir.clone() }
+        Preferences { lang: self.lang, export_dir: self.export_dir.clone(), scenario_file: self.scenario_file.clone() }
     }
 
     /// Puts preferences back after the settings were rebuilt.
     pub fn restore(&mut self, p: Preferences) {
         self.lang = p.lang;
         self.export_dir = p.export_dir;
+        self.scenario_file = p.scenario_file;
     }
 
     /// The enabled estimators, in display order.
     pub fn enabled_kinds(&self) -> Vec<EstimatorKind> {
-        EstimatorKind::ALL.into_iter().zip(self.enabled).filter(|(_, on)| *on).map(|(k, _)| k).collect()
+        self.enabled.to_vec()
     }
 
     /// Is `kind` shown?
     pub fn is_enabled(&self, kind: EstimatorKind) -> bool {
-        EstimatorKind::ALL.iter().position(|&k| k == kind).and_then(|i| self.enabled.get(i).copied()).unwrap_or(false)
+        self.enabled.contains(kind)
     }
 
     /// Checks every field against the range table ([`crate::model::ranges`]) and the
@@ -199,8 +213,6 @@ impl Settings {
     /// or refused by name, never clamped.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         self.scenario.validate()?;
-        ranges::CAL_RATE_HZ.check(self.calibration.rate_hz)?;
-        ranges::CAL_SIGMA.check(self.calibration.sigma)?;
         ranges::MC_RUNS.check(self.mc_runs as f64)?;
         ranges::HIGHLIGHTED_RUN.check(self.highlighted_run as f64)?;
         if !(self.cursor_s.is_finite() && self.cursor_s >= 0.0) {
@@ -281,12 +293,9 @@ impl Settings {
     /// result is outside the app's ranges.
     pub fn with_study(&self, study: Study, kind: FileKind) -> Result<Self, ScenarioError> {
         let mut s = self.clone();
-        if let Some(cal) = study.scenario.estimators.calibration {
-            s.calibration = cal;
-        }
         s.scenario = study.scenario;
         if kind == FileKind::Study {
-            s.enabled = EstimatorKind::ALL.map(|k| study.estimators.contains(&k));
+            s.enabled = EstimatorSet::of(&study.estimators);
             s.mc_runs = study.mc.runs;
             let r = study.radar;
             s.radar = RadarSettings {

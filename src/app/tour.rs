@@ -1,31 +1,13 @@
 //! The guided tour: a few steps, each setting up a scenario and saying what to look at.
-//! The plot a step points at is outlined in the view (see [`outline`]).
+//! The plot a step points at is outlined in the view (see [`super::highlight`]).
 
-use std::cell::Cell;
-
-use egui::{Color32, Rect, Stroke, Ui};
-
+use super::highlight::{HIGHLIGHT, Target};
 use super::i18n::{fill, t};
-use super::paper_view::PaperPage;
 use super::presets::{self, only};
-use super::settings::{Settings, View};
+use super::settings::{PaperPage, Settings, View};
+use super::views::{Action, Changes};
 use crate::estimate::EstimatorKind;
 use crate::model::Scenario;
-
-/// A plot a tour step can point at.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Target {
-    /// The tracks view's error plot of the highlighted run.
-    TrackErrors,
-    /// The error view's current-position plot.
-    PositionNow,
-    /// The error view's velocity plot.
-    Velocity,
-    /// The error view's NEES plot.
-    Nees,
-    /// The Paper view's Fig. 3.
-    Fig3,
-}
 
 /// One step of the tour; the texts are English keys (drawn through `t`).
 pub struct Step {
@@ -148,10 +130,6 @@ pub struct Tour {
     pub step: Option<usize>,
 }
 
-thread_local! {
-    static TARGET: Cell<Option<Target>> = const { Cell::new(None) };
-}
-
 impl Tour {
     /// Opens the tour at step `i` and sets it up; the user's preferences (language,
     /// export folder) are kept.
@@ -163,20 +141,19 @@ impl Tour {
         self.step = Some(i);
     }
 
-    /// Marks this frame's target (call before the views are drawn).
-    pub fn publish_target(&self) {
-        TARGET.with(|c| c.set(self.step.and_then(|i| STEPS.get(i)).map(|s| s.target)));
+    /// The plot the current step points at, if the tour is open.
+    pub fn target(&self) -> Option<Target> {
+        self.step.and_then(|i| STEPS.get(i)).map(|s| s.target)
     }
 
-    /// The tour's window; returns `true` when a step changed the settings.
-    pub fn window_ui(&mut self, ctx: &egui::Context, settings: &mut Settings) -> bool {
-        let Some(i) = self.step else { return false };
+    /// The tour's window; its buttons ask for a step (or its end) as an action.
+    pub fn window_ui(&self, ctx: &egui::Context, out: &mut Changes) {
+        let Some(i) = self.step else { return };
         let Some(step) = STEPS.get(i) else {
-            self.step = None;
-            return false;
+            out.push(Action::Tour(None));
+            return;
         };
         let mut open = true;
-        let mut go_to = None;
         egui::Window::new(t("Guided tour"))
             .id(egui::Id::unique("tour"))
             .open(&mut open)
@@ -198,40 +175,23 @@ impl Tour {
                 ui.add_space(4.0);
                 ui.horizontal_wrapped(|ui| {
                     if ui.add_enabled(i > 0, egui::Button::new(t("◀ Back"))).clicked() {
-                        go_to = Some(i - 1);
+                        out.push(Action::Tour(Some(i - 1)));
                     }
                     ui.label(fill("step {i} of {n}", &[("i", &(i + 1)), ("n", &STEPS.len())]));
                     if i + 1 < STEPS.len() {
                         if ui.button(t("Next ▶")).clicked() {
-                            go_to = Some(i + 1);
+                            out.push(Action::Tour(Some(i + 1)));
                         }
                     } else if ui.button(t("Finish")).clicked() {
-                        self.step = None;
+                        out.push(Action::Tour(None));
                     }
                     if ui.small_button(t("Set up again")).on_hover_text(t("Restore this step's scenario")).clicked() {
-                        go_to = Some(i);
+                        out.push(Action::Tour(Some(i)));
                     }
                 });
             });
         if !open {
-            self.step = None;
+            out.push(Action::Tour(None));
         }
-        match go_to {
-            Some(j) => {
-                self.go(j, settings);
-                true
-            }
-            None => false,
-        }
-    }
-}
-
-/// Colour of the tour's outline and its "Look at" label.
-pub const HIGHLIGHT: Color32 = Color32::from_rgb(0xff, 0xc1, 0x07);
-
-/// Outlines `rect` when the tour points at `target` this frame.
-pub fn outline(ui: &Ui, target: Target, rect: Rect) {
-    if TARGET.with(Cell::get) == Some(target) {
-        ui.painter().rect_stroke(rect.expand(3.0), 4.0, Stroke::new(3.0, HIGHLIGHT), egui::StrokeKind::Outside);
     }
 }

@@ -7,9 +7,12 @@
 
 pub mod filter;
 pub mod fixed_sample;
+pub mod set;
 pub mod ud;
 
 use serde::{Deserialize, Serialize};
+
+pub use self::set::EstimatorSet;
 
 /// The estimators SVME Lab compares.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

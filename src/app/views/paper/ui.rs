@@ -6,148 +6,25 @@ use std::sync::OnceLock;
 
 use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, FontId, RichText, Stroke, Ui};
-use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoint, PlotPoints};
-use serde::{Deserialize, Serialize};
+use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoints};
 
-use super::i18n::{Lang, fill, lang, scenario_error, t};
-use super::settings::Settings;
-use super::style;
-use super::tour::{self, Target};
-use crate::analysis::closed_form::sine_corrected;
+use super::state::{Fig3, PaperState};
 use crate::analysis::conclusions::{
     Conclusions, PAPER_LATE_RATE, PAPER_LATE_S, PAPER_MAX_POSITION, PAPER_MAX_RATE, tn_for_rate_claim_s,
 };
-use crate::analysis::exact::exact_curves;
+use crate::app::highlight::{self, Target};
+use crate::app::i18n::{Lang, fill, lang, scenario_error, t};
+use crate::app::presets::only;
+use crate::app::settings::{PaperPage, Settings, View};
+use crate::app::style;
+use crate::app::views::{Changes, ViewCtx};
 use crate::estimate::EstimatorKind;
-use crate::model::{Scenario, ScenarioError, SvmeModel};
 use crate::paper::diff::{Run, diff};
 use crate::paper::errata::EQUATIONS;
 
-/// Samples of the Fig. 3 curves at most (the rate is lowered beyond, with a note).
-const MAX_FIG3_SAMPLES: usize = 20_000;
-
-/// Points of the continuous curves (t/Tn steps of 1/4000: the maxima to ~1e-7).
-const CONTINUOUS_POINTS: usize = 4000;
-
-/// Which page of the Paper view is shown.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum PaperPage {
-    /// Equations 1–13 and the ψn lines, printed beside corrected.
-    #[default]
-    Equations,
-    /// Fig. 3 and the conclusion's figures.
-    Figure,
-    /// Why rounding decides the consider filter's curve when σ_am ≫ σ_n.
-    Stability,
-}
-
-/// The Fig. 3 scenario: the current `Tn` and rate, sine SVME, fixed sample, `t ≤ Tn`.
-pub fn fig3_scenario(current: &Scenario) -> Scenario {
-    let mut s = current.clone();
-    s.svme = SvmeModel::Sine;
-    s.t_max_s = s.tn_s;
-    s.sigma_am = 1.0;
-    s.sigma_n = 0.0;
-    s.estimators.calibration = None;
-    if s.n_samples() > MAX_FIG3_SAMPLES {
-        s.rate_hz = (MAX_FIG3_SAMPLES - 1) as f64 / s.t_max_s;
-    }
-    s
-}
-
-/// The three curves of Fig. 3 at the samples of a scenario, per unit `ΔUmax`, over `t/Tn`:
-/// 1. rate error `ΔU̇0/ΔUmax` (1/s), 2. current coordinate `ΔÛn/ΔUmax`, 3. mixed moment
-///    `10·ΔÛ0·ΔU̇0/ΔUmax²` (1/s).
-#[derive(Clone, Debug, Default)]
-pub struct Fig3 {
-    /// The scenario the curves are of.
-    pub scenario: Option<Scenario>,
-    /// Discrete fixed-sample curves 1, 2, 3 (points `(t/Tn, value)`).
-    pub discrete: [Vec<PlotPoint>; 3],
-    /// The paper's continuous curves (corrected forms).
-    pub continuous: [Vec<PlotPoint>; 3],
-    /// The conclusion's figures from the discrete curves.
-    pub conclusions: Option<Conclusions>,
-    /// The same from the continuous formulas (the paper's limit of an infinite rate).
-    pub continuous_conclusions: Option<Conclusions>,
-    /// Range of the mixed moment (curve 3), 1/s.
-    pub mixed_range: [f64; 2],
-}
-
-impl Fig3 {
-    /// Computes the figure for a valid scenario (see [`fig3_scenario`]).
-    pub fn compute(s: &Scenario) -> Self {
-        let curves = exact_curves(s, EstimatorKind::FixedSample);
-        let tn = s.tn_s;
-        let mut fig = Self { scenario: Some(s.clone()), ..Self::default() };
-        let mut mixed = [f64::INFINITY, f64::NEG_INFINITY];
-        for p in &curves.points {
-            let x = p.t_s / tn;
-            let m = 10.0 * p.e0 * p.v;
-            mixed = [mixed[0].min(m), mixed[1].max(m)];
-            for (curve, y) in fig.discrete.iter_mut().zip([p.v, p.en, m]) {
-                curve.push(PlotPoint::new(x, y));
-            }
-        }
-        // The continuous curves on a fixed grid, from just above 0 (the forms are series there).
-        let mut closed = Vec::with_capacity(CONTINUOUS_POINTS);
-        for i in 1..=CONTINUOUS_POINTS {
-            let t_s = tn * i as f64 / CONTINUOUS_POINTS as f64;
-            let c = sine_corrected(t_s, tn);
-            for (curve, y) in fig.continuous.iter_mut().zip([c.v, c.en, 10.0 * c.e0 * c.v]) {
-                curve.push(PlotPoint::new(t_s / tn, y));
-            }
-            closed.push((t_s, c.en, c.v));
-        }
-        fig.continuous_conclusions = Conclusions::from_points(tn, closed);
-        fig.conclusions = Conclusions::from_points(tn, curves.points.iter().map(|p| (p.t_s, p.en, p.v)));
-        fig.mixed_range = mixed;
-        fig
-    }
-}
-
-/// The Paper view's cached figure.
-#[derive(Default)]
-pub struct PaperState {
-    fig3: Fig3,
-    /// Why the current settings give no figure (the last good one stays).
-    problem: Option<ScenarioError>,
-    /// Counts new figures: the plot refits when it changes.
-    generation: u64,
-}
-
-impl PaperState {
-    /// Recomputes Fig. 3 when `Tn` or the rate changed; a scenario that does not validate
-    /// keeps the last figure and is named.
-    pub fn update(&mut self, settings: &Settings) {
-        let s = fig3_scenario(&settings.scenario);
-        if self.fig3.scenario.as_ref() == Some(&s) {
-            self.problem = None;
-            return;
-        }
-        match s.validate() {
-            Ok(()) => {
-                self.problem = None;
-                self.fig3 = Fig3::compute(&s);
-                self.generation += 1;
-            }
-            Err(e) => self.problem = Some(e),
-        }
-    }
-
-    /// Counts the figures computed (the plot refits when it changes).
-    pub fn generation(&self) -> u64 {
-        self.generation
-    }
-
-    /// The current figure.
-    pub fn fig3(&self) -> &Fig3 {
-        &self.fig3
-    }
-}
-
 /// Draws the view.
-pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, fit: style::Fit) {
+pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &PaperState, out: &mut Changes) {
+    let settings = &mut out.settings;
     ui.horizontal(|ui| {
         ui.selectable_value(&mut settings.paper_page, PaperPage::Equations, t("Equations and errata"))
             .on_hover_text(t("Equations 1–13 and the ψn lines: as printed, as corrected, what was wrong"));
@@ -161,7 +38,7 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, fit: s
     });
     ui.weak(t("I.O. Kovalenko, A.I. Kovalenko, O.M. Mykhailutin, S.M. Pyskunov, “The influence of measurement errors on the estimates of target trajectory parameters”. Every correction is derived in docs/errata.md."));
     ui.separator();
-    match settings.paper_page {
+    match cx.settings.paper_page {
         PaperPage::Equations => equations_ui(ui),
         PaperPage::Figure => {
             if let Some(e) = &state.problem {
@@ -173,9 +50,10 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, fit: s
                     ),
                 );
             }
-            figure_ui(ui, &state.fig3, fit);
+            let fit = style::Fit::of(state.generation(), cx.reset);
+            figure_ui(ui, state.fig3(), fit, cx.highlight);
         }
-        PaperPage::Stability => stability_ui(ui, settings),
+        PaperPage::Stability => stability_ui(ui, &mut out.settings),
     }
 }
 
@@ -183,7 +61,7 @@ pub fn paper_ui(ui: &mut Ui, settings: &mut Settings, state: &PaperState, fit: s
 /// two lecture scenarios one click away.
 fn stability_ui(ui: &mut Ui, settings: &mut Settings) {
     use crate::paper::stability;
-    let uk = super::i18n::lang() == super::i18n::Lang::Uk;
+    let uk = lang() == Lang::Uk;
     egui::ScrollArea::vertical().show(ui, |ui| {
         ui.heading(stability::TITLE.get(uk));
         for p in &stability::PARAGRAPHS {
@@ -199,8 +77,8 @@ fn stability_ui(ui: &mut Ui, settings: &mut Settings) {
                     let keep = settings.preferences();
                     *settings = Settings {
                         scenario: s,
-                        enabled: super::presets::only(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
-                        view: super::settings::View::Errors,
+                        enabled: only(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
+                        view: View::Errors,
                         ..Settings::default()
                     };
                     settings.restore(keep);
@@ -296,7 +174,7 @@ fn formula(runs: &[Run], col: Color32, changed_col: Color32) -> LayoutJob {
 const CURVE_NAMES: [&str; 3] =
     ["1: rate error ΔU̇₀/ΔUₘₐₓ (1/s)", "2: current coordinate ΔÛₙ/ΔUₘₐₓ", "3: mixed moment 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/s)"];
 
-fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit) {
+fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit, current: Option<Target>) {
     let Some(s) = &fig.scenario else {
         ui.label(t("Fig. 3 needs a valid scenario: at least two samples within one Tn."));
         return;
@@ -336,7 +214,7 @@ fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit) {
             );
         }
     });
-    tour::outline(ui, Target::Fig3, shown.response.rect);
+    highlight::outline(ui, current, Target::Fig3, shown.response.rect);
     if let Some(c) = &fig.conclusions {
         conclusions_ui(ui, c, fig.continuous_conclusions.as_ref(), fig.mixed_range);
     }

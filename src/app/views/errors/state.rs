@@ -1,11 +1,12 @@
-//! Plot-ready series, built from [`Results`] when the results or the display options
-//! change (not on every frame).
+//! The error view's state: plot-ready series, built from [`Results`] and the Monte Carlo
+//! when they or the display options change (not on every frame), and each plot's y range.
 
 use egui_plot::PlotPoint;
 
-use super::results::{McShown, Results};
-use super::settings::Settings;
 use crate::analysis::exact::CurvePoint;
+use crate::app::i18n::Lang;
+use crate::app::results::{McShown, McStatus, Results};
+use crate::app::settings::Settings;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 
@@ -69,6 +70,40 @@ pub struct McSeries {
     pub nees_lo: Vec<f64>,
     /// Upper limit.
     pub nees_hi: Vec<f64>,
+}
+
+/// Which of the four quantities a plot shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    /// Position at epoch 0.
+    Pos0,
+    /// Position at the current time.
+    PosN,
+    /// Velocity.
+    Vel,
+    /// Cross term (position at epoch 0 × velocity).
+    Cross,
+}
+
+impl Quantity {
+    /// The four, in the order of [`ErrorSeries::paper`] and [`ErrorsState::y_range`].
+    pub const ALL: [Self; 4] = [Self::Pos0, Self::PosN, Self::Vel, Self::Cross];
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+impl EstimatorSeries {
+    /// The components of one quantity.
+    pub fn of(&self, q: Quantity) -> &Components {
+        match q {
+            Quantity::Pos0 => &self.pos0,
+            Quantity::PosN => &self.posn,
+            Quantity::Vel => &self.vel,
+            Quantity::Cross => &self.cross,
+        }
+    }
 }
 
 /// Axis scaling of the error view.
@@ -287,30 +322,89 @@ pub fn error_series(settings: &Settings, results: &Results, mc: &McShown) -> Err
     ErrorSeries { estimators, paper, mc, mc_stale, unreliable }
 }
 
-/// Series of the tracks view.
-#[derive(Clone, Debug, Default)]
-pub struct TrackSeries {
-    /// True coordinate.
-    pub truth: Vec<PlotPoint>,
-    /// Truth + SVME.
-    pub biased: Vec<PlotPoint>,
-    /// Measurements (decimated).
-    pub measurements: Vec<PlotPoint>,
-    /// SVME alone (for the error plot).
-    pub svme: Vec<PlotPoint>,
+/// What the series depend on besides the results and the Monte Carlo.
+#[derive(Clone, Debug, PartialEq)]
+struct SeriesKey {
+    results: u64,
+    mc: u64,
+    mc_status: McStatus,
+    normalised: bool,
+    lang: Lang,
+    shown: [bool; 4],
 }
 
-/// Builds the truth, the biased truth and the measurements of the highlighted run.
-pub fn track_series(results: &Results) -> TrackSeries {
-    let tr = &results.track;
-    let step = stride(tr.t_s.len());
-    let mut ts = TrackSeries::default();
-    for i in (0..tr.t_s.len()).step_by(step) {
-        let t = tr.t_s[i];
-        ts.truth.push(PlotPoint::new(t, tr.truth[i]));
-        ts.biased.push(PlotPoint::new(t, tr.truth[i] + tr.svme[i]));
-        ts.svme.push(PlotPoint::new(t, tr.svme[i]));
-        ts.measurements.push(PlotPoint::new(t, tr.z[i]));
+/// The error view's state.
+#[derive(Default)]
+pub struct ErrorsState {
+    /// The plotted series.
+    pub series: ErrorSeries,
+    /// The axis scaling of the series.
+    pub scale: Option<Scale>,
+    /// y range of each plot ([`Quantity::ALL`] order) from the components shown.
+    pub y_range: [[f64; 2]; 4],
+    built_for: Option<SeriesKey>,
+    /// Counts rebuilds of the series: the plots refit when it changes.
+    generation: u64,
+}
+
+impl ErrorsState {
+    /// Rebuilds the series when the results (`results_generation`), the Monte Carlo
+    /// (`mc_generation`, its status) or the display options changed.
+    pub fn update(
+        &mut self,
+        settings: &Settings,
+        results: &Results,
+        results_generation: u64,
+        mc: &McShown,
+        mc_generation: u64,
+    ) {
+        let key = SeriesKey {
+            results: results_generation,
+            mc: mc_generation,
+            mc_status: mc.status,
+            normalised: settings.normalised,
+            lang: settings.lang,
+            shown: [settings.show_svme, settings.show_noise, settings.show_total, settings.show_paper],
+        };
+        if self.built_for.as_ref() == Some(&key) {
+            return;
+        }
+        self.series = error_series(settings, results, mc);
+        self.scale = Some(Scale::of(settings, results));
+        self.y_range = Quantity::ALL.map(|q| y_range(&self.series, settings, q));
+        self.built_for = Some(key);
+        self.generation += 1;
     }
-    ts
+
+    /// Counts the series built (the plots refit when it changes).
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+}
+
+/// The y range of a plot from the visible curves, with a margin.
+fn y_range(series: &ErrorSeries, settings: &Settings, q: Quantity) -> [f64; 2] {
+    let mut r = [f64::INFINITY, f64::NEG_INFINITY];
+    let mut take = |x: [f64; 2]| {
+        r = [r[0].min(x[0]), r[1].max(x[1])];
+    };
+    for es in &series.estimators {
+        let c = es.of(q);
+        for (on, range) in [settings.show_svme, settings.show_noise, settings.show_total].into_iter().zip(c.range) {
+            if on {
+                take(range);
+            }
+        }
+    }
+    if settings.show_paper {
+        let paper = &series.paper[q.index()];
+        let t_end = paper.last().map_or(0.0, |p| p.x);
+        take(range_after(paper, 0.04 * t_end));
+    }
+    if !(r[0].is_finite() && r[1].is_finite()) {
+        return [0.0, 1.0];
+    }
+    let lo = r[0].min(0.0);
+    let span = (r[1] - lo).max(1e-12);
+    [lo - 0.05 * span, r[1] + 0.08 * span]
 }

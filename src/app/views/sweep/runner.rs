@@ -1,7 +1,7 @@
 //! A sweep as background work: all cores on native, a few grid points per step in the browser.
 
-use super::background::{Job, Runner};
 use crate::analysis::sweep::{SweepJob, SweepResult};
+use crate::app::background::{Job, Runner};
 
 impl Job for SweepJob {
     type Output = SweepResult;

@@ -1,0 +1,161 @@
+//! The frame around the views: the top bar, the side panel, the status bar, and the
+//! central view chosen. Everything here reads the app and writes to [`Changes`].
+
+use super::controls;
+use super::i18n::{self, fill, t};
+use super::results::{self, McStatus};
+use super::settings::View;
+use super::views::{self, Action, Changes, ViewCtx};
+use super::{SvmeApp, files};
+
+impl SvmeApp {
+    /// The drawing: panels and the current view.
+    pub(super) fn draw(&self, ui: &mut egui::Ui, cx: &ViewCtx<'_>, out: &mut Changes) {
+        self.tour.window_ui(ui.ctx(), out);
+        egui::Panel::top("top").show(ui, |ui| top_bar_ui(ui, out));
+        egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui, out));
+        egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                controls::controls_ui(ui, out);
+                ui.separator();
+                files::files_ui(ui, out);
+            });
+        });
+        egui::CentralPanel::default().show(ui, |ui| self.view_ui(ui, cx, out));
+    }
+
+    /// The central view.
+    fn view_ui(&self, ui: &mut egui::Ui, cx: &ViewCtx<'_>, out: &mut Changes) {
+        match cx.settings.view {
+            View::Tracks => views::tracks::ui(ui, cx, &self.tracks, out),
+            View::Errors => views::errors::ui(ui, cx, &self.errors, out),
+            View::Sweep => views::sweep::ui(ui, cx, &self.sweep, out),
+            View::Plan => views::plan::ui(ui, cx, &self.plan, out),
+            View::Paper => views::paper::ui(ui, cx, &self.paper, out),
+        }
+    }
+
+    fn status_ui(&self, ui: &mut egui::Ui, out: &mut Changes) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(fill(
+                "computed in {compute} ms · frame {frame} ms",
+                &[("compute", &format!("{:.2}", self.results.compute_ms)), ("frame", &format!("{:.1}", self.frame_ms))],
+            ));
+            let s = &self.results.scenario;
+            ui.separator();
+            ui.label(fill(
+                "{n} samples at {rate} Hz",
+                &[("n", &s.n_samples()), ("rate", &format!("{:.4}", s.rate_hz))],
+            ));
+            if self.runner.is_running() {
+                let (done, total) = self.runner.progress();
+                ui.separator();
+                ui.label(t("Monte Carlo:"));
+                ui.add(
+                    egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(160.0).show_percentage(),
+                );
+                if ui.button(t("Cancel")).clicked() {
+                    out.push(Action::CancelMonteCarlo);
+                }
+            } else if let Some(mc) = &self.mc.result {
+                ui.separator();
+                ui.label(fill("Monte Carlo: {n} runs", &[("n", &mc.first().map_or(0, |m| m.runs))]));
+            }
+            if let Some(age) = self.mc_age() {
+                ui.separator();
+                ui.colored_label(ui.visuals().warn_fg_color, age);
+            }
+            if let Some(e) = &self.invalid {
+                ui.separator();
+                ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {}", i18n::scenario_error(e)));
+            }
+            for n in &self.results.notices {
+                ui.separator();
+                ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {n}"));
+            }
+            if let Some(m) = self.messages.last() {
+                ui.separator();
+                if m.is_error {
+                    ui.colored_label(ui.visuals().error_fg_color, m.text());
+                } else {
+                    ui.label(m.text());
+                }
+            }
+        });
+    }
+
+    /// What the status bar says of a Monte Carlo result that is not of the current settings.
+    fn mc_age(&self) -> Option<String> {
+        if !self.mc.is_stale() {
+            return None;
+        }
+        let changed = match &self.mc.computed_for {
+            Some(old) => results::changed_fields(old, &self.results.scenario),
+            None => Vec::new(),
+        };
+        let changed: Vec<&str> = changed.into_iter().map(t).collect();
+        let what = if changed.is_empty() { t("earlier settings").to_owned() } else { changed.join(", ") };
+        Some(match self.mc.status {
+            McStatus::Cancelled => {
+                fill("Monte Carlo cancelled: the faded points are of before the change of {what}", &[("what", &what)])
+            }
+            _ => fill("Monte Carlo updating…: the faded points are of before the change of {what}", &[("what", &what)]),
+        })
+    }
+}
+
+/// The view tabs, Reset view, the tour, the link (browser), the language, the sign convention.
+fn top_bar_ui(ui: &mut egui::Ui, out: &mut Changes) {
+    ui.horizontal_wrapped(|ui| {
+        ui.heading("SVME Lab");
+        ui.separator();
+        let tabs = [
+            (View::Tracks, "Tracks", "Truth, measurements and estimates over time"),
+            (View::Errors, "Error components", "SVME, noise and total errors over tracking time"),
+            (View::Sweep, "Sweep", "A metric at the end of tracking over two parameters: heatmap and contours"),
+            (View::Plan, "Radar plan", "Range and azimuth channels of a radar: tracks and error ellipses in the plane"),
+            (
+                View::Paper,
+                "Paper",
+                "The paper's equations as printed and as corrected, its Fig. 3 and conclusion computed live",
+            ),
+        ];
+        for (view, name, hint) in tabs {
+            ui.selectable_value(&mut out.settings.view, view, t(name)).on_hover_text(t(hint));
+        }
+        ui.separator();
+        if ui
+            .button(t("⟲ Reset view"))
+            .on_hover_text(t("Fit every plot to its data (or double-click a plot)"))
+            .clicked()
+        {
+            out.push(Action::ResetView);
+        }
+        if ui
+            .button(t("Guided tour"))
+            .on_hover_text(t("Eight steps through the paper's points, each setting up a scenario"))
+            .clicked()
+        {
+            out.push(Action::Tour(Some(0)));
+        }
+        #[cfg(target_arch = "wasm32")]
+        if ui.button(t("Copy link")).on_hover_text(t("A link that opens exactly this scenario")).clicked() {
+            ui.ctx().copy_text(super::web::href());
+            out.push(Action::Notify(super::messages::Message::new("Link copied", vec![])));
+        }
+        ui.separator();
+        egui::ComboBox::from_id_salt("language")
+            .selected_text(out.settings.lang.native_name())
+            .show_ui(ui, |ui| {
+                for lang in i18n::Lang::ALL {
+                    ui.selectable_value(&mut out.settings.lang, lang, lang.native_name());
+                }
+            })
+            .response
+            .on_hover_text(t("Interface language"));
+        ui.separator();
+        ui.label(t("error = estimate − truth")).on_hover_text(t(
+            "Sign convention of every error, curve and CSV column; u is the unit of the coordinate (m, mrad, …)",
+        ));
+    });
+}

@@ -1,0 +1,80 @@
+//! The central views. Each is a folder: `state.rs` holds what the view computes and
+//! caches (no drawing; updated in the app's update step, before any drawing), `ui.rs`
+//! draws it from a read-only [`ViewCtx`] and writes what the user asks for to
+//! [`Changes`], which the app applies after the frame's drawing.
+
+pub mod errors;
+pub mod paper;
+pub mod plan;
+pub mod sweep;
+pub mod tracks;
+
+use super::highlight::Target;
+use super::messages::Message;
+use super::results::Results;
+use super::settings::Settings;
+use crate::model::Scenario;
+
+/// What every view reads while it draws.
+pub struct ViewCtx<'a> {
+    /// The settings at the start of the frame.
+    pub settings: &'a Settings,
+    /// The scenario's results (tracks and error views).
+    pub results: &'a Results,
+    /// "Reset view" was asked for: every plot refits this frame.
+    pub reset: bool,
+    /// The plot the guided tour points at, if any.
+    pub highlight: Option<Target>,
+}
+
+/// What the user asked for besides editing a setting.
+#[derive(Clone, Debug)]
+pub enum Action {
+    /// Make this the scenario (a sweep grid point, a radar channel), saying so.
+    UseScenario(Box<Scenario>, Message),
+    /// Start or stop the tracks view's playing cursor.
+    TogglePlayback,
+    /// Stop the background Monte Carlo (the last complete result stays).
+    CancelMonteCarlo,
+    /// Stop the background sweep (the last complete map stays).
+    CancelSweep,
+    /// Fit every plot to its data.
+    ResetView,
+    /// Apply a preset (its index in [`super::PRESETS`]).
+    Preset(usize),
+    /// Every parameter back to its default (the user's preferences kept).
+    ResetDefaults,
+    /// Open the guided tour at a step (`None`: close it).
+    Tour(Option<usize>),
+    /// Show a message in the status bar.
+    Notify(Message),
+    /// Write the exact curves (and a current Monte Carlo) as CSV files (desktop).
+    ExportCurves,
+    /// Save a picture of the window (desktop).
+    SavePng,
+    /// Save the settings as a study file (desktop).
+    SaveScenario,
+    /// Open a study or scenario file (desktop).
+    OpenScenario,
+}
+
+/// Where the drawing writes: the settings as the user edits them this frame, and the
+/// actions asked for. The app applies them after drawing; the next update step sees them.
+pub struct Changes {
+    /// The settings being edited (a copy of [`ViewCtx::settings`] at the start).
+    pub settings: Settings,
+    /// The actions, in the order asked for.
+    pub actions: Vec<Action>,
+}
+
+impl Changes {
+    /// No change yet to `settings`.
+    pub fn new(settings: &Settings) -> Self {
+        Self { settings: settings.clone(), actions: Vec::new() }
+    }
+
+    /// Asks for an action.
+    pub fn push(&mut self, action: Action) {
+        self.actions.push(action);
+    }
+}

@@ -1,0 +1,148 @@
+//! The sweep's own controls above the map, and its texts in the current language.
+
+use egui::{ComboBox, DragValue, Ui};
+
+use crate::analysis::sweep::{AxisProblem, AxisScale, Metric, SweepAxis, SweepError, SweepParam};
+use crate::app::i18n::{fill, scenario_error, t};
+use crate::app::settings::SweepSettings;
+use crate::app::style;
+use crate::estimate::EstimatorKind;
+
+/// One axis: its parameter, range, scale and points.
+/// One axis: its parameter, range, scale and points.
+fn axis_ui(ui: &mut Ui, name: &str, axis: &mut SweepAxis) {
+    ui.horizontal(|ui| {
+        let label = ui.label(format!("{name}:"));
+        ComboBox::from_id_salt(("sweep-param", name))
+            .selected_text(t(axis.param.label()))
+            .show_ui(ui, |ui| {
+                for p in SweepParam::ALL {
+                    let was = axis.param;
+                    if ui.selectable_value(&mut axis.param, p, t(p.label())).changed() && was != p {
+                        *axis = default_axis(p);
+                    }
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        let from = ui.label(t("from"));
+        ui.add(value_field(&mut axis.lo)).labelled_by(from.id);
+        let to = ui.label(t("to"));
+        ui.add(value_field(&mut axis.hi)).labelled_by(to.id);
+        let scale = ui.label(t("scale"));
+        ComboBox::from_id_salt(("sweep-scale", name))
+            .selected_text(t(if axis.scale == AxisScale::Log { "log" } else { "linear" }))
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut axis.scale, AxisScale::Linear, t("linear"));
+                ui.selectable_value(&mut axis.scale, AxisScale::Log, t("log"));
+            })
+            .response
+            .labelled_by(scale.id);
+        let points = ui.label(t("points"));
+        ui.add(DragValue::new(&mut axis.n).range(2..=400)).labelled_by(points.id);
+    });
+}
+
+/// A typed number (no dragging: ranges span decades), shown with about four digits.
+fn value_field(v: &mut f64) -> DragValue<'_> {
+    DragValue::new(v).speed(0.0).range(-1e12..=1e12).custom_formatter(|x, _| style::format_value(x))
+}
+
+/// A sensible range for a parameter just chosen for an axis.
+fn default_axis(param: SweepParam) -> SweepAxis {
+    let (lo, hi, scale) = match param {
+        SweepParam::Tn => (10.0, 600.0, AxisScale::Log),
+        SweepParam::SigmaAm => (0.1, 10.0, AxisScale::Log),
+        SweepParam::Rate => (0.5, 50.0, AxisScale::Log),
+        SweepParam::Noise => (0.01, 3.0, AxisScale::Log),
+        SweepParam::TMax => (10.0, 600.0, AxisScale::Log),
+        SweepParam::Q => (1e-6, 1.0, AxisScale::Log),
+        SweepParam::NMax => (10.0, 1000.0, AxisScale::Log),
+        SweepParam::CalRate => (0.01, 1.0, AxisScale::Log),
+        SweepParam::CalNoise => (0.01, 1.0, AxisScale::Log),
+    };
+    SweepAxis { param, lo, hi, scale, n: 30 }
+}
+
+/// The axes, the metric, the estimator, the contour levels and the colour scale.
+pub(super) fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings) {
+    axis_ui(ui, "x", &mut sw.x);
+    axis_ui(ui, "y", &mut sw.y);
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label(t("Metric"));
+        ComboBox::from_id_salt("sweep-metric")
+            .selected_text(t(sw.metric.label()))
+            .width(300.0)
+            .show_ui(ui, |ui| {
+                for m in Metric::ALL {
+                    ui.selectable_value(&mut sw.metric, m, t(m.label()));
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        let est = ui.label(t("of"));
+        ui.add_enabled_ui(!sw.metric.is_comparison(), |ui| {
+            ComboBox::from_id_salt("sweep-estimator")
+                .selected_text(t(style::short(sw.estimator)))
+                .show_ui(ui, |ui| {
+                    for k in EstimatorKind::ALL {
+                        ui.selectable_value(&mut sw.estimator, k, t(k.label()));
+                    }
+                })
+                .response
+                .labelled_by(est.id)
+                .on_disabled_hover_text(t(
+                    "The comparison metrics always compare the plain and the bias-augmented Kalman filters",
+                ));
+        });
+        let lv = ui.label(fill("Contour levels ({unit})", &[("unit", &unit_text(sw.metric))]));
+        ui.add(egui::TextEdit::singleline(&mut sw.levels).desired_width(120.0))
+            .labelled_by(lv.id)
+            .on_hover_text(t("Numbers separated by commas, in the metric's unit"));
+        ui.checkbox(&mut sw.log_colour, t("Log colour scale"));
+    });
+}
+
+/// The metric's unit in the current language, or "no unit".
+pub(super) fn unit_text(m: Metric) -> &'static str {
+    match m.unit() {
+        "" => t("no unit"),
+        u => t(u),
+    }
+}
+
+/// The metric's unit in the current language, empty for a plain number.
+pub(super) fn unit_of(m: Metric) -> &'static str {
+    match m.unit() {
+        "" => "",
+        u => t(u),
+    }
+}
+
+/// An axis problem in the current language (a parameter is named by its label).
+fn axis_problem(p: &AxisProblem) -> String {
+    match p {
+        AxisProblem::Form(text) => t(text).to_owned(),
+        AxisProblem::NotFinite => t("the range must be finite numbers").to_owned(),
+        AxisProblem::Reversed { lo, hi } => fill("range {lo}..{hi}: lo must be below hi", &[("lo", lo), ("hi", hi)]),
+        AxisProblem::LogNonPositive { lo, hi } => {
+            fill("range {lo}..{hi}: a log axis needs lo > 0", &[("lo", lo), ("hi", hi)])
+        }
+        AxisProblem::Points { n, max } => fill("{n} points: must be between 2 and {max}", &[("n", n), ("max", max)]),
+        AxisProblem::TooManyCells { nx, ny, max } => {
+            fill("{nx} × {ny} points: at most {max} grid points", &[("nx", nx), ("ny", ny), ("max", max)])
+        }
+        AxisProblem::SameParam(param) => {
+            fill("sweeps {param} like x: choose two different parameters", &[("param", &t(param.label()))])
+        }
+    }
+}
+
+/// A sweep error in the current language: axis names, grid points and fields keep their
+/// code names.
+pub(super) fn sweep_error_text(e: &SweepError) -> String {
+    match e {
+        SweepError::Axis { axis, problem } => format!("{axis}: {}", axis_problem(problem)),
+        SweepError::Cell { at, error } => fill("at {at}: {error}", &[("at", at), ("error", &scenario_error(error))]),
+    }
+}

@@ -1,0 +1,12 @@
+//! The sweep view: a metric at the end of tracking over two scenario parameters, as a
+//! heatmap with a colour bar, contour lines at the user's levels, the current scenario
+//! marked, a hover readout, and a click that loads a grid point into the other views.
+
+mod colour;
+mod controls;
+mod runner;
+mod state;
+mod ui;
+
+pub use self::state::{Contour, Grid, SweepState, parse_levels, spec_of};
+pub use self::ui::ui;

@@ -1,0 +1,147 @@
+//! The tracks view's state: plot-ready series of the highlighted run, the faded Monte
+//! Carlo tracks and the error bands, rebuilt only when the results change; and the
+//! playing cursor.
+
+use egui_plot::PlotPoint;
+
+use crate::app::results::{Results, TrackEstimates};
+use crate::estimate::EstimatorKind;
+
+/// Most points of a plotted line.
+const MAX_LINE_POINTS: usize = 1500;
+
+/// Every `stride(n)`-th of `n` points keeps a line under [`MAX_LINE_POINTS`].
+fn stride(n: usize) -> usize {
+    n.div_ceil(MAX_LINE_POINTS).max(1)
+}
+
+/// One estimator on the highlighted run.
+#[derive(Clone, Debug, Default)]
+pub struct EstimateSeries {
+    /// The estimator.
+    pub kind: Option<EstimatorKind>,
+    /// `[t, Û]` (decimated), with the sample index of each point, for drawing up to the cursor.
+    pub positions: Vec<PlotPoint>,
+    /// Sample index of each point of `positions`.
+    pub samples: Vec<usize>,
+    /// Position error `Û − U` (decimated), u.
+    pub errors: Vec<PlotPoint>,
+    /// Time axis of the bands, s.
+    pub band_t: Vec<f64>,
+    /// ±1σ of the exact total covariance, u.
+    pub sd1: [Vec<f64>; 2],
+    /// ±2σ.
+    pub sd2: [Vec<f64>; 2],
+}
+
+/// Series of the tracks view.
+#[derive(Clone, Debug, Default)]
+pub struct TrackSeries {
+    /// True coordinate.
+    pub truth: Vec<PlotPoint>,
+    /// Truth + SVME.
+    pub biased: Vec<PlotPoint>,
+    /// Measurements (decimated).
+    pub measurements: Vec<PlotPoint>,
+    /// SVME alone (for the error plot).
+    pub svme: Vec<PlotPoint>,
+    /// Each enabled estimator on the highlighted run.
+    pub estimates: Vec<EstimateSeries>,
+    /// Faded Monte Carlo tracks: `(estimator, [t, Û])`.
+    pub faded: Vec<(EstimatorKind, Vec<PlotPoint>)>,
+}
+
+/// `[t, Û]` of an estimator's run (decimated), with each point's sample index.
+fn positions(t_s: &[f64], est: &TrackEstimates) -> (Vec<PlotPoint>, Vec<usize>) {
+    let step = stride(est.values.len());
+    est.values
+        .iter()
+        .enumerate()
+        .step_by(step)
+        .filter_map(|(j, v)| Some((PlotPoint::new(*t_s.get(j + 1)?, v[0]), j + 1)))
+        .unzip()
+}
+
+/// Builds the series of the results' highlighted run.
+pub fn track_series(results: &Results) -> TrackSeries {
+    let tr = &results.track;
+    let step = stride(tr.t_s.len());
+    let mut ts = TrackSeries::default();
+    for i in (0..tr.t_s.len()).step_by(step) {
+        let t = tr.t_s[i];
+        ts.truth.push(PlotPoint::new(t, tr.truth[i]));
+        ts.biased.push(PlotPoint::new(t, tr.truth[i] + tr.svme[i]));
+        ts.svme.push(PlotPoint::new(t, tr.svme[i]));
+        ts.measurements.push(PlotPoint::new(t, tr.z[i]));
+    }
+    for (est, curves) in results.estimates.iter().zip(&results.curves) {
+        let (pos, samples) = positions(&tr.t_s, est);
+        let mut e = EstimateSeries { kind: Some(est.kind), positions: pos, samples, ..EstimateSeries::default() };
+        let step = stride(curves.points.len());
+        for p in curves.points.iter().step_by(step) {
+            let sd = p.total_psin().p11.max(0.0).sqrt();
+            e.band_t.push(p.t_s);
+            e.sd1[0].push(-sd);
+            e.sd1[1].push(sd);
+            e.sd2[0].push(-2.0 * sd);
+            e.sd2[1].push(2.0 * sd);
+        }
+        let step = stride(est.values.len());
+        e.errors = est
+            .values
+            .iter()
+            .enumerate()
+            .step_by(step)
+            .filter_map(|(j, v)| Some(PlotPoint::new(*tr.t_s.get(j + 1)?, v[0] - tr.truth.get(j + 1)?)))
+            .collect();
+        ts.estimates.push(e);
+    }
+    for faded in &results.faded {
+        for est in faded {
+            ts.faded.push((est.kind, positions(&tr.t_s, est).0));
+        }
+    }
+    ts
+}
+
+/// The tracks view's state.
+#[derive(Default)]
+pub struct TracksState {
+    /// The plotted series.
+    pub series: TrackSeries,
+    /// The cursor is playing forward.
+    pub playing: bool,
+    /// Results generation the series are of.
+    built_for: Option<u64>,
+    /// Counts rebuilds: the plots refit when it changes.
+    generation: u64,
+}
+
+impl TracksState {
+    /// Rebuilds the series when the results changed (`results_generation` counts them).
+    pub fn update(&mut self, results: &Results, results_generation: u64) {
+        if self.built_for != Some(results_generation) {
+            self.series = track_series(results);
+            self.built_for = Some(results_generation);
+            self.generation += 1;
+        }
+    }
+
+    /// Counts the series built (the plots refit when it changes).
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// Moves a playing cursor by `dt_s` (the whole track in 12 s); returns the new cursor,
+    /// and stops at the end.
+    pub fn advance(&mut self, cursor_s: f64, dt_s: f64, t_end_s: f64) -> f64 {
+        if !self.playing {
+            return cursor_s;
+        }
+        let next = (cursor_s + dt_s * t_end_s / 12.0).min(t_end_s);
+        if next >= t_end_s {
+            self.playing = false;
+        }
+        next
+    }
+}

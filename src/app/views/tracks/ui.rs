@@ -1,0 +1,221 @@
+//! Draws the tracks view: the cursor controls and readout, the tracks plot and the error
+//! plot of the highlighted run (one function each).
+
+use egui::{Id, Ui};
+use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoint, PlotPoints, PlotUi, Points, VLine};
+
+use super::state::{EstimateSeries, TrackSeries, TracksState};
+use crate::app::highlight::{self, Target};
+use crate::app::i18n::{fill, t};
+use crate::app::results::Results;
+use crate::app::style;
+use crate::app::views::{Action, Changes, ViewCtx};
+use crate::estimate::EstimatorKind;
+
+/// Draws the view (the app moves a playing cursor in its update step, before drawing).
+pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &TracksState, out: &mut Changes) {
+    let res = cx.results;
+    let n = res.track.t_s.len();
+    let t_end = res.track.t_s.last().copied().unwrap_or(0.0);
+    cursor_ui(ui, state.playing, t_end, out);
+    // Sample at or before the cursor (estimates exist from sample 1); the cursor itself is
+    // kept as set (a cursor past a shortened track reads at its end).
+    let cursor_s = cx.settings.cursor_s.clamp(0.0, t_end);
+    let k = ((cursor_s * res.scenario.rate_hz + 1e-9).floor() as usize).clamp(1, n.saturating_sub(1).max(1));
+    readout_ui(ui, res, k);
+    let at = AtCursor {
+        res,
+        ser: &state.series,
+        k,
+        t_k: res.scenario.t_s(k),
+        fit: style::Fit::of(state.generation(), cx.reset),
+        link: Id::unique("track-time-axis"),
+    };
+    let h_top = (ui.available_height() * 0.55).max(150.0);
+    tracks_plot(ui, &at, h_top);
+    ui.label(
+        egui::RichText::new(t(
+            "Position error of this run (estimate − truth), with ±1σ and ±2σ bands of the exact total covariance",
+        ))
+        .strong(),
+    );
+    ui.weak(t("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator."));
+    let rect = errors_plot(ui, &at);
+    highlight::outline(ui, cx.highlight, Target::TrackErrors, rect);
+}
+
+/// What both plots draw: the results and series, the cursor's sample `k` at `t_k` s, how
+/// the plots fit, and the time axis they share.
+struct AtCursor<'a> {
+    res: &'a Results,
+    ser: &'a TrackSeries,
+    k: usize,
+    t_k: f64,
+    fit: style::Fit,
+    link: Id,
+}
+
+/// Play / Pause and the time cursor.
+fn cursor_ui(ui: &mut Ui, playing: bool, t_end: f64, out: &mut Changes) {
+    ui.horizontal(|ui| {
+        let label = if playing { t("■ Pause") } else { t("▶ Play") };
+        if ui
+            .button(label)
+            .on_hover_text(t("Watch the filters track, sample by sample (whole track in 12 s)"))
+            .clicked()
+        {
+            if !playing && out.settings.cursor_s >= t_end {
+                out.settings.cursor_s = 0.0;
+            }
+            out.push(Action::TogglePlayback);
+        }
+        ui.add(egui::Slider::new(&mut out.settings.cursor_s, 0.0..=t_end.max(1e-9)).text(t("Time cursor (s)")))
+            .on_hover_text(t("Drag to move through the track"));
+    });
+}
+
+/// Truth, measurements, truth + SVME, the estimates up to the cursor.
+fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
+    let AtCursor { res, ser, k, t_k, fit, link } = *at;
+    let plot = style::linear_grids(Plot::new("tracks"))
+        .height(h)
+        .legend(legend())
+        .link_axis(link, [true, false])
+        .x_axis_label(t("time t (s)"))
+        .y_axis_label(t("coordinate U (u)"))
+        .label_formatter(hover);
+    let plot = fit.apply(ui, "tracks", plot);
+    let dark = ui.visuals().dark_mode;
+    plot.show(ui, |pu| {
+        for (kind, pts) in &ser.faded {
+            let col = style::colour(*kind).gamma_multiply(0.15);
+            pu.line(
+                Line::new(t("other Monte Carlo runs"), PlotPoints::Borrowed(pts))
+                    .color(col)
+                    .width(1.0)
+                    .allow_hover(false),
+            );
+        }
+        pu.add(
+            Points::new(t("measurements z"), PlotPoints::Borrowed(&ser.measurements))
+                .color(style::MEASUREMENT)
+                .radius(1.2),
+        );
+        pu.line(Line::new(t("truth U(t)"), PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
+        pu.line(
+            Line::new(t("truth + SVME"), PlotPoints::Borrowed(&ser.biased))
+                .color(style::SVME)
+                .width(2.0)
+                .style(LineStyle::dashed_loose()),
+        );
+        for (est, e) in res.estimates.iter().zip(&ser.estimates) {
+            estimate_line(pu, est.kind, est.values.get(k - 1).copied(), e, k, t_k);
+        }
+        pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
+    });
+}
+
+/// One estimator in the tracks plot: the fixed sample as its line fitted over `[0, t_k]`,
+/// a recursive one as its estimates up to sample `k`.
+fn estimate_line(
+    pu: &mut PlotUi<'_>,
+    kind: EstimatorKind,
+    at_k: Option<[f64; 2]>,
+    e: &EstimateSeries,
+    k: usize,
+    t_k: f64,
+) {
+    let col = style::colour(kind);
+    let name = t(style::short(kind));
+    let Some([u, v]) = at_k else { return };
+    if kind == EstimatorKind::FixedSample {
+        pu.line(Line::new(name, PlotPoints::from(vec![[0.0, u - v * t_k], [t_k, u]])).color(col).width(2.5));
+    } else {
+        let upto = e.samples.partition_point(|&j| j <= k);
+        let mut pts: Vec<PlotPoint> = e.positions[..upto].to_vec();
+        // The decimated line ends exactly at the cursor.
+        if e.samples.get(upto.wrapping_sub(1)) != Some(&k) {
+            pts.push(PlotPoint::new(t_k, u));
+        }
+        pu.line(Line::new(name, PlotPoints::Owned(pts)).color(col).width(2.0));
+    }
+}
+
+/// The highlighted run's position errors with the exact ±1σ, ±2σ bands; returns the
+/// plot's rect (for the tour's outline).
+fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>) -> egui::Rect {
+    let AtCursor { ser, t_k, fit, link, .. } = *at;
+    let plot = style::linear_grids(Plot::new("track-errors"))
+        .legend(legend())
+        .link_axis(link, [true, false])
+        .x_axis_label(t("time t (s)"))
+        .y_axis_label(t("position error (u)"))
+        .label_formatter(hover);
+    let plot = fit.apply(ui, "track-errors", plot);
+    let dark = ui.visuals().dark_mode;
+    let shown = plot.show(ui, |pu| {
+        pu.line(
+            Line::new(t("SVME ΔU(t)"), PlotPoints::Borrowed(&ser.svme))
+                .color(style::SVME)
+                .style(LineStyle::dashed_loose()),
+        );
+        for e in &ser.estimates {
+            let Some(kind) = e.kind else { continue };
+            let col = style::colour(kind);
+            let name = t(style::short(kind));
+            pu.line(Line::new(name, PlotPoints::Borrowed(&e.errors)).color(col).width(1.5));
+            // Every item of an estimator shares its name, so one legend entry toggles them all
+            // (the line first: the legend takes its colour from the first item).
+            pu.add(FilledArea::new(name, &e.band_t, &e.sd2[0], &e.sd2[1]).fill_color(col.gamma_multiply(0.06)));
+            pu.add(FilledArea::new(name, &e.band_t, &e.sd1[0], &e.sd1[1]).fill_color(col.gamma_multiply(0.12)));
+        }
+        pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
+    });
+    shown.response.rect
+}
+
+/// The values of every estimator at sample `k`.
+fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
+    let s = &res.scenario;
+    let truth = res.track.truth.get(k).copied().unwrap_or(0.0);
+    egui::Grid::new("readout").striped(true).show(ui, |ui| {
+        ui.strong(fill("at t = {t} s", &[("t", &format!("{:.3}", s.t_s(k)))]));
+        ui.strong(t("Û (u)"));
+        ui.strong(t("error (u)"));
+        ui.strong(t("±1σ exact (u)"));
+        ui.strong(t("U̇̂ (u/s)"));
+        ui.strong(t("error (u/s)"));
+        ui.end_row();
+        ui.label(t("truth"));
+        ui.label(format!("{truth:.4}"));
+        ui.label("");
+        ui.label("");
+        ui.label(format!("{:.4}", s.u_dot));
+        ui.end_row();
+        for (est, curves) in res.estimates.iter().zip(&res.curves) {
+            let Some(&[u, v]) = est.values.get(k - 1) else { continue };
+            let sd = curves.points.get(k - 1).map_or(0.0, |p| p.total_psin().p11.max(0.0).sqrt());
+            ui.colored_label(style::colour(est.kind), t(style::short(est.kind)));
+            ui.label(format!("{u:.4}"));
+            ui.label(format!("{:+.4}", u - truth));
+            ui.label(format!("{sd:.4}"));
+            ui.label(format!("{v:.5}"));
+            ui.label(format!("{:+.5}", v - s.u_dot));
+            ui.end_row();
+        }
+    });
+}
+
+/// The hover readout of both plots (both in u against time).
+fn hover(h: &egui_plot::HoverPosition<'_>) -> Option<String> {
+    let (name, p) = style::hovered(h);
+    Some(fill(
+        "{name}\nt = {t} s\n{y} u",
+        &[("name", &name), ("t", &format!("{:.3}", p.x)), ("y", &format!("{:.4}", p.y))],
+    ))
+}
+
+/// The legend of both plots.
+fn legend() -> Legend {
+    style::legend(egui_plot::Corner::LeftTop)
+}
