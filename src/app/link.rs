@@ -5,7 +5,7 @@
 //! Every key is optional (missing ones take the defaults); a bad one is reported by name.
 
 use super::i18n::{Lang, fill, scenario_error};
-use super::settings::{Settings, View};
+use super::settings::{PlotKey, Settings, Theme, View};
 use crate::estimate::{EstimatorKind, EstimatorSet};
 use crate::model::ranges::{self, quote};
 use crate::model::{Calibration, SvmeModel};
@@ -44,7 +44,17 @@ pub fn to_fragment(st: &Settings) -> String {
     if let Some(c) = e.calibration {
         f.push_str(&format!("&cal={},{}", c.rate_hz, c.sigma));
     }
+    f.push_str(&format!("&plot={}", st.plot.code()));
+    if st.theme != Theme::System {
+        f.push_str(&format!("&theme={}", st.theme.code()));
+    }
     f
+}
+
+/// Whether a fragment asks for an embed (`#embed&plot=velocity&…`): only that plot, with
+/// its legend and a link to the app.
+pub fn is_embed(fragment: &str) -> bool {
+    fragment.trim_start_matches('#').split('&').any(|k| k == "embed")
 }
 
 fn num(key: &str, v: &str) -> Result<f64, String> {
@@ -130,6 +140,17 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                 }
             }
             "norm" => st.normalised = value == "1",
+            "plot" => {
+                st.plot = PlotKey::from_code(value).ok_or_else(|| {
+                    let all: Vec<&str> = PlotKey::ALL.iter().map(|p| p.code()).collect();
+                    fill("plot = '{value}': one of {all}", &[("value", &quote(value)), ("all", &all.join(", "))])
+                })?
+            }
+            "theme" => {
+                st.theme = Theme::from_code(value)
+                    .ok_or_else(|| fill("theme = '{value}': light, dark or system", &[("value", &quote(value))]))?
+            }
+            "embed" => {}
             "lang" => {
                 st.lang = Lang::from_code(value)
                     .ok_or_else(|| fill("lang = '{value}': en or uk", &[("value", &quote(value))]))?
@@ -163,6 +184,8 @@ mod tests {
         st.view = View::Tracks;
         st.normalised = true;
         st.lang = Lang::Uk;
+        st.theme = Theme::Light;
+        st.plot = PlotKey::Nees;
         st.enabled = EstimatorSet::of(&[EstimatorKind::Recursive, EstimatorKind::Kalman, EstimatorKind::Augmented]);
         let back = from_fragment(&to_fragment(&st)).expect("round trip");
         assert_eq!(back.scenario, st.scenario);
@@ -170,6 +193,8 @@ mod tests {
         assert_eq!(back.view, st.view);
         assert!(back.normalised);
         assert_eq!(back.lang, Lang::Uk);
+        assert_eq!((back.theme, back.plot), (Theme::Light, PlotKey::Nees));
+        assert!(is_embed("#embed&plot=velocity") && !is_embed("#v1&plot=velocity") && !is_embed("#embedded"));
     }
 
     #[test]

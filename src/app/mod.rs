@@ -15,6 +15,7 @@ mod files;
 pub mod fonts;
 pub mod highlight;
 pub mod i18n;
+pub mod layout;
 pub mod link;
 mod mc;
 pub mod messages;
@@ -83,6 +84,16 @@ pub struct SvmeApp {
     published: Option<Settings>,
     /// The page was opened with `#bench`: keep the benchmark title.
     bench_mode: bool,
+    /// Normal, presentation or embed.
+    pub mode: layout::Mode,
+    /// The controls' drawer is open (narrow windows, presentation).
+    pub drawer_open: bool,
+    /// The UI scale before the presentation mode set its own.
+    zoom_before: Option<f32>,
+    /// The preset applied last (the presentation's arrow keys step from it).
+    last_preset: Option<usize>,
+    /// This frame's layout.
+    layout: layout::Layout,
 }
 
 impl SvmeApp {
@@ -111,6 +122,11 @@ impl SvmeApp {
             inbox: Default::default(),
             published: None,
             bench_mode: false,
+            mode: layout::Mode::Normal,
+            drawer_open: false,
+            zoom_before: None,
+            last_preset: None,
+            layout: layout::Layout::default(),
         };
         app.recompute_if_needed();
         app
@@ -159,6 +175,7 @@ impl SvmeApp {
             results: &self.results,
             reset: std::mem::take(&mut self.reset_view),
             highlight: self.tour.target(),
+            layout: self.layout,
         };
         self.draw(ui, &cx, &mut changes);
         if self.apply(changes, ui.ctx()) {
@@ -168,13 +185,18 @@ impl SvmeApp {
         self.frame_ms = now.elapsed().as_secs_f64() * 1e3;
     }
 
+    /// This frame's layout (the window's size in points and the mode).
+    pub fn layout(&self) -> layout::Layout {
+        self.layout
+    }
+
     /// Keeps the page's URL fragment and title in step with the settings (browser only).
     fn publish(&mut self) {
         if self.bench_mode || self.published.as_ref() == Some(&self.settings) {
             return;
         }
         #[cfg(target_arch = "wasm32")]
-        web::publish(&self.settings);
+        web::publish(&self.settings, self.mode == layout::Mode::Embed);
         self.published = Some(self.settings.clone());
     }
 }

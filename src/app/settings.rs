@@ -34,6 +34,147 @@ pub enum PaperPage {
     Stability,
 }
 
+/// The colour theme.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Theme {
+    /// Follow the system (the desktop default).
+    #[default]
+    System,
+    /// Dark text on a light background: a lit lecture hall, print.
+    Light,
+    /// Light text on a dark background.
+    Dark,
+}
+
+impl Theme {
+    /// Every theme, in menu order.
+    pub const ALL: [Self; 3] = [Self::System, Self::Light, Self::Dark];
+
+    /// The link's name (`theme=light`).
+    pub fn code(self) -> &'static str {
+        match self {
+            Self::System => "system",
+            Self::Light => "light",
+            Self::Dark => "dark",
+        }
+    }
+
+    /// The theme of a link's name.
+    pub fn from_code(code: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|t| t.code() == code)
+    }
+
+    /// Its name in English (drawn through `t`).
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::System => "System theme",
+            Self::Light => "Light theme",
+            Self::Dark => "Dark theme",
+        }
+    }
+}
+
+/// One plot of a view: what a narrow window, the presentation mode and an embed show
+/// alone, and the `plot=` of an embed link.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PlotKey {
+    /// Tracks view: truth, measurements, estimates.
+    Tracks,
+    /// Tracks view: the errors of the highlighted run.
+    TrackErrors,
+    /// Error view: current position error.
+    #[default]
+    Position,
+    /// Error view: velocity error.
+    Velocity,
+    /// Error view: position error at epoch 0.
+    Position0,
+    /// Error view: the cross term.
+    Cross,
+    /// Error view: mean NEES.
+    Nees,
+    /// The sweep map.
+    Sweep,
+    /// Plan view: the overview in km.
+    Plan,
+    /// Plan view: the zoom around the cursor in m.
+    PlanZoom,
+    /// Paper view: Fig. 3.
+    Fig3,
+}
+
+impl PlotKey {
+    /// Every plot.
+    pub const ALL: [Self; 11] = [
+        Self::Tracks,
+        Self::TrackErrors,
+        Self::Position,
+        Self::Velocity,
+        Self::Position0,
+        Self::Cross,
+        Self::Nees,
+        Self::Sweep,
+        Self::Plan,
+        Self::PlanZoom,
+        Self::Fig3,
+    ];
+
+    /// The link's name (`plot=velocity`).
+    pub fn code(self) -> &'static str {
+        match self {
+            Self::Tracks => "tracks",
+            Self::TrackErrors => "track-errors",
+            Self::Position => "position",
+            Self::Velocity => "velocity",
+            Self::Position0 => "position0",
+            Self::Cross => "cross",
+            Self::Nees => "nees",
+            Self::Sweep => "sweep",
+            Self::Plan => "plan",
+            Self::PlanZoom => "plan-zoom",
+            Self::Fig3 => "fig3",
+        }
+    }
+
+    /// The plot of a link's name.
+    pub fn from_code(code: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.code() == code)
+    }
+
+    /// The view the plot is in.
+    pub fn view(self) -> View {
+        match self {
+            Self::Tracks | Self::TrackErrors => View::Tracks,
+            Self::Position | Self::Velocity | Self::Position0 | Self::Cross | Self::Nees => View::Errors,
+            Self::Sweep => View::Sweep,
+            Self::Plan | Self::PlanZoom => View::Plan,
+            Self::Fig3 => View::Paper,
+        }
+    }
+
+    /// The plots of a view, in the order of its selector.
+    pub fn of_view(view: View) -> Vec<Self> {
+        Self::ALL.into_iter().filter(|p| p.view() == view).collect()
+    }
+
+    /// Its short name in English (drawn through `t`).
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Tracks => "Tracks",
+            Self::TrackErrors => "Errors of this run",
+            Self::Position => "Position now",
+            Self::Velocity => "Velocity",
+            Self::Position0 => "Position at epoch 0",
+            Self::Cross => "Cross term",
+            Self::Nees => "NEES",
+            Self::Sweep => "Map",
+            Self::Plan => "Overview (km)",
+            Self::PlanZoom => "Zoom (m)",
+            Self::Fig3 => "Fig. 3",
+        }
+    }
+}
+
 /// Which view fills the central area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum View {
@@ -146,6 +287,13 @@ pub struct Settings {
     pub lang: Lang,
     /// The page of the Paper view.
     pub paper_page: PaperPage,
+    /// The colour theme.
+    pub theme: Theme,
+    /// The plot shown alone (narrow window, presentation, embed), per view: the view's
+    /// first plot when this one is of another view.
+    pub plot: PlotKey,
+    /// The UI scale of the presentation mode (1 … 2): fonts, lines and legends for the back row.
+    pub present_scale: f32,
 }
 
 impl Default for Settings {
@@ -169,6 +317,9 @@ impl Default for Settings {
             radar: RadarSettings::default(),
             lang: Lang::En,
             paper_page: PaperPage::Equations,
+            theme: Theme::System,
+            plot: PlotKey::Position,
+            present_scale: 1.5,
         }
     }
 }
@@ -183,12 +334,22 @@ pub struct Preferences {
     pub export_dir: String,
     /// The scenario file.
     pub scenario_file: String,
+    /// The colour theme.
+    pub theme: Theme,
+    /// The presentation's UI scale.
+    pub present_scale: f32,
 }
 
 impl Settings {
     /// The user's preferences in these settings.
     pub fn preferences(&self) -> Preferences {
-        Preferences { lang: self.lang, export_dir: self.export_dir.clone(), scenario_file: self.scenario_file.clone() }
+        Preferences {
+            lang: self.lang,
+            export_dir: self.export_dir.clone(),
+            scenario_file: self.scenario_file.clone(),
+            theme: self.theme,
+            present_scale: self.present_scale,
+        }
     }
 
     /// Puts preferences back after the settings were rebuilt.
@@ -196,6 +357,17 @@ impl Settings {
         self.lang = p.lang;
         self.export_dir = p.export_dir;
         self.scenario_file = p.scenario_file;
+        self.theme = p.theme;
+        self.present_scale = p.present_scale;
+    }
+
+    /// The plot shown alone in the current view.
+    pub fn single_plot(&self) -> PlotKey {
+        if self.plot.view() == self.view {
+            self.plot
+        } else {
+            PlotKey::of_view(self.view).first().copied().unwrap_or_default()
+        }
     }
 
     /// The enabled estimators, in display order.
@@ -215,6 +387,13 @@ impl Settings {
         self.scenario.validate()?;
         ranges::MC_RUNS.check(self.mc_runs as f64)?;
         ranges::HIGHLIGHTED_RUN.check(self.highlighted_run as f64)?;
+        if !(self.present_scale.is_finite() && (1.0..=2.0).contains(&self.present_scale)) {
+            return Err(ScenarioError {
+                field: "present_scale",
+                value: ranges::short_number(f64::from(self.present_scale)),
+                range: "must be between 1 and 2",
+            });
+        }
         if !(self.cursor_s.is_finite() && self.cursor_s >= 0.0) {
             return Err(ScenarioError {
                 field: "cursor_s",

@@ -3,25 +3,57 @@
 
 use super::controls;
 use super::i18n::{self, fill, t};
+use super::layout::Mode;
 use super::results::{self, McStatus};
-use super::settings::View;
+use super::settings::{Theme, View};
 use super::views::{self, Action, Changes, ViewCtx};
 use super::{SvmeApp, files};
 
 impl SvmeApp {
-    /// The drawing: panels and the current view.
+    /// The drawing: panels and the current view, as the layout has them.
     pub(super) fn draw(&self, ui: &mut egui::Ui, cx: &ViewCtx<'_>, out: &mut Changes) {
+        let layout = cx.layout;
+        if layout.mode == Mode::Embed {
+            egui::CentralPanel::default().show(ui, |ui| {
+                egui::Panel::bottom("embed-link").show_separator_line(false).show(ui, embed_link_ui);
+                self.view_ui(ui, cx, out);
+            });
+            return;
+        }
         self.tour.window_ui(ui.ctx(), out);
-        egui::Panel::top("top").show(ui, |ui| top_bar_ui(ui, out));
+        match layout.mode {
+            Mode::Presentation => {
+                egui::Panel::left("strip")
+                    .exact_size(46.0)
+                    .resizable(false)
+                    .show(ui, |ui| strip_ui(ui, cx, self.drawer_open, out));
+            }
+            _ => {
+                egui::Panel::top("top").show(ui, |ui| top_bar_ui(ui, layout.drawer, self.drawer_open, out));
+            }
+        }
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui, out));
-        egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| {
+        let controls = |ui: &mut egui::Ui, out: &mut Changes| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 controls::controls_ui(ui, out);
                 ui.separator();
                 files::files_ui(ui, out);
             });
+        };
+        if !layout.drawer {
+            egui::Panel::left("controls").resizable(true).default_size(330.0).show(ui, |ui| controls(ui, out));
+        }
+        egui::CentralPanel::default().show(ui, |ui| {
+            if layout.drawer && self.drawer_open {
+                // The drawer takes the view's place: a phone has no room for both.
+                if ui.button(t("× Close the controls")).clicked() {
+                    out.push(Action::ToggleDrawer);
+                }
+                controls(ui, out);
+            } else {
+                self.view_ui(ui, cx, out);
+            }
         });
-        egui::CentralPanel::default().show(ui, |ui| self.view_ui(ui, cx, out));
     }
 
     /// The central view.
@@ -104,58 +136,149 @@ impl SvmeApp {
     }
 }
 
-/// The view tabs, Reset view, the tour, the link (browser), the language, the sign convention.
-fn top_bar_ui(ui: &mut egui::Ui, out: &mut Changes) {
-    ui.horizontal_wrapped(|ui| {
-        ui.heading("SVME Lab");
-        ui.separator();
-        let tabs = [
-            (View::Tracks, "Tracks", "Truth, measurements and estimates over time"),
-            (View::Errors, "Error components", "SVME, noise and total errors over tracking time"),
-            (View::Sweep, "Sweep", "A metric at the end of tracking over two parameters: heatmap and contours"),
-            (View::Plan, "Radar plan", "Range and azimuth channels of a radar: tracks and error ellipses in the plane"),
-            (
-                View::Paper,
-                "Paper",
-                "The paper's equations as printed and as corrected, its Fig. 3 and conclusion computed live",
-            ),
-        ];
-        for (view, name, hint) in tabs {
-            ui.selectable_value(&mut out.settings.view, view, t(name)).on_hover_text(t(hint));
-        }
-        ui.separator();
-        if ui
-            .button(t("⟲ Reset view"))
-            .on_hover_text(t("Fit every plot to its data (or double-click a plot)"))
-            .clicked()
-        {
-            out.push(Action::ResetView);
-        }
-        if ui
-            .button(t("Guided tour"))
-            .on_hover_text(t("Eight steps through the paper's points, each setting up a scenario"))
-            .clicked()
-        {
-            out.push(Action::Tour(Some(0)));
-        }
+/// The small "open in SVME Lab" line under an embedded plot.
+fn embed_link_ui(ui: &mut egui::Ui) {
+    ui.horizontal(|ui| {
         #[cfg(target_arch = "wasm32")]
-        if ui.button(t("Copy link")).on_hover_text(t("A link that opens exactly this scenario")).clicked() {
-            ui.ctx().copy_text(super::web::href());
-            out.push(Action::Notify(super::messages::Message::new("Link copied", vec![])));
+        ui.hyperlink_to(t("open in SVME Lab ↗"), super::web::app_href());
+        #[cfg(not(target_arch = "wasm32"))]
+        ui.weak(t("SVME Lab"));
+        ui.weak(t("error = estimate − truth"));
+    });
+}
+
+/// The presentation's slim strip: controls (a drawer), previous/next, the UI scale, leave.
+fn strip_ui(ui: &mut egui::Ui, cx: &ViewCtx<'_>, drawer_open: bool, out: &mut Changes) {
+    ui.vertical_centered(|ui| {
+        if ui.selectable_label(drawer_open, "☰").on_hover_text(t("Controls")).clicked() {
+            out.push(Action::ToggleDrawer);
         }
         ui.separator();
-        egui::ComboBox::from_id_salt("language")
-            .selected_text(out.settings.lang.native_name())
-            .show_ui(ui, |ui| {
-                for lang in i18n::Lang::ALL {
-                    ui.selectable_value(&mut out.settings.lang, lang, lang.native_name());
-                }
-            })
-            .response
-            .on_hover_text(t("Interface language"));
+        let tabs = [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper];
+        for (view, icon) in tabs.into_iter().zip(["T", "E", "S", "R", "P"]) {
+            let name = t(super::update::view_name(view));
+            ui.selectable_value(&mut out.settings.view, view, icon).on_hover_text(name);
+        }
         ui.separator();
+        let hint = t("Previous / next step of the tour (or preset): ← →");
+        if ui.button("◀").on_hover_text(hint).clicked() {
+            out.push(Action::StepBy(-1));
+        }
+        if ui.button("▶").on_hover_text(hint).clicked() {
+            out.push(Action::StepBy(1));
+        }
+        ui.separator();
+        let scale = cx.settings.present_scale;
+        if ui.add_enabled(scale < 2.0, egui::Button::new("A+")).on_hover_text(t("Larger text and lines")).clicked() {
+            out.push(Action::PresentScale(scale + 0.25));
+        }
+        ui.label(format!("{scale:.2}×"));
+        if ui.add_enabled(scale > 1.0, egui::Button::new("A−")).on_hover_text(t("Smaller text and lines")).clicked() {
+            out.push(Action::PresentScale(scale - 0.25));
+        }
+        ui.separator();
+        if ui.button("×").on_hover_text(t("Leave the presentation (Esc)")).clicked() {
+            out.push(Action::Present(false));
+        }
+    });
+}
+
+/// The view tabs, Reset view, the tour, the presentation, the link (browser), the theme,
+/// the language, the sign convention. A narrow window folds the tabs into a menu and
+/// opens the controls from a button.
+fn top_bar_ui(ui: &mut egui::Ui, drawer: bool, drawer_open: bool, out: &mut Changes) {
+    ui.horizontal_wrapped(|ui| {
+        if drawer {
+            if ui.selectable_label(drawer_open, t("☰ Controls")).clicked() {
+                out.push(Action::ToggleDrawer);
+            }
+        } else {
+            ui.heading("SVME Lab");
+        }
+        ui.separator();
+        if drawer {
+            let label = ui.label(t("View"));
+            egui::ComboBox::from_id_salt("view-menu")
+                .selected_text(t(super::update::view_name(out.settings.view)))
+                .show_ui(ui, |ui| view_tabs(ui, out))
+                .response
+                .labelled_by(label.id);
+        } else {
+            view_tabs(ui, out);
+        }
+        ui.separator();
+        bar_buttons(ui, out);
+        ui.separator();
+        preferences_ui(ui, out);
         ui.label(t("error = estimate − truth")).on_hover_text(t(
             "Sign convention of every error, curve and CSV column; u is the unit of the coordinate (m, mrad, …)",
         ));
     });
+}
+
+/// Reset view, the guided tour, the presentation, the link (browser).
+fn bar_buttons(ui: &mut egui::Ui, out: &mut Changes) {
+    if ui.button(t("⟲ Reset view")).on_hover_text(t("Fit every plot to its data (or double-click a plot)")).clicked()
+    {
+        out.push(Action::ResetView);
+    }
+    if ui
+        .button(t("Guided tour"))
+        .on_hover_text(t("Eight steps through the paper's points, each setting up a scenario"))
+        .clicked()
+    {
+        out.push(Action::Tour(Some(0)));
+    }
+    if ui
+        .button(t("▣ Present"))
+        .on_hover_text(t("One plot fills the window, large text for the back row (F5 or P; Esc leaves)"))
+        .clicked()
+    {
+        out.push(Action::Present(true));
+    }
+    #[cfg(target_arch = "wasm32")]
+    if ui.button(t("Copy link")).on_hover_text(t("A link that opens exactly this scenario")).clicked() {
+        ui.ctx().copy_text(super::web::href());
+        out.push(Action::Notify(super::messages::Message::new("Link copied", vec![])));
+    }
+}
+
+/// The theme and the interface language.
+fn preferences_ui(ui: &mut egui::Ui, out: &mut Changes) {
+    egui::ComboBox::from_id_salt("theme")
+        .selected_text(t(out.settings.theme.label()))
+        .show_ui(ui, |ui| {
+            for theme in Theme::ALL {
+                ui.selectable_value(&mut out.settings.theme, theme, t(theme.label()));
+            }
+        })
+        .response
+        .on_hover_text(t("Light for a lit room or print, dark for a dim one, or as the system says"));
+    egui::ComboBox::from_id_salt("language")
+        .selected_text(out.settings.lang.native_name())
+        .show_ui(ui, |ui| {
+            for lang in i18n::Lang::ALL {
+                ui.selectable_value(&mut out.settings.lang, lang, lang.native_name());
+            }
+        })
+        .response
+        .on_hover_text(t("Interface language"));
+}
+
+/// The five view tabs.
+fn view_tabs(ui: &mut egui::Ui, out: &mut Changes) {
+    let tabs = [
+        (View::Tracks, "Tracks", "Truth, measurements and estimates over time"),
+        (View::Errors, "Error components", "SVME, noise and total errors over tracking time"),
+        (View::Sweep, "Sweep", "A metric at the end of tracking over two parameters: heatmap and contours"),
+        (View::Plan, "Radar plan", "Range and azimuth channels of a radar: tracks and error ellipses in the plane"),
+        (
+            View::Paper,
+            "Paper",
+            "The paper's equations as printed and as corrected, its Fig. 3 and conclusion computed live",
+        ),
+    ];
+    for (view, name, hint) in tabs {
+        ui.selectable_value(&mut out.settings.view, view, t(name)).on_hover_text(t(hint));
+    }
 }

@@ -4,16 +4,41 @@ use egui::Color32;
 
 use crate::estimate::EstimatorKind;
 
-/// The colour of an estimator, the same in every view.
+/// The colour of an estimator, the same in every view: the Okabe–Ito palette, told apart
+/// by colour-blind viewers and readable on a light and a dark background (its yellow, too
+/// pale on white, is left out). Each estimator also has its own marker ([`marker`]), so a
+/// grey-scale print tells them apart.
 pub fn colour(kind: EstimatorKind) -> Color32 {
     match kind {
-        EstimatorKind::FixedSample => Color32::from_rgb(0x1f, 0x77, 0xb4),
-        EstimatorKind::Recursive => Color32::from_rgb(0xff, 0x7f, 0x0e),
-        EstimatorKind::MemoryLimited => Color32::from_rgb(0x2c, 0xa0, 0x2c),
-        EstimatorKind::Kalman => Color32::from_rgb(0xd6, 0x27, 0x28),
-        EstimatorKind::Augmented => Color32::from_rgb(0x94, 0x67, 0xbd),
-        EstimatorKind::Consider => Color32::from_rgb(0x8c, 0x56, 0x4b),
+        EstimatorKind::FixedSample => Color32::from_rgb(0x00, 0x72, 0xb2),
+        EstimatorKind::Recursive => Color32::from_rgb(0xe6, 0x9f, 0x00),
+        EstimatorKind::MemoryLimited => Color32::from_rgb(0x00, 0x9e, 0x73),
+        EstimatorKind::Kalman => Color32::from_rgb(0xd5, 0x5e, 0x00),
+        EstimatorKind::Augmented => Color32::from_rgb(0xcc, 0x79, 0xa7),
+        EstimatorKind::Consider => Color32::from_rgb(0x56, 0xb4, 0xe9),
     }
+}
+
+/// The marker of an estimator, drawn along its lines every few points (circles mark
+/// coinciding curves, diamonds the Monte Carlo: neither is an estimator's own).
+pub fn marker(kind: EstimatorKind) -> egui_plot::MarkerShape {
+    use egui_plot::MarkerShape as M;
+    match kind {
+        EstimatorKind::FixedSample => M::Square,
+        EstimatorKind::Recursive => M::Up,
+        EstimatorKind::MemoryLimited => M::Down,
+        EstimatorKind::Kalman => M::Plus,
+        EstimatorKind::Augmented => M::Asterisk,
+        EstimatorKind::Consider => M::Cross,
+    }
+}
+
+/// About a dozen points of an estimator's line, where its markers go.
+pub fn marker_points(kind: EstimatorKind, points: &[egui_plot::PlotPoint]) -> Vec<[f64; 2]> {
+    let every = (points.len() / 12).max(1);
+    // Each estimator starts at its own offset: markers of nearby curves do not overlap.
+    let i = EstimatorKind::ALL.iter().position(|&k| k == kind).unwrap_or(0);
+    points.iter().skip(every * (i + 1) / 7).step_by(every).map(|p| [p.x, p.y]).collect()
 }
 
 /// Short legend name of an estimator, in English (the key of its translation: draw it through
@@ -34,8 +59,11 @@ pub fn ink(dark: bool) -> Color32 {
     if dark { Color32::from_gray(230) } else { Color32::from_gray(20) }
 }
 
-/// Colour of the SVME itself.
-pub const SVME: Color32 = Color32::from_rgb(0xe3, 0x77, 0xc2);
+/// Colour of the SVME itself (drawn dashed): Okabe–Ito's yellow on a dark background, a
+/// darker olive of it on a light one (4:1 contrast on white).
+pub fn svme_colour(dark: bool) -> Color32 {
+    if dark { Color32::from_rgb(0xf0, 0xe4, 0x42) } else { Color32::from_rgb(0x8f, 0x7e, 0x00) }
+}
 /// Colour of measurement points.
 pub const MEASUREMENT: Color32 = Color32::from_rgb(0x7f, 0x7f, 0x7f);
 
@@ -259,5 +287,50 @@ pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: 
         egui_plot::LineStyle::Dotted { spacing } => {
             ui.painter().extend(egui::Shape::dotted_line(&[a, b], colour, spacing.max(3.0), 1.2));
         }
+    }
+}
+
+/// Paints a plot marker of `radius` at `c` (the legend's sample of a series' marker).
+pub fn paint_marker(
+    painter: &egui::Painter,
+    c: egui::Pos2,
+    shape: egui_plot::MarkerShape,
+    radius: f32,
+    colour: Color32,
+) {
+    use egui::pos2;
+    use egui_plot::MarkerShape as M;
+    let r = radius;
+    let stroke = egui::Stroke::new(1.5, colour);
+    let segments: &[[[f32; 2]; 2]] = match shape {
+        M::Plus => &[[[-1.0, 0.0], [1.0, 0.0]], [[0.0, -1.0], [0.0, 1.0]]],
+        M::Cross => &[[[-0.8, -0.8], [0.8, 0.8]], [[-0.8, 0.8], [0.8, -0.8]]],
+        M::Asterisk => &[[[-1.0, 0.0], [1.0, 0.0]], [[-0.5, -0.87], [0.5, 0.87]], [[-0.5, 0.87], [0.5, -0.87]]],
+        _ => &[],
+    };
+    for [a, b] in segments {
+        painter.line_segment([pos2(c.x + a[0] * r, c.y + a[1] * r), pos2(c.x + b[0] * r, c.y + b[1] * r)], stroke);
+    }
+    let polygon = |pts: &[[f32; 2]]| {
+        let pts = pts.iter().map(|p| pos2(c.x + p[0] * r, c.y + p[1] * r)).collect();
+        egui::Shape::convex_polygon(pts, colour, egui::Stroke::NONE)
+    };
+    match shape {
+        M::Square => {
+            painter.add(polygon(&[[-0.8, -0.8], [0.8, -0.8], [0.8, 0.8], [-0.8, 0.8]]));
+        }
+        M::Up => {
+            painter.add(polygon(&[[0.0, -1.0], [0.87, 0.5], [-0.87, 0.5]]));
+        }
+        M::Down => {
+            painter.add(polygon(&[[0.0, 1.0], [-0.87, -0.5], [0.87, -0.5]]));
+        }
+        M::Diamond => {
+            painter.add(polygon(&[[0.0, -1.0], [1.0, 0.0], [0.0, 1.0], [-1.0, 0.0]]));
+        }
+        M::Circle => {
+            painter.circle_stroke(c, r, stroke);
+        }
+        _ => {}
     }
 }

@@ -37,7 +37,7 @@ pub const STEPS: [Step; 8] = [
     Step {
         title: "1. A linear drift cannot be seen",
         text: "The SVME here is a linear drift ΔUmax·(1 − 2t/Tn): itself a straight line. Truth plus drift is just another straight trajectory, so every line tracker (fixed sample, memory-limited, Kalman) follows it, whatever its gains.",
-        look: "The errors of the highlighted run: the estimate error sits on the drift itself (pink), and more samples never remove it.",
+        look: "The errors of the highlighted run: the estimate error sits on the drift itself (the dashed SVME curve), and more samples never remove it.",
         target: Target::TrackErrors,
         apply: |s| {
             presets::linear_drift(s);

@@ -1,9 +1,10 @@
 //! The update step, before any drawing: results of the scenario, the Monte Carlo, every
 //! view's state, the playing cursor; and, after the drawing, the user's changes applied.
 
+use super::layout::{Layout, Mode};
 use super::messages::{Arg, Message};
 use super::results::{self, McShown, McStatus, capped_runs, compute, live_scenario, sync_monte_carlo};
-use super::settings::{Settings, View};
+use super::settings::{Settings, Theme, View};
 use super::views::{Action, Changes};
 use super::{SvmeApp, i18n, mc};
 use crate::analysis::monte_carlo::McJob;
@@ -12,6 +13,10 @@ impl SvmeApp {
     /// The update step: everything the drawing reads is brought up to date here.
     pub(super) fn update(&mut self, ctx: &egui::Context, dt_s: f64) {
         i18n::set_lang(self.settings.lang);
+        self.apply_theme(ctx);
+        self.keys(ctx);
+        self.layout = Layout::of(ctx.content_rect().size(), self.mode);
+        touch_targets(ctx, self.layout.drawer && self.mode != Mode::Presentation);
         self.poll_monte_carlo(ctx);
         self.drain_inbox();
         let now_s = ctx.input(|i| i.time);
@@ -126,16 +131,12 @@ impl SvmeApp {
             Action::Preset(i) => {
                 if let Some(p) = super::PRESETS.get(i) {
                     self.rebuild_settings(p.apply);
+                    self.last_preset = Some(i);
                 }
             }
             Action::ResetDefaults => self.rebuild_settings(|s| *s = Settings::default()),
-            Action::Tour(step) => {
-                match step {
-                    Some(i) => self.tour.go(i, &mut self.settings),
-                    None => self.tour.step = None,
-                }
-                self.reset_view = true;
-            }
+            Action::Tour(Some(i)) => self.act_tour(i),
+            Action::Tour(None) => self.tour.step = None,
             Action::Notify(m) => self.messages.push(m),
             #[cfg(not(target_arch = "wasm32"))]
             Action::ExportCurves => self.export_curves(),
@@ -147,6 +148,15 @@ impl SvmeApp {
             Action::OpenScenario => {
                 let path = std::path::PathBuf::from(&self.settings.scenario_file);
                 self.open_scenario(&path);
+            }
+            Action::Present(on) => self.present(on, ctx),
+            Action::ToggleDrawer => self.drawer_open = !self.drawer_open,
+            Action::StepBy(by) => self.step(by),
+            Action::PresentScale(scale) => {
+                self.settings.present_scale = scale.clamp(1.0, 2.0);
+                if self.mode == Mode::Presentation {
+                    ctx.set_zoom_factor(self.settings.present_scale);
+                }
             }
             #[cfg(target_arch = "wasm32")]
             Action::ExportCurves | Action::SavePng | Action::SaveScenario | Action::OpenScenario => {
@@ -170,6 +180,84 @@ impl SvmeApp {
             );
             self.messages.push(m.about(&self.settings.scenario));
         }
+    }
+
+    /// Follows the theme setting (light, dark, or the system's).
+    fn apply_theme(&self, ctx: &egui::Context) {
+        let want = match self.settings.theme {
+            Theme::System => egui::ThemePreference::System,
+            Theme::Light => egui::ThemePreference::Light,
+            Theme::Dark => egui::ThemePreference::Dark,
+        };
+        if ctx.options(|o| o.theme_preference) != want {
+            ctx.set_theme(want);
+        }
+    }
+
+    /// The presentation's keys: F5 or P enters and leaves, Esc leaves; the arrow keys step
+    /// the guided tour when it is open, else the presets.
+    fn keys(&mut self, ctx: &egui::Context) {
+        use egui::Key;
+        let typing = ctx.egui_wants_keyboard_input();
+        let (f5, p, esc, left, right) = ctx.input(|i| {
+            (
+                i.key_pressed(Key::F5),
+                i.key_pressed(Key::P),
+                i.key_pressed(Key::Escape),
+                i.key_pressed(Key::ArrowLeft),
+                i.key_pressed(Key::ArrowRight),
+            )
+        });
+        let presenting = self.mode == Mode::Presentation;
+        if f5 || (p && !typing) {
+            self.present(!presenting, ctx);
+        } else if esc && presenting {
+            self.present(false, ctx);
+        } else if presenting && !typing && (left || right) {
+            self.step(if right { 1 } else { -1 });
+        }
+    }
+
+    /// One step forward (`+1`) or back through the tour when it is open, else the presets.
+    fn step(&mut self, by: isize) {
+        if let Some(i) = self.tour.step {
+            let n = super::tour::STEPS.len() as isize;
+            self.act_tour((i as isize + by).clamp(0, n - 1) as usize);
+        } else {
+            let n = super::PRESETS.len() as isize;
+            let next = match self.last_preset {
+                Some(i) => (i as isize + by).rem_euclid(n),
+                None if by > 0 => 0,
+                None => n - 1,
+            };
+            if let Some(p) = super::PRESETS.get(next as usize) {
+                self.rebuild_settings(p.apply);
+                self.last_preset = Some(next as usize);
+            }
+        }
+    }
+
+    fn act_tour(&mut self, i: usize) {
+        self.tour.go(i, &mut self.settings);
+        self.reset_view = true;
+    }
+
+    /// Enters or leaves the presentation mode: the UI scale goes to the presentation's
+    /// (and back to what it was); the views show one plot each.
+    fn present(&mut self, on: bool, ctx: &egui::Context) {
+        if on == (self.mode == Mode::Presentation) || self.mode == Mode::Embed {
+            return;
+        }
+        if on {
+            self.zoom_before = Some(ctx.zoom_factor());
+            ctx.set_zoom_factor(self.settings.present_scale);
+            self.mode = Mode::Presentation;
+        } else {
+            ctx.set_zoom_factor(self.zoom_before.take().unwrap_or(1.0));
+            self.mode = Mode::Normal;
+        }
+        self.drawer_open = false;
+        self.reset_view = true;
     }
 
     /// Messages from work finished elsewhere (the screenshot callback).
@@ -201,5 +289,16 @@ fn compute_key(s: &Settings) -> Settings {
         mc_runs: s.mc_runs,
         highlighted_run: s.highlighted_run,
         ..Settings::default()
+    }
+}
+
+/// Taller widgets for fingers in narrow (phone) layouts: sliders and buttons of ~40 points.
+fn touch_targets(ctx: &egui::Context, on: bool) {
+    let want = if on { 40.0 } else { egui::Spacing::default().interact_size.y };
+    if ctx.global_style().spacing.interact_size.y != want {
+        ctx.all_styles_mut(|s| {
+            s.spacing.interact_size.y = want;
+            s.spacing.button_padding.y = if on { 10.0 } else { egui::Spacing::default().button_padding.y };
+        });
     }
 }

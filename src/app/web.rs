@@ -38,15 +38,27 @@ pub fn href() -> String {
     window().and_then(|w| w.location().href().ok()).unwrap_or_default()
 }
 
+/// The page's URL with the embed keys taken out: the full app on the same scenario.
+pub fn app_href() -> String {
+    let href = href();
+    let (base, fragment) = href.split_once('#').unwrap_or((href.as_str(), ""));
+    let keys: Vec<&str> = fragment.split('&').filter(|k| *k != "embed").collect();
+    format!("{base}#{}", keys.join("&"))
+}
+
 /// Writes the settings into the URL (without adding history entries) and the title.
-pub fn publish(settings: &Settings) {
+pub fn publish(settings: &Settings, embed: bool) {
     save_local(settings);
     let Some(w) = window() else { return };
     if let Some(doc) = w.document() {
         doc.set_title(&link::title(settings));
     }
     if let Ok(history) = w.history() {
-        let url = format!("#{}", link::to_fragment(settings));
+        let url = if embed {
+            format!("#embed&{}", link::to_fragment(settings))
+        } else {
+            format!("#{}", link::to_fragment(settings))
+        };
         let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
     }
 }
@@ -117,7 +129,18 @@ impl SvmeApp {
                 if !has_lang {
                     settings.lang = remembered;
                 }
-                Self::new(settings)
+                let embed = link::is_embed(&frag);
+                if embed {
+                    settings.view = settings.plot.view();
+                    if settings.plot == crate::app::settings::PlotKey::Fig3 {
+                        settings.paper_page = crate::app::settings::PaperPage::Figure;
+                    }
+                }
+                let mut app = Self::new(settings);
+                if embed {
+                    app.mode = super::layout::Mode::Embed;
+                }
+                app
             }
             Err(e) => {
                 let mut app = Self::new(Settings { lang: remembered, ..Settings::default() });

@@ -8,6 +8,7 @@
 //! The Ukrainian terms follow the paper: ПВПЗ (повільно змінні похибки вимірювань),
 //! фіксована вибірка, рекурентне згладжування, інтервал кореляції, темп зондування.
 
+mod uk_layout;
 mod uk_main;
 mod uk_paper;
 mod uk_plan_sweep;
@@ -80,7 +81,10 @@ fn uk_table() -> &'static HashMap<&'static str, &'static str> {
 
 /// Every (English, Ukrainian) pair of the tables, duplicates included (for the tests).
 pub fn uk_entries() -> impl Iterator<Item = (&'static str, &'static str)> {
-    [uk_main::UK, uk_views::UK, uk_plan_sweep::UK, uk_paper::UK, uk_state::UK].into_iter().flatten().copied()
+    [uk_main::UK, uk_views::UK, uk_plan_sweep::UK, uk_paper::UK, uk_state::UK, uk_layout::UK]
+        .into_iter()
+        .flatten()
+        .copied()
 }
 
 /// The text in the current language; `en` is the English text and the key.

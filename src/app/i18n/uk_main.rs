@@ -116,8 +116,8 @@ pub static UK: &[(&str, &str)] = &[
         "Тут ПВПЗ — лінійний дрейф ΔUmax·(1 − 2t/Tn), тобто сама пряма. Істина плюс дрейф — просто інша прямолінійна траєкторія, тож кожен фільтр прямої (фіксована вибірка, з обмеженою пам'яттю, Калмана) іде за нею за будь-яких коефіцієнтів.",
     ),
     (
-        "The errors of the highlighted run: the estimate error sits on the drift itself (pink), and more samples never remove it.",
-        "Похибки показаної реалізації: похибка оцінки лежить на самому дрейфі (рожевий), і жодна кількість відліків її не усуває.",
+        "The errors of the highlighted run: the estimate error sits on the drift itself (the dashed SVME curve), and more samples never remove it.",
+        "Похибки показаної реалізації: похибка оцінки лежить на самому дрейфі (штрихова крива ПВПЗ), і жодна кількість відліків її не усуває.",
     ),
     ("2. Fixed sample and recursive smoothing", "2. Фіксована вибірка і рекурентне згладжування"),
     (

@@ -126,8 +126,8 @@ pub static UK: &[(&str, &str)] = &[
     ("mean − centre ({dx}, {dy}) m", "середнє − центр ({dx}, {dy}) м"),
     ("dynamic error (centre − truth) ({dx}, {dy}) m", "динамічна похибка (центр − істина) ({dx}, {dy}) м"),
     (
-        "Ellipses: linearised exact covariance around the noise-free estimate (solid: total; pink dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor.",
-        "Еліпси похибок: лінеаризована точна коваріація навколо оцінки без шуму (суцільні — сумарна; рожеві штрихові — ПВПЗ; сірі пунктирні — шумова складова; по 1σ і 2σ); точки — оцінки Монте-Карло на момент курсора.",
+        "Ellipses: linearised exact covariance around the noise-free estimate (solid: total; dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor.",
+        "Еліпси похибок: лінеаризована точна коваріація навколо оцінки без шуму (суцільні — сумарна; штрихові — ПВПЗ; сірі пунктирні — шумова складова; по 1σ і 2σ); точки — оцінки Монте-Карло на момент курсора.",
     ),
     // plan_view.rs: overview plot
     ("east (km)", "схід (км)"),

@@ -10,9 +10,11 @@ pub mod sweep;
 pub mod tracks;
 
 use super::highlight::Target;
+use super::i18n::t;
+use super::layout::{Layout, Mode};
 use super::messages::Message;
 use super::results::Results;
-use super::settings::Settings;
+use super::settings::{PlotKey, Settings};
 use crate::model::Scenario;
 
 /// What every view reads while it draws.
@@ -25,6 +27,32 @@ pub struct ViewCtx<'a> {
     pub reset: bool,
     /// The plot the guided tour points at, if any.
     pub highlight: Option<Target>,
+    /// This frame's layout.
+    pub layout: Layout,
+}
+
+impl ViewCtx<'_> {
+    /// Is this an embed (only the plot and its legend: no controls)?
+    pub fn embed(&self) -> bool {
+        self.layout.mode == Mode::Embed
+    }
+}
+
+/// In a one-plot layout, the selector of the view's plots (not in an embed, which shows
+/// the plot of its link); returns the plot to draw.
+pub fn plot_selector(ui: &mut egui::Ui, cx: &ViewCtx<'_>, out: &mut Changes) -> PlotKey {
+    let shown = cx.settings.single_plot();
+    let plots = PlotKey::of_view(cx.settings.view);
+    if cx.layout.mode != Mode::Embed && plots.len() > 1 {
+        ui.horizontal_wrapped(|ui| {
+            for p in plots {
+                if ui.selectable_label(p == shown, t(p.label())).clicked() {
+                    out.settings.plot = p;
+                }
+            }
+        });
+    }
+    shown
 }
 
 /// What the user asked for besides editing a setting.
@@ -56,6 +84,14 @@ pub enum Action {
     SaveScenario,
     /// Open a study or scenario file (desktop).
     OpenScenario,
+    /// Enter (`true`) or leave the presentation mode.
+    Present(bool),
+    /// Open or close the controls' drawer.
+    ToggleDrawer,
+    /// The presentation's UI scale (1 … 2).
+    PresentScale(f32),
+    /// A step forward (`+1`) or back through the tour when it is open, else the presets.
+    StepBy(isize),
 }
 
 /// Where the drawing writes: the settings as the user edits them this frame, and the

@@ -30,6 +30,7 @@ pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<Esti
                 [egui::pos2(rect.left(), rect.center().y), egui::pos2(rect.right(), rect.center().y)],
                 egui::Stroke::new(3.0, col),
             );
+            style::paint_marker(ui.painter(), rect.center(), style::marker(kind), 4.5, col);
             let text = if shown { egui::RichText::new(name) } else { egui::RichText::new(name).strikethrough().weak() };
             if ui
                 .selectable_label(false, text)
@@ -55,18 +56,7 @@ pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<Esti
             ui.small(t(name));
         }
         let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
-        let c = rect.center();
-        let d = 4.0;
-        ui.painter().add(egui::Shape::convex_polygon(
-            vec![
-                egui::pos2(c.x, c.y - d),
-                egui::pos2(c.x + d, c.y),
-                egui::pos2(c.x, c.y + d),
-                egui::pos2(c.x - d, c.y),
-            ],
-            ink,
-            egui::Stroke::NONE,
-        ));
+        style::paint_marker(ui.painter(), rect.center(), egui_plot::MarkerShape::Diamond, 4.0, ink);
         ui.small(t("Monte Carlo RMS with its 95 % band"));
         style::pattern_sample(ui, LineStyle::Solid, style::ink(ui.visuals().dark_mode));
         ui.small(t("the paper's continuous formula (SVME part)"));

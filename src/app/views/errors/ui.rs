@@ -8,9 +8,11 @@ use super::legend::{legend_ui, unreliable_ui};
 use super::state::{ErrorSeries, ErrorsState, EstimatorSeries, Quantity, Scale};
 use crate::app::highlight::{self, Target};
 use crate::app::i18n::{fill, t};
+use crate::app::layout;
+use crate::app::settings::PlotKey;
 use crate::app::settings::Settings;
 use crate::app::style;
-use crate::app::views::{Changes, ViewCtx};
+use crate::app::views::{Changes, ViewCtx, plot_selector};
 use crate::estimate::EstimatorKind;
 
 /// How the plots of one frame are laid out and labelled.
@@ -29,31 +31,46 @@ struct Layout<'a> {
 /// Draws the view.
 pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &ErrorsState, out: &mut Changes) {
     let Some(sc) = state.scale else { return };
-    toggles_ui(ui, &mut out.settings);
+    if !cx.embed() {
+        toggles_ui(ui, &mut out.settings);
+    }
     // The legend sits above the plots, so it never covers a curve.
     legend_ui(ui, &state.series, &mut out.settings.hidden);
     unreliable_ui(ui, &state.series, out);
     let x_label = if sc.normalised { t("t / Tn") } else { t("tracking time t (s)") };
-    let avail = ui.available_size();
-    let lay = Layout {
+    let mut lay = Layout {
         state,
         settings: cx.settings,
         sc,
         fit: style::Fit::of(state.generation(), cx.reset),
         link: Id::unique("error-time-axis"),
         x_label,
-        w: (avail.x / 2.0 - 8.0).max(200.0),
-        h: ((avail.y - 40.0) / 3.0).max(120.0),
+        w: 0.0,
+        h: 0.0,
         highlight: cx.highlight,
     };
-    for row in [[Quantity::PosN, Quantity::Vel], [Quantity::Pos0, Quantity::Cross]] {
-        ui.horizontal(|ui| {
-            for q in row {
-                ui.vertical(|ui| quantity_plot(ui, &lay, q));
-            }
-        });
+    if cx.layout.single {
+        let shown = plot_selector(ui, cx, out);
+        let avail = ui.available_size();
+        (lay.w, lay.h) = (avail.x, (avail.y - 60.0).max(160.0));
+        match shown {
+            PlotKey::Velocity => quantity_plot(ui, &lay, Quantity::Vel),
+            PlotKey::Position0 => quantity_plot(ui, &lay, Quantity::Pos0),
+            PlotKey::Cross => quantity_plot(ui, &lay, Quantity::Cross),
+            PlotKey::Nees => nees_plot(ui, &lay),
+            _ => quantity_plot(ui, &lay, Quantity::PosN),
+        }
+    } else {
+        let avail = ui.available_size();
+        let two = layout::columns(avail.x) == 2;
+        (lay.w, lay.h) = if two {
+            (avail.x / 2.0 - 8.0, ((avail.y - 60.0) / 3.0).max(150.0))
+        } else {
+            (avail.x - 4.0, (avail.y / 2.5).max(180.0))
+        };
+        // Plots keep a readable size; what does not fit scrolls, nothing is cut off.
+        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| all_plots(ui, &lay, two));
     }
-    nees_plot(ui, &lay);
     let series = &state.series;
     if series.mc.is_empty() {
         ui.weak(t("Set Monte Carlo runs above 0 for the Monte Carlo points and NEES."));
@@ -65,9 +82,28 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &ErrorsState, out: &mut Changes)
     }
 }
 
+/// Every plot: two per row when they fit, else one column.
+fn all_plots(ui: &mut Ui, lay: &Layout<'_>, two: bool) {
+    let rows = [[Quantity::PosN, Quantity::Vel], [Quantity::Pos0, Quantity::Cross]];
+    if two {
+        for row in rows {
+            ui.horizontal(|ui| {
+                for q in row {
+                    ui.vertical(|ui| quantity_plot(ui, lay, q));
+                }
+            });
+        }
+    } else {
+        for q in rows.into_iter().flatten() {
+            quantity_plot(ui, lay, q);
+        }
+    }
+    nees_plot(ui, lay);
+}
+
 /// Which components are drawn, and the normalised units.
 fn toggles_ui(ui: &mut Ui, st: &mut Settings) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut st.show_svme, t("SVME part"))
             .on_hover_text(t("Dashed: the error caused by the slowly varying error"));
         ui.checkbox(&mut st.show_noise, t("Noise part"))
@@ -152,6 +188,12 @@ fn estimator_lines<'a>(pu: &mut PlotUi<'a>, es: &'a EstimatorSeries, q: Quantity
     }
     if st.show_noise {
         pu.line(Line::new(name, PlotPoints::Borrowed(&c.noise)).color(col).width(1.5).style(LineStyle::dotted_dense()));
+    }
+    // Its own marker along the first component shown: grey-scale prints tell estimators apart.
+    let marked = [(st.show_total, &c.total), (st.show_svme, &c.svme), (st.show_noise, &c.noise)];
+    if let Some((_, line)) = marked.into_iter().find(|(on, _)| *on) {
+        let pts = style::marker_points(kind, line);
+        pu.add(Points::new(name, pts).color(col).shape(style::marker(kind)).filled(true).radius(4.0));
     }
 }
 

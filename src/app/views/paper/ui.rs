@@ -184,7 +184,11 @@ fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit, current: Option<Target>) 
         &[("tn", &style::format_value(s.tn_s)), ("rate", &style::format_value(s.rate_hz))],
     ));
     ui.weak(t("The paper prints curve 1 “normalised by ΔUmax” and curve 3 without units: the conclusion's numbers fit rates in ΔUmax per second with Tn of about 50 s, so curves 1 and 3 are in 1/s here."));
-    let colours = [style::colour(EstimatorKind::FixedSample), style::colour(EstimatorKind::Recursive), style::SVME];
+    let colours = [
+        style::colour(EstimatorKind::FixedSample),
+        style::colour(EstimatorKind::Recursive),
+        style::svme_colour(ui.visuals().dark_mode),
+    ];
     let avail = ui.available_size();
     let plot_h = (avail.y * 0.5).clamp(160.0, 420.0);
     let x_label = t("t / Tn");

@@ -7,32 +7,64 @@ use egui_plot::{Corner, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
 use super::controls::controls_ui;
 use super::state::{ELLIPSES, Part, PlanSeries, PlanState, sd};
 use crate::app::i18n::{fill, t};
+use crate::app::layout;
 use crate::app::messages::Message;
-use crate::app::settings::View;
+use crate::app::settings::{PlotKey, View};
 use crate::app::style;
-use crate::app::views::{Action, Changes, ViewCtx};
+use crate::app::views::{Action, Changes, ViewCtx, plot_selector};
 use crate::estimate::EstimatorKind;
 use crate::radar::Which;
 use crate::radar::plan::Plan;
 
 /// Draws the view; a channel button asks to open that channel as the scenario in the error view.
 pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &PlanState, out: &mut Changes) {
-    controls_ui(ui, &mut out.settings.radar);
-    buttons_ui(ui, cx, state, out);
-    let Some(p) = state.plan() else {
+    let kind = cx.settings.radar.ellipse_kind;
+    let above = |ui: &mut Ui, out: &mut Changes| {
+        controls_ui(ui, &mut out.settings.radar);
+        buttons_ui(ui, cx, state, out);
+        if let Some(p) = state.plan() {
+            summary_ui(ui, p, state, kind);
+            ui.weak(t("Ellipses: linearised exact covariance around the noise-free estimate (solid: total; dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor."));
+        }
+    };
+    if cx.layout.single && !cx.embed() {
+        // One plot at a time: it gets the room, the settings are one click away.
+        egui::CollapsingHeader::new(t("Radar settings and the spreads at the cursor"))
+            .default_open(false)
+            .show(ui, |ui| above(ui, out));
+    } else if !cx.embed() {
+        above(ui, out);
+    }
+    if state.plan().is_none() {
         ui.label(t("No plan yet."));
         return;
-    };
-    let kind = cx.settings.radar.ellipse_kind;
-    summary_ui(ui, p, state, kind);
-    ui.weak(t("Ellipses: linearised exact covariance around the noise-free estimate (solid: total; pink dashed: SVME; grey dotted: noise; 1σ and 2σ each); dots: Monte Carlo estimates at the cursor."));
+    }
     let fit = style::Fit::of(state.generation(), cx.reset);
+    if cx.layout.single {
+        let shown = plot_selector(ui, cx, out);
+        let avail = ui.available_size();
+        let size = [avail.x, (avail.y - 8.0).max(160.0)];
+        if shown == PlotKey::PlanZoom {
+            zoom_plot(ui, &state.series, kind, fit, size);
+        } else {
+            overview_plot(ui, &state.series, kind, fit, size);
+        }
+        return;
+    }
     let avail = ui.available_size();
-    let size = [(avail.x / 2.0 - 8.0).max(240.0), (avail.y - 8.0).max(240.0)];
-    ui.horizontal(|ui| {
-        overview_plot(ui, &state.series, kind, fit, size);
-        zoom_plot(ui, &state.series, kind, fit, size);
-    });
+    if layout::columns(avail.x) == 2 {
+        let size = [avail.x / 2.0 - 8.0, (avail.y - 8.0).max(240.0)];
+        ui.horizontal(|ui| {
+            overview_plot(ui, &state.series, kind, fit, size);
+            zoom_plot(ui, &state.series, kind, fit, size);
+        });
+    } else {
+        let size = [avail.x - 4.0, (avail.y * 0.8).max(240.0)];
+        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
+            overview_plot(ui, &state.series, kind, fit, size);
+            zoom_plot(ui, &state.series, kind, fit, size);
+        });
+    }
 }
 
 /// The channel buttons, and why the plan is not computed or its scatter capped.
@@ -164,7 +196,8 @@ fn zoom_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style::Fit
                 &[("name", &name), ("x", &format!("{:.2}", p.x)), ("y", &format!("{:.2}", p.y))],
             ))
         });
-    let ink = style::ink(ui.visuals().dark_mode);
+    let ui_dark = ui.visuals().dark_mode;
+    let ink = style::ink(ui_dark);
     let col = style::colour(kind);
     fit.apply(ui, "plan-zoom", plot).show(ui, |pu| {
         pu.add(
@@ -175,7 +208,7 @@ fn zoom_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style::Fit
         for ((name, part, k), pts) in ELLIPSES.iter().zip(&ser.ellipses) {
             let (c, ls) = match part {
                 Part::Total => (col, LineStyle::Solid),
-                Part::Svme => (style::SVME, LineStyle::dashed_loose()),
+                Part::Svme => (style::svme_colour(ui_dark), LineStyle::dashed_loose()),
                 Part::Noise => (style::MEASUREMENT, LineStyle::dotted_loose()),
             };
             // The 2σ ellipses fainter than the 1σ ones.

@@ -15,8 +15,15 @@ use crate::app::views::{Action, Changes, ViewCtx};
 
 /// Draws the view; a click on a grid point asks to load that scenario.
 pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &SweepState, out: &mut Changes) {
-    controls_ui(ui, &mut out.settings.sweep);
-    status_ui(ui, state, out);
+    if cx.layout.single && !cx.embed() {
+        egui::CollapsingHeader::new(t("Sweep settings")).default_open(false).show(ui, |ui| {
+            controls_ui(ui, &mut out.settings.sweep);
+        });
+        status_ui(ui, state, out);
+    } else if !cx.embed() {
+        controls_ui(ui, &mut out.settings.sweep);
+        status_ui(ui, state, out);
+    }
     ui.weak(t("Each grid point is the exact end-of-tracking value (no Monte Carlo). Click a grid point to load that scenario; the ring marks the current one."));
     let (Some(result), Some(grid)) = (state.result(), state.grid()) else {
         ui.label(t("No sweep yet."));

@@ -8,8 +8,9 @@ use super::state::{EstimateSeries, TrackSeries, TracksState};
 use crate::app::highlight::{self, Target};
 use crate::app::i18n::{fill, t};
 use crate::app::results::Results;
+use crate::app::settings::PlotKey;
 use crate::app::style;
-use crate::app::views::{Action, Changes, ViewCtx};
+use crate::app::views::{Action, Changes, ViewCtx, plot_selector};
 use crate::estimate::EstimatorKind;
 
 /// Draws the view (the app moves a playing cursor in its update step, before drawing).
@@ -17,12 +18,23 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &TracksState, out: &mut Changes)
     let res = cx.results;
     let n = res.track.t_s.len();
     let t_end = res.track.t_s.last().copied().unwrap_or(0.0);
-    cursor_ui(ui, state.playing, t_end, out);
+    if !cx.embed() {
+        cursor_ui(ui, state.playing, t_end, out);
+    }
     // Sample at or before the cursor (estimates exist from sample 1); the cursor itself is
     // kept as set (a cursor past a shortened track reads at its end).
     let cursor_s = cx.settings.cursor_s.clamp(0.0, t_end);
     let k = ((cursor_s * res.scenario.rate_hz + 1e-9).floor() as usize).clamp(1, n.saturating_sub(1).max(1));
-    readout_ui(ui, res, k);
+    // Too low for both plots (a zoomed or small window): one at a time.
+    let single = cx.layout.single || ui.available_height() < 420.0;
+    if single && !cx.embed() {
+        // The plot gets the room; the values are one click away.
+        egui::CollapsingHeader::new(t("Values at the cursor"))
+            .default_open(false)
+            .show(ui, |ui| readout_ui(ui, res, k, true));
+    } else if !cx.embed() {
+        readout_ui(ui, res, k, false);
+    }
     let at = AtCursor {
         res,
         ser: &state.series,
@@ -31,8 +43,26 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &TracksState, out: &mut Changes)
         fit: style::Fit::of(state.generation(), cx.reset),
         link: Id::unique("track-time-axis"),
     };
+    if single {
+        let shown = plot_selector(ui, cx, out);
+        let h = (ui.available_height() - 8.0).max(120.0);
+        if shown == PlotKey::TrackErrors {
+            let rect = errors_plot(ui, &at, Some(h));
+            highlight::outline(ui, cx.highlight, Target::TrackErrors, rect);
+        } else {
+            tracks_plot(ui, &at, h);
+        }
+        return;
+    }
     let h_top = (ui.available_height() * 0.55).max(150.0);
     tracks_plot(ui, &at, h_top);
+    error_caption_ui(ui);
+    let rect = errors_plot(ui, &at, None);
+    highlight::outline(ui, cx.highlight, Target::TrackErrors, rect);
+}
+
+/// The title of the error plot and how to read it.
+fn error_caption_ui(ui: &mut Ui) {
     ui.label(
         egui::RichText::new(t(
             "Position error of this run (estimate − truth), with ±1σ and ±2σ bands of the exact total covariance",
@@ -40,8 +70,6 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &TracksState, out: &mut Changes)
         .strong(),
     );
     ui.weak(t("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator."));
-    let rect = errors_plot(ui, &at);
-    highlight::outline(ui, cx.highlight, Target::TrackErrors, rect);
 }
 
 /// What both plots draw: the results and series, the cursor's sample `k` at `t_k` s, how
@@ -57,7 +85,7 @@ struct AtCursor<'a> {
 
 /// Play / Pause and the time cursor.
 fn cursor_ui(ui: &mut Ui, playing: bool, t_end: f64, out: &mut Changes) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let label = if playing { t("■ Pause") } else { t("▶ Play") };
         if ui
             .button(label)
@@ -104,7 +132,7 @@ fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
         pu.line(Line::new(t("truth U(t)"), PlotPoints::Borrowed(&ser.truth)).color(style::ink(dark)).width(1.5));
         pu.line(
             Line::new(t("truth + SVME"), PlotPoints::Borrowed(&ser.biased))
-                .color(style::SVME)
+                .color(style::svme_colour(dark))
                 .width(2.0)
                 .style(LineStyle::dashed_loose()),
         );
@@ -128,8 +156,10 @@ fn estimate_line(
     let col = style::colour(kind);
     let name = t(style::short(kind));
     let Some([u, v]) = at_k else { return };
+    let shape = style::marker(kind);
     if kind == EstimatorKind::FixedSample {
         pu.line(Line::new(name, PlotPoints::from(vec![[0.0, u - v * t_k], [t_k, u]])).color(col).width(2.5));
+        pu.add(Points::new(name, vec![[t_k, u]]).color(col).shape(shape).filled(true).radius(4.0));
     } else {
         let upto = e.samples.partition_point(|&j| j <= k);
         let mut pts: Vec<PlotPoint> = e.positions[..upto].to_vec();
@@ -137,15 +167,21 @@ fn estimate_line(
         if e.samples.get(upto.wrapping_sub(1)) != Some(&k) {
             pts.push(PlotPoint::new(t_k, u));
         }
+        let marks = style::marker_points(kind, &pts);
         pu.line(Line::new(name, PlotPoints::Owned(pts)).color(col).width(2.0));
+        pu.add(Points::new(name, marks).color(col).shape(shape).filled(true).radius(4.0));
     }
 }
 
 /// The highlighted run's position errors with the exact ±1σ, ±2σ bands; returns the
 /// plot's rect (for the tour's outline).
-fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>) -> egui::Rect {
+fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>, h: Option<f32>) -> egui::Rect {
     let AtCursor { ser, t_k, fit, link, .. } = *at;
-    let plot = style::linear_grids(Plot::new("track-errors"))
+    let mut plot = style::linear_grids(Plot::new("track-errors"));
+    if let Some(h) = h {
+        plot = plot.height(h);
+    }
+    let plot = plot
         .legend(legend())
         .link_axis(link, [true, false])
         .x_axis_label(t("time t (s)"))
@@ -156,7 +192,7 @@ fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>) -> egui::Rect {
     let shown = plot.show(ui, |pu| {
         pu.line(
             Line::new(t("SVME ΔU(t)"), PlotPoints::Borrowed(&ser.svme))
-                .color(style::SVME)
+                .color(style::svme_colour(dark))
                 .style(LineStyle::dashed_loose()),
         );
         for e in &ser.estimates {
@@ -164,6 +200,8 @@ fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>) -> egui::Rect {
             let col = style::colour(kind);
             let name = t(style::short(kind));
             pu.line(Line::new(name, PlotPoints::Borrowed(&e.errors)).color(col).width(1.5));
+            let marks = style::marker_points(kind, &e.errors);
+            pu.add(Points::new(name, marks).color(col).shape(style::marker(kind)).filled(true).radius(4.0));
             // Every item of an estimator shares its name, so one legend entry toggles them all
             // (the line first: the legend takes its colour from the first item).
             pu.add(FilledArea::new(name, &e.band_t, &e.sd2[0], &e.sd2[1]).fill_color(col.gamma_multiply(0.06)));
@@ -175,7 +213,10 @@ fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>) -> egui::Rect {
 }
 
 /// The values of every estimator at sample `k`.
-fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
+fn readout_ui(ui: &mut Ui, res: &Results, k: usize, compact: bool) {
+    if compact {
+        return compact_readout_ui(ui, res, k);
+    }
     let s = &res.scenario;
     let truth = res.track.truth.get(k).copied().unwrap_or(0.0);
     egui::Grid::new("readout").striped(true).show(ui, |ui| {
@@ -200,6 +241,28 @@ fn readout_ui(ui: &mut Ui, res: &Results, k: usize) {
             ui.label(format!("{:+.4}", u - truth));
             ui.label(format!("{sd:.4}"));
             ui.label(format!("{v:.5}"));
+            ui.label(format!("{:+.5}", v - s.u_dot));
+            ui.end_row();
+        }
+    });
+}
+
+/// The readout of a narrow window: each estimator's errors at sample `k` (no estimates).
+fn compact_readout_ui(ui: &mut Ui, res: &Results, k: usize) {
+    let s = &res.scenario;
+    let truth = res.track.truth.get(k).copied().unwrap_or(0.0);
+    egui::Grid::new("readout").striped(true).show(ui, |ui| {
+        ui.strong(fill("at t = {t} s", &[("t", &format!("{:.3}", s.t_s(k)))]));
+        ui.strong(t("error (u)"));
+        ui.strong(t("±1σ exact (u)"));
+        ui.strong(t("error (u/s)"));
+        ui.end_row();
+        for (est, curves) in res.estimates.iter().zip(&res.curves) {
+            let Some(&[u, v]) = est.values.get(k - 1) else { continue };
+            let sd = curves.points.get(k - 1).map_or(0.0, |p| p.total_psin().p11.max(0.0).sqrt());
+            ui.colored_label(style::colour(est.kind), t(style::short(est.kind)));
+            ui.label(format!("{:+.4}", u - truth));
+            ui.label(format!("{sd:.4}"));
             ui.label(format!("{:+.5}", v - s.u_dot));
             ui.end_row();
         }

@@ -1,0 +1,46 @@
+//! Ukrainian translations of the layouts: the theme, the presentation mode, the narrow
+//! (phone) layout with its drawer and plot selector, embeds: see `super`.
+
+/// (English, Ukrainian) pairs.
+pub static UK: &[(&str, &str)] = &[
+    // Theme.
+    ("System theme", "Тема системи"),
+    ("Light theme", "Світла тема"),
+    ("Dark theme", "Темна тема"),
+    (
+        "Light for a lit room or print, dark for a dim one, or as the system says",
+        "Світла — для освітленої зали чи друку, темна — для затемненої, або як у системі",
+    ),
+    // Presentation.
+    ("▣ Present", "▣ Показ"),
+    (
+        "One plot fills the window, large text for the back row (F5 or P; Esc leaves)",
+        "Один графік на все вікно, великий текст для задніх рядів (F5 або P; Esc — вихід)",
+    ),
+    ("Controls", "Керування"),
+    ("Previous / next step of the tour (or preset): ← →", "Попередній / наступний крок екскурсії (або набір): ← →"),
+    ("Larger text and lines", "Більші текст і лінії"),
+    ("Smaller text and lines", "Менші текст і лінії"),
+    ("Leave the presentation (Esc)", "Вийти з показу (Esc)"),
+    // Narrow layout.
+    ("☰ Controls", "☰ Керування"),
+    ("View", "Вигляд"),
+    ("Values at the cursor", "Значення на момент курсора"),
+    ("Radar settings and the spreads at the cursor", "Параметри РЛС і розсіювання на момент курсора"),
+    ("Sweep settings", "Параметри розгортки"),
+    ("× Close the controls", "× Закрити керування"),
+    // The plots shown one at a time.
+    ("Errors of this run", "Похибки цієї реалізації"),
+    ("Position now", "Поточна координата"),
+    ("Velocity", "Швидкість"),
+    ("Position at epoch 0", "Координата на момент 0"),
+    ("Cross term", "Змішаний момент"),
+    ("NEES", "NEES"),
+    ("Map", "Карта"),
+    ("Overview (km)", "Огляд (км)"),
+    ("Zoom (m)", "Збільшення (м)"),
+    ("Fig. 3", "Рис. 3"),
+    // Embeds.
+    ("open in SVME Lab ↗", "відкрити в SVME Lab ↗"),
+    ("SVME Lab", "SVME Lab"),
+];
