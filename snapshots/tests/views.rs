@@ -1,4 +1,5 @@
-//! Rendered snapshots of every view at 1280×720 and 1920×1080, in English and Ukrainian:
+//! Rendered snapshots of every view (and the Paper view's Fig. 3 page) at 1280×720 and
+//! 1920×1080, in English and Ukrainian:
 //! the app as eframe starts it (its own fonts, default settings but the view and the
 //! language, dark theme, 1 point = 1 pixel), rendered with wgpu and compared with
 //! `tests/snapshots/{view}_{width}x{height}_{lang}.png` at the repository's root.
@@ -20,6 +21,7 @@ use egui_kittest::kittest::{By, Queryable as _};
 use egui_kittest::{Harness, SnapshotOptions};
 use svme_lab::app::SvmeApp;
 use svme_lab::app::i18n::{self, Lang};
+use svme_lab::app::paper_view::PaperPage;
 use svme_lab::app::results::McStatus;
 use svme_lab::app::settings::{Settings, View};
 
@@ -44,29 +46,18 @@ const TIMING_TEMPLATES: [&str; 2] =
 /// A pixel fails when its weighted squared YIQ distance to the snapshot's exceeds 0.6
 /// (kittest's default; antialiasing and rasteriser rounding differences between software
 /// and hardware renderers stay below it). Up to [`MAX_FAILED_PIXELS`] failing pixels are
-/// allowed: a few glyph edges moved by a rounding difference, far fewer than the smallest
-/// real change (one missing tick label is ~60 pixels, a curve of 1280 px hundreds).
+/// allowed: a few glyph edges moved by a rounding difference, fewer than the smallest real
+/// change (a missing tick label "20" is ~50 pixels, a missing curve hundreds).
 fn options() -> SnapshotOptions {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/snapshots");
     SnapshotOptions::new().threshold(0.6).max_failed_pixels(MAX_FAILED_PIXELS).output_path(root)
 }
 
 /// See [`options`].
-const MAX_FAILED_PIXELS: usize = 40;
-
-fn file_stem(view: View) -> &'static str {
-    match view {
-        View::Tracks => "tracks",
-        View::Errors => "errors",
-        View::Sweep => "sweep",
-        View::Plan => "plan",
-        View::Paper => "paper",
-    }
-}
+const MAX_FAILED_PIXELS: usize = 20;
 
 /// The app as eframe builds it: from saved settings (JSON) and with its own fonts.
-fn harness(view: View, lang: Lang, (width, height): (u32, u32)) -> Harness<'static, SvmeApp> {
-    let settings = Settings { view, lang, ..Settings::default() };
+fn harness(settings: &Settings, (width, height): (u32, u32)) -> Harness<'static, SvmeApp> {
     Harness::builder()
         .with_size(egui::vec2(width as f32, height as f32))
         .with_pixels_per_point(1.0)
@@ -144,14 +135,15 @@ fn settle(h: &mut Harness<'static, SvmeApp>) -> image::RgbaImage {
     panic!("the picture keeps changing");
 }
 
-/// Snapshots of one view: both sizes, both languages.
-fn snapshots_of(view: View) {
+/// Snapshots of the default settings but `settings`' view and page: both sizes, both
+/// languages, named `{stem}_{width}x{height}_{lang}`.
+fn snapshots_of(stem: &str, settings: Settings) {
     let mut failures = Vec::new();
     for size in SIZES {
         for lang in Lang::ALL {
-            let mut h = harness(view, lang, size);
+            let mut h = harness(&Settings { lang, ..settings.clone() }, size);
             let image = settle(&mut h);
-            let name = format!("{}_{}x{}_{}", file_stem(view), size.0, size.1, lang.code());
+            let name = format!("{stem}_{}x{}_{}", size.0, size.1, lang.code());
             if let Err(e) = egui_kittest::try_image_snapshot_options(&image, name, &options()) {
                 failures.push(e.to_string());
             }
@@ -160,29 +152,35 @@ fn snapshots_of(view: View) {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+fn view(view: View) -> Settings {
+    Settings { view, ..Settings::default() }
+}
+
 #[test]
 fn tracks() {
-    snapshots_of(View::Tracks);
+    snapshots_of("tracks", view(View::Tracks));
 }
 
 #[test]
 fn errors() {
-    snapshots_of(View::Errors);
+    snapshots_of("errors", view(View::Errors));
 }
 
 #[test]
 fn sweep() {
-    snapshots_of(View::Sweep);
+    snapshots_of("sweep", view(View::Sweep));
 }
 
 #[test]
 fn plan() {
-    snapshots_of(View::Plan);
+    snapshots_of("plan", view(View::Plan));
 }
 
+/// The Paper view opens on its equations; Fig. 3, the plot a lecture shows, is a page of it.
 #[test]
 fn paper() {
-    snapshots_of(View::Paper);
+    snapshots_of("paper", view(View::Paper));
+    snapshots_of("paper-fig3", Settings { paper_page: PaperPage::Figure, ..view(View::Paper) });
 }
 
 #[test]
