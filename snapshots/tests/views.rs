@@ -46,15 +46,17 @@ const TIMING_TEMPLATES: [&str; 2] =
 /// A pixel fails when its weighted squared YIQ distance to the snapshot's exceeds 0.6
 /// (kittest's default; antialiasing and rasteriser rounding differences between software
 /// and hardware renderers stay below it). Up to [`MAX_FAILED_PIXELS`] failing pixels are
-/// allowed: a few glyph edges moved by a rounding difference, fewer than the smallest real
-/// change (a missing tick label "20" is ~50 pixels, a missing curve hundreds).
+/// allowed: a few glyph edges moved by a rounding difference. Three renders on one machine
+/// were identical to the byte. Erasing parts of `errors_1280x720_en` gave 214 failing
+/// pixels for the tick label "20", 126 for "0", 132 for one legend word and 12 for a part of
+/// the one-letter axis unit "u": a missing label or curve fails.
 fn options() -> SnapshotOptions {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/snapshots");
     SnapshotOptions::new().threshold(0.6).max_failed_pixels(MAX_FAILED_PIXELS).output_path(root)
 }
 
 /// See [`options`].
-const MAX_FAILED_PIXELS: usize = 20;
+const MAX_FAILED_PIXELS: usize = 10;
 
 /// The app as eframe builds it: from saved settings (JSON) and with its own fonts.
 fn harness(settings: &Settings, (width, height): (u32, u32)) -> Harness<'static, SvmeApp> {
