@@ -21,9 +21,8 @@ use egui_kittest::kittest::{By, Queryable as _};
 use egui_kittest::{Harness, SnapshotOptions};
 use svme_lab::app::SvmeApp;
 use svme_lab::app::i18n::{self, Lang};
-use svme_lab::app::paper_view::PaperPage;
 use svme_lab::app::results::McStatus;
-use svme_lab::app::settings::{Settings, View};
+use svme_lab::app::settings::{PaperPage, Settings, View};
 
 /// The window sizes of the issue: a projector and a full-HD screen.
 const SIZES: [(u32, u32); 2] = [(1280, 720), (1920, 1080)];
