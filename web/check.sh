@@ -5,7 +5,8 @@
 #   scenario, a bad link falls back to defaults, a Ukrainian link opens in Ukrainian,
 #   no panic in the console, #bench,
 #   the wasm32 build computes the same bits as the native one (#selftest against
-#   `svme-lab digest`), and the service worker serves the app with the server stopped.
+#   `svme-lab digest`), the service worker serves the app with the server stopped,
+#   and (web/phone.mjs) a phone with touch, a 1280×720 desktop and an iframe embed.
 # Screenshots and logs go to $SVME_CHECK_OUT (default /tmp/svme-lab-check).
 # SVME_CHECK_DIST=DIR tests an already built folder instead of building.
 # Tools: web/setup.sh.
@@ -201,11 +202,29 @@ if ((node_ok)); then
     else
         fail "(f) offline reload failed ($out/offline-console.log)"
     fi
+
+    # (j)-(o) phone (390×844, device scale 3, touch): renders, a tap opens the drawer, a
+    # touch drag on a slider changes the link, nothing cut off; desktop 1280×720; an
+    # embed in an iframe. web/phone.mjs prints one PASS/FAIL line per check and saves
+    # phone.png, phone-drawer.png, phone-closed.png, desktop-1280x720.png, embed.png.
+    t1=$(date +%s)
+    n_before=$((passed + failed))
+    while IFS= read -r line; do
+        case $line in
+        "PASS "*) pass "${line#PASS }" ;;
+        "FAIL "*) fail "${line#FAIL }" ;;
+        esac
+    done < <(timeout 300 node web/phone.mjs "$dist" "$out" 2>"$out/phone-console.log" || echo "FAIL (j)-(o) web/phone.mjs stopped ($out/phone-console.log)")
+    if ((passed + failed - n_before < 9)); then
+        fail "(j)-(o) web/phone.mjs reported $((passed + failed - n_before)) of 9 checks ($out/phone-console.log)"
+    fi
+    echo "check: phone, desktop and embed checks took $(($(date +%s) - t1)) s"
+
     # (d) again, for the real-time loads above (many more frames than virtual time).
-    if grep -E 'panicked|SVME Lab stopped|pageerror' "$out/bench-console.log" "$out/offline-console.log"; then
+    if grep -E 'panicked|SVME Lab stopped|pageerror' "$out/bench-console.log" "$out/offline-console.log" "$out/phone-console.log"; then
         fail "(d) real-time console shows a panic or a page error"
     else
-        pass "(d) real-time console (bench, offline loads): no panic"
+        pass "(d) real-time console (bench, offline, phone, desktop, embed loads): no panic"
     fi
 fi
 

@@ -2,24 +2,10 @@
 // time), stops the server, then reloads a link: the service worker must serve the
 // app from its cache. Console messages go to stderr.
 // Usage: node web/offline.mjs web/dist
-import { launch, newPage, waitForApp } from "./browser.mjs";
-import { createServer } from "node:http";
-import { readFile } from "node:fs/promises";
-import { extname, join, normalize } from "node:path";
+import { launch, newPage, serve, waitForApp } from "./browser.mjs";
 
 const dist = process.argv[2];
-const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".json": "application/json", ".png": "image/png" };
-const server = createServer(async (req, res) => {
-  const path = normalize(decodeURIComponent(new URL(req.url, "http://x").pathname)).replace(/^(\.\.[/\\])+/, "");
-  try {
-    const body = await readFile(join(dist, path.endsWith("/") ? path + "index.html" : path));
-    res.writeHead(200, { "content-type": types[extname(path)] || (path.endsWith("/") ? "text/html" : "application/octet-stream") });
-    res.end(body);
-  } catch {
-    res.writeHead(404).end();
-  }
-});
-await new Promise((r) => server.listen(0, "127.0.0.1", r));
+const server = await serve(dist);
 const base = `http://127.0.0.1:${server.address().port}/`;
 
 const browser = await launch();
