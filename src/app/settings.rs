@@ -67,9 +67,9 @@ impl Theme {
     /// Its name in English (drawn through `t`).
     pub fn label(self) -> &'static str {
         match self {
-            Self::System => "System theme",
-            Self::Light => "Light theme",
-            Self::Dark => "Dark theme",
+            Self::System => "◐ System theme",
+            Self::Light => "☀ Light theme",
+            Self::Dark => "☾ Dark theme",
         }
     }
 }

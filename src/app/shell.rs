@@ -69,6 +69,10 @@ impl SvmeApp {
 
     fn status_ui(&self, ui: &mut egui::Ui, out: &mut Changes) {
         ui.horizontal_wrapped(|ui| {
+            ui.strong(t("error = estimate − truth")).on_hover_text(t(
+                "Sign convention of every error, curve and CSV column; u is the unit of the coordinate (m, mrad, …)",
+            ));
+            ui.separator();
             ui.label(fill(
                 "computed in {compute} ms · frame {frame} ms",
                 &[("compute", &format!("{:.2}", self.results.compute_ms)), ("frame", &format!("{:.1}", self.frame_ms))],
@@ -210,9 +214,6 @@ fn top_bar_ui(ui: &mut egui::Ui, drawer: bool, drawer_open: bool, out: &mut Chan
         bar_buttons(ui, out);
         ui.separator();
         preferences_ui(ui, out);
-        ui.label(t("error = estimate − truth")).on_hover_text(t(
-            "Sign convention of every error, curve and CSV column; u is the unit of the coordinate (m, mrad, …)",
-        ));
     });
 }
 
@@ -245,8 +246,11 @@ fn bar_buttons(ui: &mut egui::Ui, out: &mut Changes) {
 
 /// The theme and the interface language.
 fn preferences_ui(ui: &mut egui::Ui, out: &mut Changes) {
+    // The icon alone on the bar (the names are in the menu): room for the Ukrainian labels.
+    let icon = t(out.settings.theme.label()).split(' ').next().unwrap_or_default().to_owned();
     egui::ComboBox::from_id_salt("theme")
-        .selected_text(t(out.settings.theme.label()))
+        .selected_text(icon)
+        .width(40.0)
         .show_ui(ui, |ui| {
             for theme in Theme::ALL {
                 ui.selectable_value(&mut out.settings.theme, theme, t(theme.label()));

@@ -272,7 +272,7 @@ pub fn tick_label(m: egui_plot::GridMark) -> String {
 }
 
 /// A short sample of a line pattern, for a legend drawn outside a plot.
-pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: Color32) {
+pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: Color32) -> egui::Rect {
     let (rect, _) = ui.allocate_exact_size(egui::vec2(30.0, 14.0), egui::Sense::hover());
     let y = rect.center().y;
     let (a, b) = (egui::pos2(rect.left(), y), egui::pos2(rect.right(), y));
@@ -288,6 +288,7 @@ pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: 
             ui.painter().extend(egui::Shape::dotted_line(&[a, b], colour, spacing.max(3.0), 1.2));
         }
     }
+    rect
 }
 
 /// Paints a plot marker of `radius` at `c` (the legend's sample of a series' marker).

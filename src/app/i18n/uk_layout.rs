@@ -4,9 +4,9 @@
 /// (English, Ukrainian) pairs.
 pub static UK: &[(&str, &str)] = &[
     // Theme.
-    ("System theme", "Тема системи"),
-    ("Light theme", "Світла тема"),
-    ("Dark theme", "Темна тема"),
+    ("◐ System theme", "◐ Тема системи"),
+    ("☀ Light theme", "☀ Світла тема"),
+    ("☾ Dark theme", "☾ Темна тема"),
     (
         "Light for a lit room or print, dark for a dim one, or as the system says",
         "Світла — для освітленої зали чи друку, темна — для затемненої, або як у системі",
@@ -28,6 +28,7 @@ pub static UK: &[(&str, &str)] = &[
     ("Values at the cursor", "Значення на момент курсора"),
     ("Radar settings and the spreads at the cursor", "Параметри РЛС і розсіювання на момент курсора"),
     ("Sweep settings", "Параметри розгортки"),
+    ("What Fig. 3 shows", "Що показує рис. 3"),
     ("× Close the controls", "× Закрити керування"),
     // The plots shown one at a time.
     ("Errors of this run", "Похибки цієї реалізації"),
@@ -43,4 +44,9 @@ pub static UK: &[(&str, &str)] = &[
     // Embeds.
     ("open in SVME Lab ↗", "відкрити в SVME Lab ↗"),
     ("SVME Lab", "SVME Lab"),
+    ("{name}:", "{name}:"),
+    ("total 1σ, 2σ", "сумарна 1σ, 2σ"),
+    ("SVME 1σ, 2σ", "ПВПЗ 1σ, 2σ"),
+    ("noise 1σ, 2σ", "шум 1σ, 2σ"),
+    ("±1σ, ±2σ of the exact total covariance", "±1σ, ±2σ точної сумарної коваріації"),
 ];

@@ -52,7 +52,7 @@ pub static UK: &[(&str, &str)] = &[
     ("2: current coordinate ΔÛₙ/ΔUₘₐₓ", "2: поточна координата ΔÛₙ/ΔUₘₐₓ"),
     ("3: mixed moment 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/s)", "3: змішаний момент 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/с)"),
     ("paper's formulas (continuous, corrected)", "формули статті (неперервні, виправлені)"),
-    ("per unit ΔUmax (curves 1 and 3: 1/s)", "на одиницю ΔUmax (криві 1 і 3: 1/с)"),
+    ("per unit ΔUmax", "на одиницю ΔUmax"),
     ("✔ holds", "✔ виконується"),
     ("✘ does not hold", "✘ не виконується"),
     ("remark", "зауваження"),

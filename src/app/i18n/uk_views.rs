@@ -157,8 +157,8 @@ pub static UK: &[(&str, &str)] = &[
         "Похибка координати в цій реалізації (оцінка − істина) зі смугами ±1σ і ±2σ за точною сумарною коваріацією",
     ),
     (
-        "The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator.",
-        "Пряму фіксованої вибірки побудовано на [0, t курсора]; рекурентні оцінки показано до курсора. Клацніть елемент легенди, щоб сховати алгоритм.",
+        "The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click an estimator above the plots to hide it.",
+        "Пряму фіксованої вибірки побудовано на [0, t курсора]; рекурентні оцінки показано до курсора. Клацніть алгоритм над графіками, щоб його сховати.",
     ),
     ("position error (u)", "похибка координати (u)"),
     ("SVME ΔU(t)", "ПВПЗ ΔU(t)"),
@@ -216,7 +216,7 @@ pub static UK: &[(&str, &str)] = &[
         "Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator",
         "Середній NEES для [U, U̇] відносно власної коваріації кожного алгоритму (Монте-Карло) зі смугою χ² 95 % для узгодженого оцінювача",
     ),
-    ("mean NEES (log scale)", "середній NEES (логарифмічна шкала)"),
+    ("mean NEES (log)", "середній NEES (лог.)"),
     ("χ² 95 % band", "смуга χ² 95 %"),
     (
         "Set Monte Carlo runs above 0 for the Monte Carlo points and NEES.",

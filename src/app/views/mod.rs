@@ -4,6 +4,7 @@
 //! [`Changes`], which the app applies after the frame's drawing.
 
 pub mod errors;
+pub mod legend;
 pub mod paper;
 pub mod plan;
 pub mod sweep;

@@ -230,7 +230,7 @@ fn nees_plot(ui: &mut Ui, lay: &Layout<'_>) {
         .y_axis_formatter(|mark, _| style::format_pow10(mark.value))
         .link_axis(lay.link, [true, false])
         .x_axis_label(x_label)
-        .y_axis_label(t("mean NEES (log scale)"))
+        .y_axis_label(t("mean NEES (log)"))
         .label_formatter(move |h| nees_hover(h, x_label));
     let plot = lay.fit.apply(ui, "nees", plot);
     let series = &lay.state.series;

@@ -51,7 +51,7 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &PaperState, out: &mut Changes) 
                 );
             }
             let fit = style::Fit::of(state.generation(), cx.reset);
-            figure_ui(ui, state.fig3(), fit, cx.highlight);
+            figure_ui(ui, state.fig3(), fit, cx.highlight, cx.layout.single);
         }
         PaperPage::Stability => stability_ui(ui, &mut out.settings),
     }
@@ -174,25 +174,33 @@ fn formula(runs: &[Run], col: Color32, changed_col: Color32) -> LayoutJob {
 const CURVE_NAMES: [&str; 3] =
     ["1: rate error ΔU̇₀/ΔUₘₐₓ (1/s)", "2: current coordinate ΔÛₙ/ΔUₘₐₓ", "3: mixed moment 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/s)"];
 
-fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit, current: Option<Target>) {
+fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit, current: Option<Target>, single: bool) {
     let Some(s) = &fig.scenario else {
         ui.label(t("Fig. 3 needs a valid scenario: at least two samples within one Tn."));
         return;
     };
-    ui.label(fill(
-        "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed white/black: the paper's continuous formulas (corrected).",
-        &[("tn", &style::format_value(s.tn_s)), ("rate", &style::format_value(s.rate_hz))],
-    ));
-    ui.weak(t("The paper prints curve 1 “normalised by ΔUmax” and curve 3 without units: the conclusion's numbers fit rates in ΔUmax per second with Tn of about 50 s, so curves 1 and 3 are in 1/s here."));
+    let captions = |ui: &mut Ui| {
+        ui.label(fill(
+            "Sine SVME, fixed sample, 0 < t ≤ Tn, per unit ΔUmax, at Tn = {tn} s and {rate} Hz (Tn and the rate come from the side panel). Solid: the discrete least-squares solve at the actual samples; dashed white/black: the paper's continuous formulas (corrected).",
+            &[("tn", &style::format_value(s.tn_s)), ("rate", &style::format_value(s.rate_hz))],
+        ));
+        ui.weak(t("The paper prints curve 1 “normalised by ΔUmax” and curve 3 without units: the conclusion's numbers fit rates in ΔUmax per second with Tn of about 50 s, so curves 1 and 3 are in 1/s here."));
+    };
+    if single {
+        // One plot fills the window: the captions fold.
+        egui::CollapsingHeader::new(t("What Fig. 3 shows")).default_open(false).show(ui, captions);
+    } else {
+        captions(ui);
+    }
     let colours = [
         style::colour(EstimatorKind::FixedSample),
         style::colour(EstimatorKind::Recursive),
         style::svme_colour(ui.visuals().dark_mode),
     ];
     let avail = ui.available_size();
-    let plot_h = (avail.y * 0.5).clamp(160.0, 420.0);
+    let plot_h = if single { (avail.y - 8.0).max(120.0) } else { (avail.y * 0.62).clamp(200.0, 560.0) };
     let x_label = t("t / Tn");
-    let y_label = t("per unit ΔUmax (curves 1 and 3: 1/s)");
+    let y_label = t("per unit ΔUmax");
     let mut plot = style::linear_grids(Plot::new("fig3"))
         .height(plot_h)
         .legend(style::legend(Corner::RightTop))

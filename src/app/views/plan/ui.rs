@@ -2,7 +2,7 @@
 //! the ellipse summary, the overview plot in km and the zoom around the cursor in m.
 
 use egui::Ui;
-use egui_plot::{Corner, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
+use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
 
 use super::controls::controls_ui;
 use super::state::{ELLIPSES, Part, PlanSeries, PlanState, sd};
@@ -11,6 +11,7 @@ use crate::app::layout;
 use crate::app::messages::Message;
 use crate::app::settings::{PlotKey, View};
 use crate::app::style;
+use crate::app::views::legend::{self, Entry, Sample};
 use crate::app::views::{Action, Changes, ViewCtx, plot_selector};
 use crate::estimate::EstimatorKind;
 use crate::radar::Which;
@@ -39,6 +40,7 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &PlanState, out: &mut Changes) {
         ui.label(t("No plan yet."));
         return;
     }
+    legend_ui(ui, kind, &mut out.settings.hidden);
     let fit = style::Fit::of(state.generation(), cx.reset);
     if cx.layout.single {
         let shown = plot_selector(ui, cx, out);
@@ -143,7 +145,6 @@ fn overview_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style:
         .data_aspect(1.0)
         .default_x_bounds(x0, x1)
         .default_y_bounds(y0, y1)
-        .legend(style::legend(Corner::LeftTop))
         .x_axis_label(t("east (km)"))
         .y_axis_label(t("north (km)"))
         .label_formatter(|h| {
@@ -184,7 +185,6 @@ fn zoom_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style::Fit
         .width(size[0])
         .height(size[1])
         .data_aspect(1.0)
-        .legend(style::legend(Corner::LeftTop))
         .x_axis_label(t("east − centre (m)"))
         .y_axis_label(t("north − centre (m)"))
         .default_x_bounds(-half, half)
@@ -223,4 +223,29 @@ fn zoom_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style::Fit
                 .color(ink),
         );
     });
+}
+
+/// The legend of both plots, above them (it never covers data or the truth's cross).
+fn legend_ui(ui: &mut Ui, kind: EstimatorKind, hidden: &mut Vec<EstimatorKind>) {
+    let dark = ui.visuals().dark_mode;
+    let (ink, col) = (style::ink(dark), style::colour(kind));
+    let mut entries = vec![
+        Entry::key("radar", ink, Sample::Marker(MarkerShape::Diamond)),
+        Entry::key("true track", ink, Sample::Line(LineStyle::Solid, None)),
+        Entry::key("measured plots", style::MEASUREMENT, Sample::Marker(MarkerShape::Circle)),
+        Entry::key("truth", ink, Sample::Marker(MarkerShape::Cross)),
+    ];
+    // The plan always draws both estimated tracks: their entries do not toggle.
+    entries.extend(
+        [EstimatorKind::FixedSample, EstimatorKind::Recursive].map(|k| Entry { toggles: None, ..Entry::estimator(k) }),
+    );
+    entries.extend([
+        Entry::key("Monte Carlo tracks", col.gamma_multiply(0.4), Sample::Line(LineStyle::Solid, None)),
+        Entry::key("Monte Carlo estimates", col, Sample::Marker(MarkerShape::Circle)),
+        Entry::key("total 1σ, 2σ", col, Sample::Line(LineStyle::Solid, None)),
+        Entry::key("SVME 1σ, 2σ", style::svme_colour(dark), Sample::Line(LineStyle::dashed_loose(), None)),
+        Entry::key("noise 1σ, 2σ", style::MEASUREMENT, Sample::Line(LineStyle::dotted_loose(), None)),
+        Entry::key("noise-free estimate (centre)", col, Sample::Marker(MarkerShape::Circle)),
+    ]);
+    legend::strip(ui, &entries, hidden);
 }

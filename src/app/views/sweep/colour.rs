@@ -44,13 +44,18 @@ pub(super) fn contour_name(metric: Metric, level: f64, unit: &str) -> String {
 /// The contour levels' legend, outside the map: each level's line style and name (and
 /// whether the map reaches it).
 pub(super) fn contour_legend_ui(ui: &mut Ui, metric: Metric, unit: &str, contours: &[Contour], dark: bool) {
+    if contours.is_empty() {
+        return;
+    }
     let ink = if dark { Color32::WHITE } else { Color32::BLACK };
+    // The metric's name once (wrapped to the bar's width), then each level's pattern and value.
+    ui.add(egui::Label::new(egui::RichText::new(fill("{name}:", &[("name", &t(metric.label()))])).small()).wrap());
     for (i, c) in contours.iter().enumerate() {
         ui.horizontal(|ui| {
             style::pattern_sample(ui, CONTOUR_STYLES[i % CONTOUR_STYLES.len()], ink);
-            let name = contour_name(metric, c.level, unit);
-            let name = if c.lines.is_empty() { fill("{name} (not reached)", &[("name", &name)]) } else { name };
-            ui.small(name);
+            let value = format!("{} {unit}", style::format_value(c.level)).trim_end().to_owned();
+            let value = if c.lines.is_empty() { fill("{name} (not reached)", &[("name", &value)]) } else { value };
+            ui.add(egui::Label::new(egui::RichText::new(value).small()).wrap());
         });
     }
 }

@@ -50,8 +50,9 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &SweepState, out: &mut Changes) 
             out.push(Action::UseScenario(Box::new(s), m));
         }
         ui.vertical(|ui| {
+            ui.set_max_width(bar_w);
             let contours = state.contours();
-            let legend_h = 22.0 * contours.len() as f32;
+            let legend_h = if contours.is_empty() { 0.0 } else { 22.0 * (contours.len() + 2) as f32 };
             let metric = result.spec.metric;
             colour_bar(ui, metric, grid, contours, [bar_w, size[1] - legend_h]);
             contour_legend_ui(ui, metric, unit_of(metric), contours, ui.visuals().dark_mode);

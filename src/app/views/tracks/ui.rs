@@ -2,7 +2,7 @@
 //! plot of the highlighted run (one function each).
 
 use egui::{Id, Ui};
-use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoint, PlotPoints, PlotUi, Points, VLine};
+use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoint, PlotPoints, PlotUi, Points, VLine};
 
 use super::state::{EstimateSeries, TrackSeries, TracksState};
 use crate::app::highlight::{self, Target};
@@ -10,6 +10,7 @@ use crate::app::i18n::{fill, t};
 use crate::app::results::Results;
 use crate::app::settings::PlotKey;
 use crate::app::style;
+use crate::app::views::legend::{self, Entry, Sample};
 use crate::app::views::{Action, Changes, ViewCtx, plot_selector};
 use crate::estimate::EstimatorKind;
 
@@ -32,11 +33,18 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &TracksState, out: &mut Changes)
         egui::CollapsingHeader::new(t("Values at the cursor"))
             .default_open(false)
             .show(ui, |ui| readout_ui(ui, res, k, true));
+    } else if !cx.embed() && ui.available_height() < 760.0 {
+        // Not enough height for the table and both plots: the table folds, open on a click.
+        egui::CollapsingHeader::new(t("Values at the cursor"))
+            .default_open(false)
+            .show(ui, |ui| readout_ui(ui, res, k, false));
     } else if !cx.embed() {
         readout_ui(ui, res, k, false);
     }
+    legend_ui(ui, cx, out);
     let at = AtCursor {
         res,
+        hidden: &cx.settings.hidden,
         ser: &state.series,
         k,
         t_k: res.scenario.t_s(k),
@@ -69,13 +77,14 @@ fn error_caption_ui(ui: &mut Ui) {
         ))
         .strong(),
     );
-    ui.weak(t("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click a legend entry to hide an estimator."));
+    ui.weak(t("The fixed-sample line is fitted over [0, t cursor]; the recursive estimates are drawn up to the cursor. Click an estimator above the plots to hide it."));
 }
 
 /// What both plots draw: the results and series, the cursor's sample `k` at `t_k` s, how
 /// the plots fit, and the time axis they share.
 struct AtCursor<'a> {
     res: &'a Results,
+    hidden: &'a [EstimatorKind],
     ser: &'a TrackSeries,
     k: usize,
     t_k: f64,
@@ -104,10 +113,9 @@ fn cursor_ui(ui: &mut Ui, playing: bool, t_end: f64, out: &mut Changes) {
 
 /// Truth, measurements, truth + SVME, the estimates up to the cursor.
 fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
-    let AtCursor { res, ser, k, t_k, fit, link } = *at;
+    let AtCursor { res, hidden, ser, k, t_k, fit, link } = *at;
     let plot = style::linear_grids(Plot::new("tracks"))
         .height(h)
-        .legend(legend())
         .link_axis(link, [true, false])
         .x_axis_label(t("time t (s)"))
         .y_axis_label(t("coordinate U (u)"))
@@ -115,7 +123,7 @@ fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
     let plot = fit.apply(ui, "tracks", plot);
     let dark = ui.visuals().dark_mode;
     plot.show(ui, |pu| {
-        for (kind, pts) in &ser.faded {
+        for (kind, pts) in ser.faded.iter().filter(|(k, _)| !hidden.contains(k)) {
             let col = style::colour(*kind).gamma_multiply(0.15);
             pu.line(
                 Line::new(t("other Monte Carlo runs"), PlotPoints::Borrowed(pts))
@@ -136,7 +144,7 @@ fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
                 .width(2.0)
                 .style(LineStyle::dashed_loose()),
         );
-        for (est, e) in res.estimates.iter().zip(&ser.estimates) {
+        for (est, e) in res.estimates.iter().zip(&ser.estimates).filter(|(est, _)| !hidden.contains(&est.kind)) {
             estimate_line(pu, est.kind, est.values.get(k - 1).copied(), e, k, t_k);
         }
         pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
@@ -176,13 +184,12 @@ fn estimate_line(
 /// The highlighted run's position errors with the exact ±1σ, ±2σ bands; returns the
 /// plot's rect (for the tour's outline).
 fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>, h: Option<f32>) -> egui::Rect {
-    let AtCursor { ser, t_k, fit, link, .. } = *at;
+    let AtCursor { hidden, ser, t_k, fit, link, .. } = *at;
     let mut plot = style::linear_grids(Plot::new("track-errors"));
     if let Some(h) = h {
         plot = plot.height(h);
     }
     let plot = plot
-        .legend(legend())
         .link_axis(link, [true, false])
         .x_axis_label(t("time t (s)"))
         .y_axis_label(t("position error (u)"))
@@ -196,7 +203,7 @@ fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>, h: Option<f32>) -> egui::Rect {
                 .style(LineStyle::dashed_loose()),
         );
         for e in &ser.estimates {
-            let Some(kind) = e.kind else { continue };
+            let Some(kind) = e.kind.filter(|k| !hidden.contains(k)) else { continue };
             let col = style::colour(kind);
             let name = t(style::short(kind));
             pu.line(Line::new(name, PlotPoints::Borrowed(&e.errors)).color(col).width(1.5));
@@ -278,7 +285,22 @@ fn hover(h: &egui_plot::HoverPosition<'_>) -> Option<String> {
     ))
 }
 
-/// The legend of both plots.
-fn legend() -> Legend {
-    style::legend(egui_plot::Corner::LeftTop)
+/// The legend of both plots, above them (it never covers data): a click on an estimator
+/// hides or shows it.
+fn legend_ui(ui: &mut Ui, cx: &ViewCtx<'_>, out: &mut Changes) {
+    let dark = ui.visuals().dark_mode;
+    let svme = style::svme_colour(dark);
+    let mut entries = vec![
+        Entry::key("truth U(t)", style::ink(dark), Sample::Line(LineStyle::Solid, None)),
+        Entry::key("truth + SVME", svme, Sample::Line(LineStyle::dashed_loose(), None)),
+        Entry::key("measurements z", style::MEASUREMENT, Sample::Marker(egui_plot::MarkerShape::Circle)),
+    ];
+    entries.extend(cx.results.estimates.iter().map(|e| Entry::estimator(e.kind)));
+    entries.push(Entry::key(
+        "other Monte Carlo runs",
+        style::MEASUREMENT.gamma_multiply(0.5),
+        Sample::Line(LineStyle::Solid, None),
+    ));
+    entries.push(Entry::key("±1σ, ±2σ of the exact total covariance", style::MEASUREMENT, Sample::Band));
+    legend::strip(ui, &entries, &mut out.settings.hidden);
 }
