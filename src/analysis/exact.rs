@@ -14,6 +14,7 @@
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 use super::conditioning::Monitor;
+use super::sources::{SourcesStream, sources_curves_with};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{
     CovarianceForm, DesignStart, DesignSteps, Event, FilterDesign, Sym2, mul3, sandwich3, two_point_gain,
@@ -76,6 +77,14 @@ pub fn exact_curves(s: &Scenario, kind: EstimatorKind) -> ErrorCurves {
 /// [`exact_curves`] of a recursive filter whose gains are already computed (`design`,
 /// from the same scenario), or of the fixed sample (`None`).
 pub fn exact_curves_with(s: &Scenario, kind: EstimatorKind, design: Option<&FilterDesign>) -> ErrorCurves {
+    if !s.is_single_source() {
+        let multi = design.and_then(|d| d.multi.as_deref());
+        let points = match multi {
+            Some(m) => sources_curves_with(s, kind, Some(m)),
+            None => SourcesStream::general(s, kind).collect(),
+        };
+        return ErrorCurves { kind, points: points.iter().map(|p| p.to_curve_point(s.sigma_am)).collect() };
+    }
     let points = match design {
         Some(d) => recursive_curves(s, d, false),
         None => fixed_sample_curves(s, false),
@@ -91,6 +100,10 @@ pub fn exact_end_point(s: &Scenario, kind: EstimatorKind) -> Option<CurvePoint> 
 }
 
 fn points_of(s: &Scenario, kind: EstimatorKind, last_only: bool) -> Vec<CurvePoint> {
+    if !s.is_single_source() {
+        let stream = SourcesStream::general(s, kind).map(|p| p.to_curve_point(s.sigma_am));
+        return if last_only { stream.last().into_iter().collect() } else { stream.collect() };
+    }
     match FilterDesign::new(s, kind) {
         Some(design) => recursive_curves(s, &design, last_only),
         None => fixed_sample_curves(s, last_only),
@@ -337,6 +350,12 @@ enum StreamKind {
         /// The same filter designed at `r·(1 + δ)`: the monitor's second computation.
         shadow: Option<(DesignSteps, RecursiveState, CurvePoint, Monitor)>,
     },
+    /// Several sources (or one the single-source filters do not cover): the sum of the
+    /// per-source curves, with the monitor's second computation at `r·(1 + δ)`.
+    Multi {
+        stream: SourcesStream,
+        shadow: Option<(SourcesStream, Monitor)>,
+    },
 }
 
 /// One point of a [`CurveStream`].
@@ -361,6 +380,13 @@ impl CurveStream {
     }
 
     fn build(s: &Scenario, kind: EstimatorKind, monitor: bool) -> Self {
+        if !s.is_single_source() {
+            let stream = SourcesStream::general(s, kind);
+            let shadow = (monitor && kind != EstimatorKind::FixedSample).then(|| {
+                (SourcesStream::with_factor(s, kind, 1.0 + super::conditioning::PERTURBATION), Monitor::default())
+            });
+            return Self { s: s.clone(), inner: StreamKind::Multi { stream, shadow } };
+        }
         let inner = match DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0) {
             None => StreamKind::Fixed(FixedState::new(s)),
             Some(steps) => {
@@ -393,6 +419,13 @@ impl Iterator for CurveStream {
     fn next(&mut self) -> Option<StreamPoint> {
         let s = &self.s;
         match &mut self.inner {
+            StreamKind::Multi { stream, shadow } => {
+                let point = stream.next()?.to_curve_point(s.sigma_am);
+                let sensitivity = shadow.as_mut().map_or(0.0, |(sh, m)| {
+                    sh.next().map_or(0.0, |p2| m.sensitivity(s, &point, &p2.to_curve_point(s.sigma_am)))
+                });
+                Some(StreamPoint { point, sensitivity })
+            }
             StreamKind::Fixed(st) => loop {
                 let (i, t) = st.add(s)?;
                 if i == 0 {

@@ -8,6 +8,7 @@ pub mod csv;
 pub mod digest;
 pub mod exact;
 pub mod monte_carlo;
+pub mod sources;
 pub mod stats;
 pub mod sweep;
 pub mod table;

@@ -186,7 +186,8 @@ impl McJob {
             .map(|(_, p)| p.point)
             .collect();
         let p_inv = exact.iter().map(|p| inverse(&p.reported_psin, &p.total_psin())).collect();
-        let kernel = s.svme != SvmeModel::GaussMarkov
+        let kernel = s.is_single_source()
+            && s.svme != SvmeModel::GaussMarkov
             && s.estimators.calibration.is_none()
             && matches!(kind, EstimatorKind::Recursive | EstimatorKind::MemoryLimited | EstimatorKind::Kalman);
         let plain = design.as_ref().filter(|_| kernel).map(|d| {

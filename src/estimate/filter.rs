@@ -124,8 +124,11 @@ pub struct FilterDesign {
     pub rho01: f64,
     /// The filter's reported `[U, U̇]` covariance after the second sample.
     pub p1_filter: Sym2,
-    /// Events from the third sample on, in time order.
+    /// Events from the third sample on, in time order (empty when `multi` holds the design).
     pub events: Vec<Event>,
+    /// The design of a scenario with several error sources (or one that is not of the four
+    /// classic models, or unmodelled): [`FilterDesign::run`] and the exact curves use it.
+    pub multi: Option<std::sync::Arc<super::multi::MultiDesign>>,
 }
 
 /// The two-point start: `[U(t₁), U̇] = G·[z₀, z₁]`.
@@ -188,15 +191,17 @@ pub enum CovarianceForm {
     Plain,
 }
 
+/// What a recursive filter models: the SVME state(s), whether it estimates them, its
+/// process noise, when its gains freeze.
 #[derive(Clone, Copy, Debug)]
-struct Model {
-    models_bias: bool,
-    estimates_bias: bool,
-    q: f64,
-    freeze_at: Option<usize>,
+pub(crate) struct Model {
+    pub(crate) models_bias: bool,
+    pub(crate) estimates_bias: bool,
+    pub(crate) q: f64,
+    pub(crate) freeze_at: Option<usize>,
 }
 
-fn model_of(kind: EstimatorKind, s: &Scenario) -> Option<Model> {
+pub(crate) fn model_of(kind: EstimatorKind, s: &Scenario) -> Option<Model> {
     let q = s.estimators.q;
     Some(match kind {
         EstimatorKind::FixedSample => return None,
@@ -222,15 +227,27 @@ enum Cov {
 /// Calibration times generated one at a time: `j / rate` for `j = 1 … count`, only those
 /// after the second main sample (the same times as [`Scenario::calibration_times`]).
 #[derive(Clone, Copy, Debug)]
-struct CalClock {
-    rate_hz: f64,
-    next_j: usize,
-    count: usize,
-    t_start: f64,
+pub(crate) struct CalClock {
+    pub(crate) rate_hz: f64,
+    pub(crate) next_j: usize,
+    pub(crate) count: usize,
+    pub(crate) t_start: f64,
 }
 
 impl CalClock {
-    fn peek(&mut self) -> Option<f64> {
+    /// The calibrations of a scenario used by a filter that estimates the SVME (`None`
+    /// without calibration): `j / rate` after the second sample, up to the last one.
+    pub(crate) fn of(s: &Scenario) -> Option<Self> {
+        let c = s.estimators.calibration?;
+        let n = s.n_samples();
+        let t_end = s.t_s(n - 1);
+        let count = (t_end * c.rate_hz + 1e-9).floor() as usize;
+        // Calibrations after the last sample are never used.
+        let count = (1..=count).rev().find(|&j| j as f64 / c.rate_hz <= t_end).unwrap_or(0);
+        Some(Self { rate_hz: c.rate_hz, next_j: 1, count, t_start: s.t_s(1) })
+    }
+
+    pub(crate) fn peek(&mut self) -> Option<f64> {
         while self.next_j <= self.count {
             let t = self.next_j as f64 / self.rate_hz;
             if t > self.t_start {
@@ -517,6 +534,19 @@ impl FilterDesign {
 
     /// [`FilterDesign::new`] with a chosen covariance form.
     pub fn with_form(s: &Scenario, kind: EstimatorKind, form: CovarianceForm) -> Option<Self> {
+        if !s.is_single_source() {
+            let m = super::multi::MultiDesign::new(s, kind)?;
+            return Some(Self {
+                kind,
+                n_samples: m.start.n_samples,
+                dt_s: m.start.dt_s,
+                h01: [0.0; 2],
+                rho01: 1.0,
+                p1_filter: m.start.p1_filter,
+                events: Vec::new(),
+                multi: Some(std::sync::Arc::new(m)),
+            });
+        }
         let steps = DesignSteps::new(s, kind, form, 1.0)?;
         let st = steps.start;
         let cal = s.estimators.calibration.map_or(0, |c| (c.rate_hz * s.t_max_s) as usize + 1);
@@ -531,6 +561,7 @@ impl FilterDesign {
             rho01: st.rho01,
             p1_filter: st.p1_filter,
             events,
+            multi: None,
         })
     }
 
@@ -540,6 +571,9 @@ impl FilterDesign {
     /// Returns the estimated `[U, U̇]` at every main sample from the second on (index 0
     /// of the result is sample 1).
     pub fn run(&self, z: &[f64], z_cal: &[f64]) -> Vec<[f64; 2]> {
+        if let Some(m) = &self.multi {
+            return m.run(z, z_cal);
+        }
         let mut out = Vec::with_capacity(self.n_samples.saturating_sub(1));
         let (Some(&z0), Some(&z1)) = (z.first(), z.get(1)) else {
             return out;

@@ -7,6 +7,7 @@
 
 pub mod filter;
 pub mod fixed_sample;
+pub mod multi;
 pub mod ud;
 
 use serde::{Deserialize, Serialize};

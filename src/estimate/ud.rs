@@ -125,6 +125,180 @@ impl Ud3 {
     }
 }
 
+/// `P = U·D·Uᵀ` of an `n × n` covariance (`n ≥ 2`), for the filters with several error
+/// sources: state order `[β₁ … β_m, U, U̇]` (the sources' states first, as in [`Ud3`]).
+///
+/// The measurement update and the rank-one update are [`Ud3`]'s, for any size; the time
+/// update is Thornton's modified weighted Gram–Schmidt (Bierman, ch. VI), which takes the
+/// transition and any process noise in one pass and never divides by a transition entry
+/// (a Gauss–Markov state's `exp(−Δt/Tn)` may underflow to 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct UdN {
+    n: usize,
+    /// `U`, row-major `n × n` (unit diagonal, zeros below it).
+    u: Vec<f64>,
+    /// Diagonal `D`.
+    d: Vec<f64>,
+    /// Work space of the time update: `W`, row-major `n × (n + extra)`, and its weights.
+    w: Vec<f64>,
+    weights: Vec<f64>,
+}
+
+impl UdN {
+    /// The zero covariance of `n` states.
+    pub fn zeros(n: usize) -> Self {
+        let mut u = vec![0.0; n * n];
+        for i in 0..n {
+            u[i * n + i] = 1.0;
+        }
+        Self { n, u, d: vec![0.0; n], w: Vec::new(), weights: Vec::new() }
+    }
+
+    /// Number of states.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// True for no states.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// Entry `(i, j)` of `U`.
+    #[inline(always)]
+    pub fn u(&self, i: usize, j: usize) -> f64 {
+        self.u[i * self.n + j]
+    }
+
+    /// Entry `i` of `D`.
+    #[inline(always)]
+    pub fn d(&self, i: usize) -> f64 {
+        self.d[i]
+    }
+
+    /// The covariance `U·D·Uᵀ`, row-major.
+    pub fn cov(&self) -> Vec<f64> {
+        let n = self.n;
+        let mut p = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                let mut acc = 0.0;
+                for k in i.max(j)..n {
+                    acc += self.u(i, k) * self.d[k] * self.u(j, k);
+                }
+                p[i * n + j] = acc;
+            }
+        }
+        p
+    }
+
+    /// `P ← P + c·a·aᵀ` for `c ≥ 0` (Agee–Turner, as [`Ud3::rank_one`]).
+    pub fn rank_one(&mut self, c: f64, a: &[f64]) {
+        let n = self.n;
+        let mut a = a.to_vec();
+        let mut c = c;
+        for j in (1..n).rev() {
+            let s = a[j];
+            let dj = self.d[j];
+            let d_new = dj + c * s * s;
+            let (b, c_next) = if d_new > 0.0 { (c / d_new, c * dj / d_new) } else { (0.0, c) };
+            let beta = s * b;
+            for i in 0..j {
+                let uij = self.u[i * n + j];
+                a[i] -= s * uij;
+                self.u[i * n + j] = uij + beta * a[i];
+            }
+            self.d[j] = d_new;
+            c = c_next;
+        }
+        self.d[0] += c * a[0] * a[0];
+    }
+
+    /// Time update `P ← Φ·P·Φᵀ + Σ cₖ·gₖ·gₖᵀ` with `Φ = diag(φ₁ … φ_m) ⊕ [[1, Δt], [0, 1]]`
+    /// (`phi` holds the `m` source-state transitions) and process-noise terms `(cₖ, gₖ)`.
+    pub fn predict(&mut self, dt_s: f64, phi: &[f64], noise: &[(f64, &[f64])]) {
+        let n = self.n;
+        let m = n - 2;
+        let cols = n + noise.len();
+        self.w.clear();
+        self.w.resize(n * cols, 0.0);
+        self.weights.clear();
+        self.weights.extend_from_slice(&self.d);
+        self.weights.extend(noise.iter().map(|(c, _)| *c));
+        // W = [Φ·U | g₁ g₂ …].
+        for i in 0..n {
+            for j in i..n {
+                let v = if i < m {
+                    phi[i] * self.u[i * n + j]
+                } else if i == m {
+                    self.u[i * n + j] + dt_s * self.u[(i + 1) * n + j]
+                } else {
+                    self.u[i * n + j]
+                };
+                self.w[i * cols + j] = v;
+            }
+            for (k, (_, g)) in noise.iter().enumerate() {
+                self.w[i * cols + n + k] = g[i];
+            }
+        }
+        // Modified weighted Gram–Schmidt, last row first.
+        for j in (0..n).rev() {
+            let mut dj = 0.0;
+            for k in 0..cols {
+                let x = self.w[j * cols + k];
+                dj += x * x * self.weights[k];
+            }
+            self.d[j] = dj;
+            self.u[j * n + j] = 1.0;
+            for i in 0..j {
+                let mut acc = 0.0;
+                for k in 0..cols {
+                    acc += self.w[i * cols + k] * self.weights[k] * self.w[j * cols + k];
+                }
+                let uij = if dj > 0.0 { acc / dj } else { 0.0 };
+                self.u[i * n + j] = uij;
+                if uij != 0.0 {
+                    for k in 0..cols {
+                        self.w[i * cols + k] -= uij * self.w[j * cols + k];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Bierman's measurement update (as [`Ud3::update`]): returns the optimal gain and the
+    /// innovation variance `hᵀ·P·h + r`.
+    pub fn update(&mut self, h: &[f64], r: f64) -> (Vec<f64>, f64) {
+        let n = self.n;
+        let mut f = vec![0.0; n];
+        for (j, fj) in f.iter_mut().enumerate() {
+            let mut acc = h[j];
+            for i in 0..j {
+                acc += self.u[i * n + j] * h[i];
+            }
+            *fj = acc;
+        }
+        let v: Vec<f64> = (0..n).map(|j| self.d[j] * f[j]).collect();
+        let mut alpha = r + v[0] * f[0];
+        self.d[0] *= r / alpha;
+        let mut b = vec![0.0; n];
+        b[0] = v[0];
+        for j in 1..n {
+            let alpha_prev = alpha;
+            alpha += v[j] * f[j];
+            self.d[j] *= alpha_prev / alpha;
+            let lambda = -f[j] / alpha_prev;
+            for i in 0..j {
+                let uij = self.u[i * n + j];
+                self.u[i * n + j] = uij + b[i] * lambda;
+                b[i] += uij * v[j];
+            }
+            b[j] = v[j];
+        }
+        (b.iter().map(|x| x / alpha).collect(), alpha)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::Ud3;
@@ -204,6 +378,56 @@ mod tests {
                     }
                 }
                 assert!(close(q[i][j], acc, 10.0), "{i}{j}");
+            }
+        }
+    }
+
+    #[test]
+    fn ud_n_of_three_states_matches_ud3() {
+        use super::UdN;
+        let terms = [(2.0, [1.0, -0.5, 0.25]), (0.5, [0.0, 1.0, 3.0]), (1.5, [0.3, 0.0, -1.0])];
+        let mut a = Ud3::default();
+        let mut b = UdN::zeros(3);
+        for (c, v) in terms {
+            a.rank_one(c, v);
+            b.rank_one(c, &v);
+        }
+        a.predict(0.1, 0.9);
+        b.predict(0.1, &[0.9], &[]);
+        let (ka, sa) = a.update([0.7, 1.0, 0.0], 0.3);
+        let (kb, sb) = b.update(&[0.7, 1.0, 0.0], 0.3);
+        assert!(close(sa, sb, 10.0));
+        let (pa, pb) = (a.cov(), b.cov());
+        for i in 0..3 {
+            assert!(close(ka[i], kb[i], 10.0));
+            for j in 0..3 {
+                assert!(close(pa[i][j], pb[i * 3 + j], 10.0), "{i}{j}");
+            }
+        }
+    }
+
+    #[test]
+    fn ud_n_predict_with_noise_is_phi_p_phi_t_plus_q() {
+        use super::UdN;
+        let mut b = UdN::zeros(4);
+        for (c, v) in [(2.0, [1.0, -0.5, 0.25, 0.1]), (0.5, [0.0, 1.0, 3.0, -2.0]), (1.5, [0.3, 0.0, -1.0, 0.5])] {
+            b.rank_one(c, &v);
+        }
+        let p = b.cov();
+        let (dt, phi) = (0.25, [0.8, 0.0]);
+        let f = [[0.8, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, dt], [0.0, 0.0, 0.0, 1.0]];
+        let g = [0.0, 1.0, 0.5, 1.0];
+        b.predict(dt, &phi, &[(0.7, &g)]);
+        let q = b.cov();
+        for i in 0..4 {
+            for j in 0..4 {
+                let mut acc = 0.7 * g[i] * g[j];
+                for k in 0..4 {
+                    for l in 0..4 {
+                        acc += f[i][k] * p[k * 4 + l] * f[j][l];
+                    }
+                }
+                assert!(close(q[i * 4 + j], acc, 10.0), "{i}{j}: {} vs {acc}", q[i * 4 + j]);
             }
         }
     }

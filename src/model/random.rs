@@ -145,6 +145,14 @@ fn splitmix64(state: &mut u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// The seed of the random stream of error source `index` ≥ 1 of a scenario seeded with
+/// `seed` (source 0 draws from the scenario's own stream, as before there were lists):
+/// every source has its own stream, so adding a source changes no other source's draws.
+pub fn source_seed(seed: u64, index: usize) -> u64 {
+    let mut sm = seed ^ (index as u64).wrapping_mul(0xA076_1D64_78BD_642F);
+    splitmix64(&mut sm)
+}
+
 impl NormalStream {
     /// The stream of run `run` of a Monte Carlo seeded with `seed`: independent of
     /// how runs are split between threads.

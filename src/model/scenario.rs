@@ -6,6 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::ranges;
+use super::source::{self, DEFAULT_SOURCE_NAME, MAX_SOURCES, Source, SourceModel};
 use super::svme::SvmeModel;
 
 /// Largest number of samples a single track may have (keeps exact curves and a
@@ -62,9 +63,20 @@ impl Default for Calibration {
     }
 }
 
-/// One tracking experiment: a straight trajectory, its SVME and noise, the estimators' settings.
+/// One tracking experiment: a straight trajectory, its error sources and noise, the
+/// estimators' settings.
+///
+/// The fields `svme`, `tn_s` and `sigma_am` (with `source_name`, `random_phase` and
+/// `modelled`) are the first error source; `extra_sources` the others (see
+/// [`super::source`] and [`Scenario::sources`]).
+///
+/// In JSON a scenario is the flat object it always was; one with more than one source,
+/// or whose only source has a name, a random phase or `modelled: false`, also carries
+/// `sources: [{name, model, tn_s, sigma_am, modelled}, …]`, which when present defines
+/// every source (its first entry replacing `svme`, `tn_s` and `sigma_am`, which are
+/// written too, mirroring it).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(try_from = "ScenarioFile", into = "ScenarioFile")]
 pub struct Scenario {
     /// SVME correlation interval `Tn`, s (the paper sets it equal to the tracking interval).
     pub tn_s: f64,
@@ -86,6 +98,85 @@ pub struct Scenario {
     pub estimators: EstimatorSettings,
     /// Seed of the Monte Carlo random stream.
     pub seed: u64,
+    /// Name of the first source.
+    pub source_name: String,
+    /// The first source's sine has a random phase ([`SourceModel::SinePhase`]; only with
+    /// `svme = Sine`, ignored otherwise).
+    pub random_phase: bool,
+    /// The bias-augmented filter models the first source (the consider filter considers it).
+    pub modelled: bool,
+    /// The error sources after the first (empty: the one-source scenario).
+    pub extra_sources: Vec<Source>,
+}
+
+/// A scenario as saved: the flat legacy fields, and `sources` when one source does not say it all.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct ScenarioFile {
+    tn_s: f64,
+    sigma_am: f64,
+    rate_hz: f64,
+    sigma_n: f64,
+    t_max_s: f64,
+    u0: f64,
+    u_dot: f64,
+    svme: SvmeModel,
+    estimators: EstimatorSettings,
+    seed: u64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sources: Option<Vec<Source>>,
+}
+
+impl Default for ScenarioFile {
+    fn default() -> Self {
+        Scenario::default().into()
+    }
+}
+
+impl TryFrom<ScenarioFile> for Scenario {
+    type Error = String;
+
+    fn try_from(f: ScenarioFile) -> Result<Self, String> {
+        let mut s = Self {
+            tn_s: f.tn_s,
+            sigma_am: f.sigma_am,
+            rate_hz: f.rate_hz,
+            sigma_n: f.sigma_n,
+            t_max_s: f.t_max_s,
+            u0: f.u0,
+            u_dot: f.u_dot,
+            svme: f.svme,
+            estimators: f.estimators,
+            seed: f.seed,
+            ..Self::default()
+        };
+        if let Some(list) = f.sources {
+            if list.is_empty() {
+                return Err("sources: must list at least one error source".to_owned());
+            }
+            s.set_sources(list);
+        }
+        Ok(s)
+    }
+}
+
+impl From<Scenario> for ScenarioFile {
+    fn from(s: Scenario) -> Self {
+        let sources = (!s.is_plain_single()).then(|| s.sources());
+        Self {
+            tn_s: s.tn_s,
+            sigma_am: s.sigma_am,
+            rate_hz: s.rate_hz,
+            sigma_n: s.sigma_n,
+            t_max_s: s.t_max_s,
+            u0: s.u0,
+            u_dot: s.u_dot,
+            svme: s.svme,
+            estimators: s.estimators,
+            seed: s.seed,
+            sources,
+        }
+    }
 }
 
 impl Default for Scenario {
@@ -102,6 +193,10 @@ impl Default for Scenario {
             svme: SvmeModel::Sine,
             estimators: EstimatorSettings::default(),
             seed: 1,
+            source_name: DEFAULT_SOURCE_NAME.to_owned(),
+            random_phase: false,
+            modelled: true,
+            extra_sources: Vec::new(),
         }
     }
 }
@@ -138,7 +233,170 @@ pub enum SizeCheck {
     ClosedForm,
 }
 
+/// A field name made at run time (a source's, `sources[2] "thermal drift".tn_s`) as the
+/// `&'static str` of a [`ScenarioError`]: each distinct name is stored once, at most
+/// [`MAX_FIELD_NAMES`] of them; past that the message names the source by index only.
+fn field_name(text: String, fallback: &'static str) -> &'static str {
+    use std::collections::HashSet;
+    use std::sync::Mutex;
+    static NAMES: Mutex<Option<HashSet<&'static str>>> = Mutex::new(None);
+    let Ok(mut guard) = NAMES.lock() else { return fallback };
+    let set = guard.get_or_insert_with(HashSet::new);
+    if let Some(&known) = set.get(text.as_str()) {
+        return known;
+    }
+    if set.len() >= MAX_FIELD_NAMES {
+        return fallback;
+    }
+    let leaked: &'static str = Box::leak(text.into_boxed_str());
+    set.insert(leaked);
+    leaked
+}
+
+/// Most distinct run-time field names kept for messages (see `field_name`).
+pub const MAX_FIELD_NAMES: usize = 4096;
+
+/// The field name of source `index`'s `field` (`tn_s`, `sigma_am`, `name`) in messages:
+/// `sources[2] "thermal drift".tn_s`.
+pub fn source_field(index: usize, name: &str, field: &str) -> &'static str {
+    let fallback = match field {
+        "tn_s" => "sources[].tn_s",
+        "sigma_am" => "sources[].sigma_am",
+        "name" => "sources[].name",
+        _ => "sources[]",
+    };
+    let quoted = ranges::quote(name);
+    field_name(format!("sources[{index}] \"{quoted}\".{field}"), fallback)
+}
+
 impl Scenario {
+    /// Every error source, the first from the scenario's own fields.
+    pub fn sources(&self) -> Vec<Source> {
+        let mut out = Vec::with_capacity(1 + self.extra_sources.len());
+        out.push(self.first_source());
+        out.extend(self.extra_sources.iter().cloned());
+        out
+    }
+
+    /// The first source, from `svme`, `tn_s`, `sigma_am`, `source_name`, `random_phase`, `modelled`.
+    pub fn first_source(&self) -> Source {
+        Source {
+            name: self.source_name.clone(),
+            model: self.first_model(),
+            tn_s: self.tn_s,
+            sigma_am: self.sigma_am,
+            modelled: self.modelled,
+        }
+    }
+
+    /// The first source's model.
+    pub fn first_model(&self) -> SourceModel {
+        if self.random_phase && self.svme == SvmeModel::Sine {
+            SourceModel::SinePhase
+        } else {
+            SourceModel::from_svme(self.svme)
+        }
+    }
+
+    /// Number of error sources.
+    pub fn n_sources(&self) -> usize {
+        1 + self.extra_sources.len()
+    }
+
+    /// Replaces every source: the first goes to the scenario's own fields, the rest to
+    /// `extra_sources`. An empty list leaves the scenario as it is.
+    pub fn set_sources(&mut self, sources: Vec<Source>) {
+        let mut it = sources.into_iter();
+        let Some(first) = it.next() else { return };
+        let (svme, random_phase) = first.model.to_svme();
+        self.svme = svme;
+        self.random_phase = random_phase;
+        self.tn_s = first.tn_s;
+        self.sigma_am = first.sigma_am;
+        self.source_name = first.name;
+        self.modelled = first.modelled;
+        self.extra_sources = it.collect();
+    }
+
+    /// The scenario with source `index` removed (its `σ_am` set to 0 when it is the only one).
+    pub fn without_source(&self, index: usize) -> Self {
+        let mut list = self.sources();
+        let mut s = self.clone();
+        if list.len() <= 1 {
+            s.sigma_am = 0.0;
+        } else if index < list.len() {
+            list.remove(index);
+            s.set_sources(list);
+        }
+        s
+    }
+
+    /// One source, with its defaults otherwise: saved in the flat form of before the lists.
+    pub fn is_plain_single(&self) -> bool {
+        self.is_single_source() && self.source_name == DEFAULT_SOURCE_NAME
+    }
+
+    /// One source whose model is one of [`SvmeModel`]'s, modelled by the augmented filter:
+    /// the scenario of before there were lists, computed by exactly the same code (the
+    /// name does not matter to the numbers).
+    pub fn is_single_source(&self) -> bool {
+        self.extra_sources.is_empty() && self.modelled && self.first_model() != SourceModel::SinePhase
+    }
+
+    /// Largest `σ_am` of any source, u.
+    pub fn max_sigma_am(&self) -> f64 {
+        self.extra_sources.iter().map(|s| s.sigma_am).fold(self.sigma_am, f64::max)
+    }
+
+    /// Checks the sources after the first one (and the names of all): every `Tn` and
+    /// `σ_am` through the range table, an error naming the source.
+    fn validate_sources(&self) -> Result<(), ScenarioError> {
+        if self.is_plain_single() {
+            return Ok(());
+        }
+        if self.n_sources() > MAX_SOURCES {
+            return Err(ScenarioError {
+                field: "sources",
+                value: format!("{} sources", self.n_sources()),
+                range: "at most 16 error sources",
+            });
+        }
+        let list = self.sources();
+        let noise_floor = if self.sigma_n > 0.0 { self.sigma_n } else { 1.0 };
+        for (i, src) in list.iter().enumerate() {
+            if let Some(problem) = source::name_problem(&src.name) {
+                return Err(ScenarioError {
+                    field: source_field(i, &src.name, "name"),
+                    value: ranges::quote(&src.name),
+                    range: problem,
+                });
+            }
+            if list[..i].iter().any(|o| o.name == src.name) {
+                return Err(ScenarioError {
+                    field: source_field(i, &src.name, "name"),
+                    value: ranges::quote(&src.name),
+                    range: "each source needs its own name",
+                });
+            }
+            if i == 0 {
+                continue; // the scenario's own fields, checked as `tn_s`, `sigma_am`
+            }
+            for (range, value) in [(&ranges::TN_S, src.tn_s), (&ranges::SIGMA_AM, src.sigma_am)] {
+                if !range.contains(value) {
+                    return Err(ScenarioError { field: source_field(i, &src.name, range.field), ..range.error(value) });
+                }
+            }
+            if src.sigma_am > MAX_SVME_TO_NOISE * noise_floor {
+                return Err(ScenarioError {
+                    field: source_field(i, &src.name, "sigma_am"),
+                    value: number_text(src.sigma_am),
+                    range: "must be ≤ 1e12 × sigma_n (≤ 1e12 when sigma_n = 0): beyond that the filters' square-root covariances exceed double precision",
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// Checks every parameter; the first bad one is reported with its valid range.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         self.validate_with(SizeCheck::Stored)
@@ -178,6 +436,7 @@ impl Scenario {
                 range: "must be ≤ 1e12 × sigma_n (≤ 1e12 when sigma_n = 0): beyond that the filters' square-root covariances exceed double precision",
             });
         }
+        self.validate_sources()?;
         let e = &self.estimators;
         ranges::N_MAX.check(e.n_max as f64)?;
         // The filters work with q/σ_n² and σ_cal/σ_n (see `estimate::filter::DesignSteps`).
@@ -189,7 +448,7 @@ impl Scenario {
         if let Some(cal) = &e.calibration {
             ranges::CAL_RATE_HZ.check(cal.rate_hz)?;
             ranges::CAL_SIGMA.check(cal.sigma)?;
-            if cal.sigma * MAX_SVME_TO_NOISE < self.sigma_am || cal.sigma / sd > 1e100 {
+            if cal.sigma * MAX_SVME_TO_NOISE < self.max_sigma_am() || cal.sigma / sd > 1e100 {
                 return Err(ranges::CAL_SIGMA.error(cal.sigma));
             }
             if size == SizeCheck::Stored && cal.rate_hz * self.t_max_s > MAX_SAMPLES as f64 {

@@ -1,0 +1,1 @@
+//! Preset scenarios (filled below).
