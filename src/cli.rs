@@ -1,4 +1,4 @@
-//! The headless command line: `svme-lab curves`, `svme-lab mc` and `svme-lab sweep` write CSV to stdout.
+//! The headless command line: `svme-lab curves`, `mc`, `sweep`, `budget` and `plan` write CSV to stdout.
 //!
 //! Bad arguments give one line on stderr naming the argument and its valid range,
 //! exit code 2, and nothing on stdout.
@@ -12,9 +12,9 @@ use crate::analysis::csv;
 use crate::analysis::exact::CurveStream;
 use crate::analysis::sweep::{SweepJob, SweepSpec};
 use crate::model::scenario::SizeCheck;
-use crate::model::{Scenario, SvmeModel};
+use crate::model::{Scenario, Source, SvmeModel};
 use crate::study::Study;
-use crate::study::flags::{PlanFlags, ScenarioFlags};
+use crate::study::flags::{PlanFlags, ScenarioFlags, parse_source};
 use crate::study::run::{self, CurvesMethod, SweepFlags, read_study};
 
 /// Exit code for bad arguments.
@@ -40,6 +40,10 @@ pub enum Command {
     Mc(McArgs),
     /// A metric at the end of tracking over a grid of two parameters, as long-format CSV `x,y,value`.
     Sweep(SweepArgs),
+    /// Error budget as CSV: each source's share of the position and velocity error variance,
+    /// the noise's and the total, per estimator, at the last sample or at `--t`
+    /// (`source,estimator,pos_rms,vel_rms,pos_share,vel_share,pos_rms_without,vel_rms_without`).
+    Budget(BudgetArgs),
     /// Radar plan view as CSV: true track, plots, estimated tracks, Monte Carlo tracks and
     /// scatter, and the error ellipses at a time cursor (`series,t,x_m,y_m`).
     Plan(PlanArgs),
@@ -97,6 +101,26 @@ pub struct ScenarioArgs {
     /// Random seed (default: 1).
     #[arg(long, value_parser = parse_seed, allow_hyphen_values = true)]
     pub seed: Option<u64>,
+    /// An error source, NAME:MODEL:TN:SIGMA_AM[:unmodelled] (repeatable; MODEL: linear, sine,
+    /// sine-phase, constant, gauss-markov; TN s, SIGMA_AM u; `:unmodelled` keeps it out of the
+    /// augmented and consider filters). Given, the sources replace --shape/--tn/--sigma-am and
+    /// the file's; --t-max then defaults to the first source's TN.
+    #[arg(long = "source", value_name = "NAME:MODEL:TN:SIGMA_AM", value_parser = parse_source, allow_hyphen_values = true)]
+    pub sources: Vec<Source>,
+}
+
+/// Options of `budget`.
+#[derive(Args, Debug)]
+pub struct BudgetArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Time of the budget, s: the last sample at or before it (default: the last sample).
+    #[arg(long = "t", value_parser = parse_f64, allow_hyphen_values = true)]
+    t: Option<f64>,
+    /// ls | recursive | memory | kalman | augmented | consider (repeatable; default: the
+    /// file's estimators, or all).
+    #[arg(long = "estimator")]
+    estimators: Vec<String>,
 }
 
 /// Options of `curves`.
@@ -267,6 +291,7 @@ impl ScenarioArgs {
             cal_rate: self.cal_rate,
             cal_noise: self.cal_noise,
             seed: self.seed,
+            sources: self.sources.clone(),
         }
     }
 
@@ -337,11 +362,20 @@ fn write_all(out: &mut dyn Write, text: &str) -> Result<(), UsageError> {
 /// the conditioning monitor's `reliable` column and its warning on stderr.
 pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let study = args.scenario.study()?;
-    let shape = args.scenario.shape.or(study.as_ref().map(|st| st.scenario.svme)).unwrap_or(SvmeModel::Sine);
+    let first = args.scenario.sources.first().map(|src| src.model.to_svme().0);
+    let shape = args.scenario.shape.or(first).or(study.as_ref().map(|st| st.scenario.svme)).unwrap_or(SvmeModel::Sine);
     let method = run::curves_method(&args.method, shape).map_err(UsageError)?;
     let size = if matches!(method, CurvesMethod::Closed(_)) { SizeCheck::ClosedForm } else { SizeCheck::Streamed };
     let s = args.scenario.flags().resolve_with(study.as_ref(), size).map_err(UsageError)?.scenario;
     let kind = match method {
+        CurvesMethod::Closed(_) if !s.is_single_source() => {
+            return Err(usage(format!(
+                "--method {}: the closed forms are of one source of a classic model (sine, linear, constant); this scenario has {} source(s){}: use an estimator's exact curves",
+                args.method,
+                s.n_sources(),
+                if s.random_phase { " with a random phase" } else { "" }
+            )));
+        }
         CurvesMethod::Closed(_) => {
             let text = run::curves(&s, &args.method, args.points, args.every).map_err(UsageError)?.to_csv();
             return write_all(out, &text);
@@ -403,6 +437,14 @@ impl Progress {
             eprintln!();
         }
     }
+}
+
+/// Writes the `budget` CSV.
+pub fn budget(args: &BudgetArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    let study = args.scenario.study()?;
+    let s = args.scenario.flags().resolve(study.as_ref()).map_err(UsageError)?.scenario;
+    let text = run::budget(&s, &args.estimators, args.t, study.as_ref()).map_err(UsageError)?.to_csv();
+    write_all(out, &text)
 }
 
 /// Runs the Monte Carlo and writes its CSV.
@@ -542,6 +584,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Mc(a) => mc(a, &mut lock),
         Command::Sweep(a) => sweep(a, &mut lock),
         Command::Plan(a) => plan(a, &mut lock),
+        Command::Budget(a) => budget(a, &mut lock),
         Command::Digest => write_all(&mut lock, &format!("{}\n", crate::analysis::digest::reference_digest())),
         Command::Errata => write_all(&mut lock, &format!("{}\n", crate::paper::errata::markdown())),
     };

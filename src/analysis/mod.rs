@@ -1,5 +1,6 @@
 //! Error curves: the paper's closed forms, exact discrete curves, Monte Carlo.
 
+pub mod budget;
 pub mod closed_form;
 pub mod conclusions;
 pub mod conditioning;

@@ -335,6 +335,11 @@ pub enum Metric {
     AugmentedGainVel,
     /// Mean NEES of the chosen estimator, `E[εᵀ P⁻¹ ε] = tr(P⁻¹ Σ)` over (position, velocity): 2 when honest.
     MeanNees,
+    /// Share of source `i` (index in `Scenario::sources`) in the total position error
+    /// variance, 0 … 1 (`share_pos:i`; not in [`Metric::ALL`], which lists the fixed metrics).
+    SourceSharePos(u16),
+    /// Share of source `i` in the total velocity error variance, 0 … 1 (`share_vel:i`).
+    SourceShareVel(u16),
 }
 
 impl Metric {
@@ -363,12 +368,39 @@ impl Metric {
             Self::AugmentedGainPos => "augmented_gain_pos",
             Self::AugmentedGainVel => "augmented_gain_vel",
             Self::MeanNees => "mean_nees",
+            Self::SourceSharePos(_) => "share_pos",
+            Self::SourceShareVel(_) => "share_vel",
         }
     }
 
-    /// Parses a name.
+    /// The full name, with a share metric's source index: `total_rms_vel`, `share_pos:2`.
+    pub fn spec(self) -> String {
+        match self {
+            Self::SourceSharePos(i) | Self::SourceShareVel(i) => format!("{}:{i}", self.name()),
+            _ => self.name().to_owned(),
+        }
+    }
+
+    /// Parses a name: one of [`Metric::ALL`]'s, or `share_pos:I` / `share_vel:I` with a
+    /// source index `I` (0 is the first source).
     pub fn from_name(name: &str) -> Option<Self> {
+        if let Some((head, index)) = name.split_once(':') {
+            let i: u16 = index.trim().parse().ok()?;
+            return match head {
+                "share_pos" => Some(Self::SourceSharePos(i)),
+                "share_vel" => Some(Self::SourceShareVel(i)),
+                _ => None,
+            };
+        }
         Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// The source a share metric is of.
+    pub fn source_index(self) -> Option<usize> {
+        match self {
+            Self::SourceSharePos(i) | Self::SourceShareVel(i) => Some(usize::from(i)),
+            _ => None,
+        }
     }
 
     /// Description with unit, for the colour bar and the CSV header comment.
@@ -383,6 +415,8 @@ impl Metric {
             Self::AugmentedGainPos => "position RMS: plain Kalman ÷ bias-augmented (×)",
             Self::AugmentedGainVel => "velocity RMS: plain Kalman ÷ bias-augmented (×)",
             Self::MeanNees => "mean NEES (2 = honest covariance)",
+            Self::SourceSharePos(_) => "share of the source in the position error variance (fraction)",
+            Self::SourceShareVel(_) => "share of the source in the velocity error variance (fraction)",
         }
     }
 
@@ -392,7 +426,7 @@ impl Metric {
             Self::SvmeRmsPos | Self::NoiseRmsPos | Self::TotalRmsPos => "u",
             Self::SvmeRmsVel | Self::NoiseRmsVel | Self::TotalRmsVel => "u/s",
             Self::AugmentedGainPos | Self::AugmentedGainVel => "×",
-            Self::MeanNees => "",
+            Self::MeanNees | Self::SourceSharePos(_) | Self::SourceShareVel(_) => "",
         }
     }
 
@@ -417,6 +451,8 @@ impl Metric {
                 let (num, den) = (pick(&plain), pick(&aug));
                 if den > 0.0 { (num / den).sqrt() } else { f64::NAN }
             }
+            Self::SourceSharePos(i) => super::budget::source_share(s, kind, usize::from(i), false),
+            Self::SourceShareVel(i) => super::budget::source_share(s, kind, usize::from(i), true),
             _ => end(kind).map_or(f64::NAN, |p| self.of_point(&p)),
         }
     }
@@ -432,7 +468,10 @@ impl Metric {
             Self::NoiseRmsVel => p.noise_psin.p22.sqrt(),
             Self::TotalRmsVel => total.p22.sqrt(),
             Self::MeanNees => mean_nees(&p.reported_psin, &total),
-            Self::AugmentedGainPos | Self::AugmentedGainVel => f64::NAN,
+            // These need more than one estimator, or the per-source parts.
+            Self::AugmentedGainPos | Self::AugmentedGainVel | Self::SourceSharePos(_) | Self::SourceShareVel(_) => {
+                f64::NAN
+            }
         }
     }
 }
@@ -584,10 +623,12 @@ const REFERENCE: f64 = 1.0;
 /// Does the metric of `kind` scale exactly along `param`, whatever the other axis (`other`)?
 fn scales_exactly(param: SweepParam, other: SweepParam, metric: Metric, kind: EstimatorKind, base: &Scenario) -> bool {
     use EstimatorKind as K;
-    if metric.is_comparison() {
+    if metric.is_comparison() || metric.source_index().is_some() {
         return false;
     }
     match param {
+        // σ_am is the first source's: the SVME part scales with it only when it is the only source.
+        SweepParam::SigmaAm if !base.extra_sources.is_empty() => false,
         SweepParam::SigmaAm => matches!(kind, K::FixedSample | K::Recursive | K::MemoryLimited | K::Kalman),
         SweepParam::Noise => match kind {
             K::FixedSample | K::Recursive | K::MemoryLimited => true,

@@ -9,7 +9,7 @@ use super::names::{ESTIMATOR_NAMES, estimator_from_name};
 use super::{PlanSettings, Study};
 use crate::estimate::EstimatorKind;
 use crate::model::scenario::{MAX_SAMPLES, SizeCheck, number_text};
-use crate::model::{Calibration, Scenario, ScenarioError, SvmeModel};
+use crate::model::{Calibration, Scenario, ScenarioError, Source, SourceModel, SvmeModel};
 use crate::radar::{Channel, RadarScenario};
 
 /// Calibration noise when `--cal-rate` turns calibration on and neither `--cal-noise` nor the
@@ -45,6 +45,38 @@ pub struct ScenarioFlags {
     pub cal_noise: Option<f64>,
     /// `--seed`.
     pub seed: Option<u64>,
+    /// `--source` (repeatable): when given, every error source, replacing the file's
+    /// sources and the single source of `--shape`, `--tn`, `--sigma-am`.
+    pub sources: Vec<Source>,
+}
+
+/// The form of `--source`, for messages.
+pub const SOURCE_FORM: &str = "NAME:MODEL:TN:SIGMA_AM[:unmodelled]";
+
+/// Parses one `--source NAME:MODEL:TN:SIGMA_AM[:unmodelled]` (MODEL one of
+/// [`SourceModel::NAMES`]); the ranges are checked with the scenario (naming the source).
+pub fn parse_source(text: &str) -> Result<Source, String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let bad = |what: String| format!("'{}': {what}", crate::model::ranges::quote(text));
+    if !(4..=5).contains(&parts.len()) {
+        return Err(bad(format!("must be {SOURCE_FORM}")));
+    }
+    let name = parts[0].trim();
+    if let Some(problem) = crate::model::source::name_problem(name) {
+        return Err(bad(format!("NAME '{name}' {problem}")));
+    }
+    let model = SourceModel::from_name(parts[1].trim())
+        .ok_or_else(|| bad(format!("MODEL '{}' is unknown: one of {}", parts[1], SourceModel::NAMES)))?;
+    let number =
+        |what: &str, v: &str| v.trim().parse::<f64>().map_err(|_| bad(format!("{what} '{v}' is not a number")));
+    let tn_s = number("TN", parts[2])?;
+    let sigma_am = number("SIGMA_AM", parts[3])?;
+    let modelled = match parts.get(4).map(|s| s.trim()) {
+        None | Some("modelled") => true,
+        Some("unmodelled") => false,
+        Some(other) => return Err(bad(format!("'{other}' must be 'unmodelled' (or absent)"))),
+    };
+    Ok(Source { name: name.to_owned(), model, tn_s, sigma_am, modelled })
 }
 
 /// A resolved scenario and what the sweep needs to know of it.
@@ -140,6 +172,20 @@ impl ScenarioFlags {
         let base = study.map_or_else(Scenario::default, |st| st.scenario.clone());
         let base_follows = !file || (base.t_max_s - base.tn_s).abs() <= 1e-9 * base.tn_s;
         let mut s = base.clone();
+        if !self.sources.is_empty() {
+            for (flag, given) in [
+                ("--shape", self.shape.is_some()),
+                ("--tn", self.tn.is_some()),
+                ("--sigma-am", self.sigma_am.is_some()),
+            ] {
+                if given {
+                    return Err(format!(
+                        "{flag} cannot be combined with --source: give every source as --source {SOURCE_FORM}"
+                    ));
+                }
+            }
+            s.set_sources(self.sources.clone());
+        }
         if let Some(v) = self.shape {
             s.svme = v;
         }
@@ -173,6 +219,16 @@ impl ScenarioFlags {
 
     /// The name of a scenario field in a message, with the origin of its value.
     pub fn name_of(&self, field: &str, file: bool, t_max_follows_tn: bool) -> String {
+        let by_flag = !self.sources.is_empty();
+        if field.starts_with("sources") || (by_flag && matches!(field, "tn_s" | "sigma_am")) {
+            let path = if field.starts_with("sources") {
+                field.to_owned()
+            } else {
+                let name = self.sources.first().map_or("", |s| s.name.as_str());
+                format!("sources[0] \"{name}\".{field}")
+            };
+            return if by_flag { format!("--source {path}") } else { format!("{path} (from the scenario file)") };
+        }
         let o = match field {
             "tn_s" => origin(&self.tn, file),
             "sigma_am" => origin(&self.sigma_am, file),

@@ -64,7 +64,7 @@ pub mod metric {
 
     /// Writes the CLI name.
     pub fn serialize<S: Serializer>(m: &Metric, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(m.name())
+        s.serialize_str(&m.spec())
     }
 
     /// Reads a name.
@@ -72,7 +72,7 @@ pub mod metric {
         let name = String::deserialize(d)?;
         Metric::from_name(&name).ok_or_else(|| {
             let names = Metric::ALL.map(Metric::name).join(", ");
-            D::Error::custom(format!("unknown metric '{name}': one of {names}"))
+            D::Error::custom(format!("unknown metric '{name}': one of {names}, share_pos:I, share_vel:I"))
         })
     }
 }

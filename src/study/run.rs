@@ -109,18 +109,69 @@ fn axis(flag: &str, text: &str) -> Result<SweepAxis, String> {
     })
 }
 
+/// The `budget` of a resolved scenario: `estimators` by name (`--estimator`, repeatable;
+/// none: the study's estimators, or all), at `t_s` (`--t`; `None`: the last sample).
+pub fn budget(
+    s: &Scenario,
+    estimators: &[String],
+    t_s: Option<f64>,
+    study: Option<&Study>,
+) -> Result<crate::analysis::budget::Budget, String> {
+    let kinds: Vec<EstimatorKind> = if estimators.is_empty() {
+        study.map_or_else(|| EstimatorKind::ALL.to_vec(), |st| st.estimators.clone())
+    } else {
+        estimators.iter().map(|name| estimator_flag(name, "--estimator")).collect::<Result<_, _>>()?
+    };
+    crate::analysis::budget::budget(s, &kinds, t_s).map_err(|e| {
+        let name = if e.field == "t" { "--t".to_owned() } else { flag_of(e.field).to_owned() };
+        format!("{name} = {}: {}", e.value, e.range)
+    })
+}
+
+/// Parses `--metric`: a fixed metric's name, or `share_pos:S` / `share_vel:S` with `S` a
+/// source's index (0 is the first) or name.
+pub fn metric_flag(name: &str, s: &Scenario) -> Result<Metric, String> {
+    if let Some(m) = Metric::from_name(name) {
+        return Ok(m);
+    }
+    if let Some((head, source)) = name.split_once(':')
+        && matches!(head, "share_pos" | "share_vel")
+    {
+        let names: Vec<String> = s.sources().into_iter().map(|src| src.name).collect();
+        let Some(i) = names.iter().position(|n| n == source) else {
+            return Err(format!(
+                "--metric '{name}': no source '{source}': give its index (0 … {}) or one of its names: {}",
+                names.len() - 1,
+                names.join(", ")
+            ));
+        };
+        let i = u16::try_from(i).unwrap_or(u16::MAX);
+        return Ok(if head == "share_pos" { Metric::SourceSharePos(i) } else { Metric::SourceShareVel(i) });
+    }
+    let names = Metric::ALL.map(Metric::name).join(", ");
+    Err(format!("--metric '{name}' is unknown: one of {names}, share_pos:S, share_vel:S (S a source's index or name)"))
+}
+
 /// The sweep these flags describe over a resolved scenario, validated at every grid point.
 pub fn sweep_spec(base: &Resolved, f: &SweepFlags, study: Option<&Study>) -> Result<SweepSpec, String> {
     let defaults = study.map_or_else(super::SweepSettings::default, |st| st.sweep.clone());
     let x = f.x.as_deref().map_or(Ok(defaults.x), |t| axis("--x", t))?;
     let y = f.y.as_deref().map_or(Ok(defaults.y), |t| axis("--y", t))?;
     let metric = match &f.metric {
-        Some(name) => Metric::from_name(name).ok_or_else(|| {
-            let names = Metric::ALL.map(Metric::name).join(", ");
-            format!("--metric '{name}' is unknown: one of {names}")
-        })?,
+        Some(name) => metric_flag(name, &base.scenario)?,
         None => defaults.metric,
     };
+    if let Some(i) = metric.source_index()
+        && i >= base.scenario.n_sources()
+    {
+        let n = base.scenario.n_sources();
+        return Err(format!(
+            "--metric '{}': source {i} does not exist: the scenario has {n} source{} (0 … {})",
+            metric.spec(),
+            if n == 1 { "" } else { "s" },
+            n - 1
+        ));
+    }
     let estimator = match &f.estimator {
         Some(name) => estimator_flag(name, "--estimator")?,
         None => defaults.estimator,
