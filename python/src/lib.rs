@@ -14,7 +14,7 @@ use svme_lab::analysis::sweep::SweepJob;
 use svme_lab::analysis::table::{self, Table};
 use svme_lab::model::SvmeModel;
 use svme_lab::study::Study;
-use svme_lab::study::flags::{PlanFlags, ScenarioFlags};
+use svme_lab::study::flags::{PlanFlags, ScenarioFlags, parse_source};
 use svme_lab::study::run::{self, SweepFlags};
 
 fn value_error(msg: String) -> PyErr {
@@ -100,7 +100,23 @@ fn scenario_flags(kw: &Bound<'_, PyDict>) -> PyResult<ScenarioFlags> {
         cal_rate: number(kw, "cal_rate", "--cal-rate")?,
         cal_noise: number(kw, "cal_noise", "--cal-noise")?,
         seed: whole(kw, "seed", "--seed", SEED)?,
+        sources: sources(kw)?,
     })
+}
+
+/// `source=`: the `--source` values, each parsed as the CLI parses it.
+fn sources(kw: &Bound<'_, PyDict>) -> PyResult<Vec<svme_lab::model::Source>> {
+    let Some(v) = kw.get_item("source")? else { return Ok(Vec::new()) };
+    if v.is_none() {
+        return Ok(Vec::new());
+    }
+    let texts: Vec<String> = v.extract().map_err(|_| {
+        value_error(format!("invalid value '{v}' for '--source': a list of NAME:MODEL:TN:SIGMA_AM strings"))
+    })?;
+    texts
+        .iter()
+        .map(|text| parse_source(text).map_err(|e| value_error(format!("invalid value '{text}' for '--source': {e}"))))
+        .collect()
 }
 
 fn columns<'py>(py: Python<'py>, t: &Table) -> PyResult<Bound<'py, PyDict>> {
@@ -268,6 +284,41 @@ fn plan<'py>(
     Ok(out)
 }
 
+/// `budget`: the CSV columns (`source` and `estimator` as lists of str, the rest as lists of float).
+#[pyfunction]
+#[pyo3(signature = (estimators, t, flags, study_path=None, study_json=None))]
+fn budget<'py>(
+    py: Python<'py>,
+    estimators: Vec<String>,
+    t: Option<f64>,
+    flags: Bound<'py, PyDict>,
+    study_path: Option<PathBuf>,
+    study_json: Option<String>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let st = study(study_path, study_json)?;
+    let s = scenario_flags(&flags)?.resolve(st.as_ref()).map_err(value_error)?.scenario;
+    let b = py.detach(|| run::budget(&s, &estimators, t, st.as_ref())).map_err(value_error)?;
+    let d = PyDict::new(py);
+    let names: Vec<&str> = b.rows.iter().map(|r| r.name.as_str()).collect();
+    let kinds: Vec<&str> = b.rows.iter().map(|r| r.estimator.name()).collect();
+    d.set_item("source", PyList::new(py, &names)?)?;
+    d.set_item("estimator", PyList::new(py, &kinds)?)?;
+    type Pick = fn(&svme_lab::analysis::budget::BudgetRow) -> f64;
+    let cols: [(&str, Pick); 6] = [
+        ("pos_rms", |r| r.pos_rms),
+        ("vel_rms", |r| r.vel_rms),
+        ("pos_share", |r| r.pos_share),
+        ("vel_share", |r| r.vel_share),
+        ("pos_rms_without", |r| r.pos_rms_without),
+        ("vel_rms_without", |r| r.vel_rms_without),
+    ];
+    for (name, pick) in cols {
+        let v: Vec<f64> = b.rows.iter().map(pick).collect();
+        d.set_item(name, PyList::new(py, &v)?)?;
+    }
+    Ok(d)
+}
+
 /// The study JSON (what the app saves) of a path or JSON text, validated; for checking a file.
 #[pyfunction]
 #[pyo3(signature = (study_path=None, study_json=None))]
@@ -282,6 +333,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mc, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_function(wrap_pyfunction!(budget, m)?)?;
     m.add_function(wrap_pyfunction!(load_study, m)?)?;
     m.add("VERSION", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -20,13 +20,13 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Any, Dict, Mapping, Optional, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _core
 
-__all__ = ["curves", "mc", "sweep", "plan", "load_study", "__version__"]
+__all__ = ["curves", "mc", "sweep", "budget", "plan", "load_study", "__version__"]
 __version__: str = _core.VERSION
 
 ScenarioArg = Union[str, "os.PathLike[str]", Mapping[str, Any], None]
@@ -54,6 +54,15 @@ def _flags(**kw: Any) -> Dict[str, Any]:
     return {k: v for k, v in kw.items() if v is not None}
 
 
+def _sources(source: Optional[Sequence[str]]) -> Optional[List[str]]:
+    """``source=`` as the list of ``--source`` values (one string is one source)."""
+    if source is None:
+        return None
+    if isinstance(source, str):
+        return [source]
+    return [str(s) for s in source]
+
+
 def curves(
     method: str = "kalman",
     every: int = 1,
@@ -72,6 +81,7 @@ def curves(
     cal_noise: Optional[float] = None,
     u0: Optional[float] = None,
     u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
     seed: Optional[int] = None,
 ) -> Dict[str, np.ndarray]:
     """Error curves over tracking time, as ``svme-lab curves``.
@@ -92,13 +102,17 @@ def curves(
         cal_rate: calibration rate of the augmented filter, Hz (off when absent).
         cal_noise: RMS calibration noise, u (> 0; default 0.2).
         u0: true coordinate at t = 0, u; u_dot: its rate, u/s; seed: random seed.
+        source: error sources, a list of ``"NAME:MODEL:TN:SIGMA_AM[:unmodelled]"`` strings
+        as ``--source`` (MODEL ``linear``, ``sine``, ``sine-phase``, ``constant``,
+        ``gauss-markov``; TN in s, SIGMA_AM in u); they replace tn/sigma_am/shape.
 
     Returns a dict of 1-D float64 arrays keyed by the CSV columns: ``t`` (s), ``e0``, ``v``
     (1/s), ``en`` per unit ΔUmax, ``psi0_*``, ``psin_*`` (SVME-induced covariances, u², u²/s,
     u²/s²), ``noise_psin_*`` and ``total_psin_*``.
     """
     flags = _flags(tn=tn, sigma_am=sigma_am, rate=rate, noise=noise, t_max=t_max, shape=shape, q=q, n_max=n_max,
-                   cal_rate=cal_rate, cal_noise=cal_noise, u0=u0, u_dot=u_dot, seed=seed)
+                   cal_rate=cal_rate, cal_noise=cal_noise, u0=u0, u_dot=u_dot, seed=seed,
+                   source=_sources(source))
     return _arrays(_core.curves(method, every, points, flags, **_study(scenario)))
 
 
@@ -121,6 +135,7 @@ def mc(
     cal_noise: Optional[float] = None,
     u0: Optional[float] = None,
     u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
 ) -> Dict[str, np.ndarray]:
     """Monte Carlo statistics with the exact curves beside them, as ``svme-lab mc``.
 
@@ -136,7 +151,8 @@ def mc(
     Interruptible (Ctrl+C) between batches of runs.
     """
     flags = _flags(tn=tn, sigma_am=sigma_am, rate=rate, noise=noise, t_max=t_max, shape=shape, q=q, n_max=n_max,
-                   cal_rate=cal_rate, cal_noise=cal_noise, u0=u0, u_dot=u_dot, seed=seed)
+                   cal_rate=cal_rate, cal_noise=cal_noise, u0=u0, u_dot=u_dot, seed=seed,
+                   source=_sources(source))
     return _arrays(_core.mc(estimator, runs, every, flags, **_study(scenario)))
 
 
@@ -161,6 +177,7 @@ def sweep(
     cal_noise: Optional[float] = None,
     u0: Optional[float] = None,
     u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
     seed: Optional[int] = None,
 ) -> Dict[str, Any]:
     """A metric at the end of tracking over a grid of two parameters, as ``svme-lab sweep``.
@@ -184,7 +201,8 @@ def sweep(
     Interruptible (Ctrl+C) between batches of grid points.
     """
     flags = _flags(tn=tn, sigma_am=sigma_am, rate=rate, noise=noise, t_max=t_max, shape=shape, q=q, n_max=n_max,
-                   cal_rate=cal_rate, cal_noise=cal_noise, u0=u0, u_dot=u_dot, seed=seed)
+                   cal_rate=cal_rate, cal_noise=cal_noise, u0=u0, u_dot=u_dot, seed=seed,
+                   source=_sources(source))
     spec = _flags(x=x, y=y, metric=metric, estimator=estimator)
     if rows is not None:
         try:
@@ -199,6 +217,46 @@ def sweep(
     value = np.asarray(out["values"], dtype=np.float64).reshape(len(ys), len(xs))
     return {"x": xs, "y": ys, "value": value, "x_param": out["x_param"], "y_param": out["y_param"],
             "metric": out["metric"], "unit": out["unit"]}
+
+
+def budget(
+    estimator: Union[str, Sequence[str], None] = None,
+    t: Optional[float] = None,
+    *,
+    scenario: ScenarioArg = None,
+    tn: Optional[float] = None,
+    sigma_am: Optional[float] = None,
+    rate: Optional[float] = None,
+    noise: Optional[float] = None,
+    t_max: Optional[float] = None,
+    shape: Optional[str] = None,
+    q: Optional[float] = None,
+    n_max: Optional[int] = None,
+    cal_rate: Optional[float] = None,
+    cal_noise: Optional[float] = None,
+    u0: Optional[float] = None,
+    u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
+) -> Dict[str, Any]:
+    """The error budget, as ``svme-lab budget``: each source's share of the error variance.
+
+    estimator: one name or a list (``ls`` | ``recursive`` | ``memory`` | ``kalman`` |
+    ``augmented`` | ``consider``; default the file's estimators, else all).
+    t: time of the budget, s (the last sample at or before it; default the last sample).
+    source: the error sources as in :func:`curves` (``"NAME:MODEL:TN:SIGMA_AM[:unmodelled]"``).
+    Other scenario arguments as in :func:`curves`.
+
+    Returns the CSV columns: ``source`` and ``estimator`` (lists of str: a row per source,
+    then ``noise`` and ``total``, per estimator), ``pos_rms`` (u), ``vel_rms`` (u/s),
+    ``pos_share`` and ``vel_share`` (fractions of the total variance, adding up to 1), and
+    ``pos_rms_without`` (u), ``vel_rms_without`` (u/s): the total RMS with that source
+    removed (the filters redesigned without it; NaN on the ``total`` row).
+    """
+    flags = _flags(tn=tn, sigma_am=sigma_am, rate=rate, noise=noise, t_max=t_max, shape=shape, q=q, n_max=n_max,
+                   cal_rate=cal_rate, cal_noise=cal_noise, u0=u0, u_dot=u_dot, source=_sources(source))
+    names = [estimator] if isinstance(estimator, str) else list(estimator or [])
+    out = _core.budget(names, t, flags, **_study(scenario))
+    return {k: (v if k in ("source", "estimator") else np.asarray(v, dtype=np.float64)) for k, v in out.items()}
 
 
 def plan(

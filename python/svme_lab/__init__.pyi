@@ -1,7 +1,7 @@
 """Type stubs of ``svme_lab``: SVME Lab's headless commands from Python (units: s, Hz, u, u/s)."""
 
 import os
-from typing import Any, Dict, Mapping, Optional, Tuple, Union
+from typing import Any, Dict, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -29,6 +29,7 @@ def curves(
     cal_noise: Optional[float] = None,
     u0: Optional[float] = None,
     u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
     seed: Optional[int] = None,
 ) -> Dict[str, Array]:
     """Error curves over tracking time (the ``curves`` CSV columns), t in s."""
@@ -52,6 +53,7 @@ def mc(
     cal_noise: Optional[float] = None,
     u0: Optional[float] = None,
     u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
 ) -> Dict[str, Array]:
     """Monte Carlo statistics (the ``mc`` CSV columns)."""
 
@@ -76,9 +78,31 @@ def sweep(
     cal_noise: Optional[float] = None,
     u0: Optional[float] = None,
     u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
     seed: Optional[int] = None,
 ) -> Dict[str, Any]:
     """``{"x", "y", "value"[j, i], "x_param", "y_param", "metric", "unit"}``."""
+
+def budget(
+    estimator: Union[str, Sequence[str], None] = None,
+    t: Optional[float] = None,
+    *,
+    scenario: ScenarioArg = None,
+    tn: Optional[float] = None,
+    sigma_am: Optional[float] = None,
+    rate: Optional[float] = None,
+    noise: Optional[float] = None,
+    t_max: Optional[float] = None,
+    shape: Optional[str] = None,
+    q: Optional[float] = None,
+    n_max: Optional[int] = None,
+    cal_rate: Optional[float] = None,
+    cal_noise: Optional[float] = None,
+    u0: Optional[float] = None,
+    u_dot: Optional[float] = None,
+    source: Optional[Sequence[str]] = None,
+) -> Dict[str, Any]:
+    """The error budget (the ``budget`` CSV columns): RMS in u and u/s, shares as fractions."""
 
 def plan(
     *,

@@ -20,7 +20,7 @@ def _stub_params():
 
 def test_stubs_match_the_functions():
     stubs = _stub_params()
-    for name in ["curves", "mc", "sweep", "plan", "load_study"]:
+    for name in ["curves", "mc", "sweep", "budget", "plan", "load_study"]:
         sig = inspect.signature(getattr(svme_lab, name))
         pos = [p.name for p in sig.parameters.values() if p.kind is p.POSITIONAL_OR_KEYWORD]
         kw = [p.name for p in sig.parameters.values() if p.kind is p.KEYWORD_ONLY]
