@@ -3,10 +3,10 @@
 //! the phase, a Monte Carlo), never read back from the code under test's own output.
 
 use svme_lab::analysis::exact::{CurveStream, exact_curves};
-use svme_lab::analysis::sources::{SourcesStream, sources_at};
+use svme_lab::analysis::sources::SourcesStream;
 use svme_lab::estimate::EstimatorKind;
 use svme_lab::estimate::filter::Sym2;
-use svme_lab::model::{Calibration, Scenario, Source, SourceModel, SvmeModel};
+use svme_lab::model::{Calibration, Scenario, SourceModel, SvmeModel};
 
 fn close(a: f64, b: f64, rel: f64, scale: f64) -> bool {
     (a - b).abs() <= rel * scale.abs().max(a.abs()).max(b.abs()) + 1e-300
@@ -173,8 +173,7 @@ fn removing_a_source_equals_the_scenario_without_it() {
 fn a_one_source_list_is_todays_scenario_bit_for_bit() {
     for svme in SvmeModel::ALL {
         let old = Scenario { svme, sigma_n: 0.3, tn_s: 40.0, sigma_am: 1.5, ..Scenario::default() };
-        let mut new = Scenario::default();
-        new.sigma_n = 0.3;
+        let mut new = Scenario { sigma_n: 0.3, ..Scenario::default() };
         new.set_sources(vec![Src::new("svme", SourceModel::from_svme(svme), 40.0, 1.5)]);
         assert_eq!(old, new);
         // A name of its own changes no number.

@@ -144,6 +144,8 @@ pub struct UdN {
     weights: Vec<f64>,
 }
 
+// Index arithmetic over U's entries, as in Bierman's listings.
+#[allow(clippy::needless_range_loop)]
 impl UdN {
     /// The zero covariance of `n` states.
     pub fn zeros(n: usize) -> Self {
