@@ -359,3 +359,17 @@ fn the_monitor_follows_several_sources() {
         assert!(svme_lab::analysis::conditioning::is_reliable(worst), "{kind:?}: {worst}");
     }
 }
+
+/// `docs/presets/*.json` are the presets of `model::presets` (so `--scenario` can load them).
+#[test]
+fn preset_files_are_the_presets() {
+    use svme_lab::model::presets;
+    for (file, want) in [
+        ("docs/presets/range_channel.json", presets::range_channel()),
+        ("docs/presets/azimuth_channel.json", presets::azimuth_channel()),
+    ] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+        let text = std::fs::read_to_string(&path).expect("preset file");
+        assert_eq!(Scenario::from_json(&text).expect("valid"), want, "{file}");
+    }
+}

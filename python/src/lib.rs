@@ -236,7 +236,7 @@ fn sweep<'py>(
     d.set_item("values", PyList::new(py, &values)?)?;
     d.set_item("x_param", spec.x.param.name())?;
     d.set_item("y_param", spec.y.param.name())?;
-    d.set_item("metric", spec.metric.name())?;
+    d.set_item("metric", spec.metric.spec())?;
     d.set_item("unit", spec.metric.unit())?;
     Ok(d)
 }

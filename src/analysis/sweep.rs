@@ -20,9 +20,9 @@ pub const MAX_CELLS: usize = 250_000;
 /// A scenario parameter that a sweep can vary.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum SweepParam {
-    /// SVME correlation interval `Tn`, s.
+    /// SVME correlation interval `Tn`, s (the first error source's, with several).
     Tn,
-    /// RMS SVME amplitude `σ_am`, u.
+    /// RMS SVME amplitude `σ_am`, u (the first error source's, with several).
     SigmaAm,
     /// Measurement rate, Hz.
     Rate,
