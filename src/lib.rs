@@ -7,17 +7,18 @@
 //! reported per unit amplitude `ΔUmax` and their covariances scaled by `σ_am²`.
 //!
 //! Module map:
-//! * [`model`]: the scenario (parameters and validation), the SVME models, the random
-//!   stream, simulated tracks.
+//! * [`model`]: the scenario (parameters and validation), its error sources and the SVME
+//!   models, the presets, the random stream, simulated tracks.
 //! * [`estimate`]: the fixed-sample least squares and the recursive filters (gain schedules).
 //! * [`analysis`]: the paper's closed forms (printed and corrected), exact discrete error
-//!   curves for every estimator, Monte Carlo with confidence limits and NEES.
+//!   curves for every estimator (in total and per error source), the error budget, Monte
+//!   Carlo with confidence limits and NEES.
 //! * [`radar`]: range and azimuth channels of a radar, the plan (x–y) picture with error ellipses.
 //! * [`paper`]: the paper's equations 1–13 as printed and as corrected, in English and
 //!   Ukrainian: the source of the app's Paper view and of `docs/errata.md`'s equation section.
 //! * [`study`]: a study file (scenario, estimators, Monte Carlo, plan and sweep settings),
 //!   the command-line flags over it, and the headless commands shared by the CLI and Python.
-//! * `cli` (native): the headless `curves`, `mc`, `sweep`, `plan`, `digest` and `errata` commands.
+//! * `cli` (native): the headless `curves`, `mc`, `sweep`, `budget`, `plan`, `digest` and `errata` commands.
 //! * `app` (feature `gui`): the interactive desktop and browser app.
 //!
 //! The numerical core never depends on egui; the app lives behind the `gui` feature.
@@ -35,4 +36,4 @@ pub mod app;
 pub mod cli;
 
 pub use estimate::EstimatorKind;
-pub use model::{Scenario, ScenarioError, SvmeModel};
+pub use model::{Scenario, ScenarioError, Source, SourceModel, SvmeModel};

@@ -373,3 +373,21 @@ fn preset_files_are_the_presets() {
         assert_eq!(Scenario::from_json(&text).expect("valid"), want, "{file}");
     }
 }
+
+/// The square-root (U·D·Uᵀ) form of the multi-source filters keeps the small entries when
+/// the SVME dwarfs the noise, as the 3-state one does: the two agree far past the ratio
+/// where a plain covariance update loses them.
+#[test]
+fn multi_source_square_root_form_keeps_large_ratios() {
+    for svme in [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov] {
+        let s = Scenario { svme, sigma_am: 1e6, sigma_n: 1.0, rate_hz: 10.0, ..Scenario::default() };
+        for kind in [EstimatorKind::Augmented, EstimatorKind::Kalman] {
+            let old: Vec<_> = CurveStream::new(&s, kind).map(|p| p.point).collect();
+            let new: Vec<_> = SourcesStream::general(&s, kind).collect();
+            for (o, n) in old.iter().zip(&new).skip(10) {
+                let tot = o.total_psin();
+                assert!(sym_close_to(&tot, &n.total(), 1e-6, [tot.p11, tot.p22]), "{svme:?} {kind:?} t={}: {tot:?} vs {:?}", o.t_s, n.total());
+            }
+        }
+    }
+}

@@ -82,7 +82,8 @@ impl Monitor {
             .max(cov_change(self.svme, &a.svme_psin, &b.svme_psin))
             .max(cov_change(diag(&a.noise_psin), &a.noise_psin, &b.noise_psin))
             .max(cov_change(diag(&a.reported_psin), &a.reported_psin, &b.reported_psin));
-        if s.svme.is_shape() {
+        // The signed response of a single shape source (several sources give RMS values only).
+        if s.svme.is_shape() && s.is_single_source() {
             let sigma = s.sigma_am;
             for (d, var) in [(b.en - a.en, self.svme[0]), (b.v - a.v, self.svme[1])] {
                 if var > 0.0 && var.is_finite() {
@@ -112,16 +113,18 @@ pub struct ConditioningSummary {
     pub worst_sensitivity: f64,
     /// Time of the largest sensitivity, s.
     pub worst_at_s: f64,
-    /// The scenario's `σ_am / σ_n` (infinite when `σ_n = 0` and `σ_am > 0`, 0 when both are 0).
+    /// The scenario's largest `σ_am / σ_n` over its sources (infinite when `σ_n = 0` and `σ_am > 0`, 0 when both are 0).
     pub svme_to_noise: f64,
 }
 
 impl ConditioningSummary {
     /// An empty summary for `kind` in scenario `s`.
     pub fn new(s: &Scenario, kind: EstimatorKind) -> Self {
+        // With several sources, the largest σ_am decides the conditioning.
+        let sigma_am = s.max_sigma_am();
         let svme_to_noise = if s.sigma_n > 0.0 {
-            s.sigma_am / s.sigma_n
-        } else if s.sigma_am > 0.0 {
+            sigma_am / s.sigma_n
+        } else if sigma_am > 0.0 {
             f64::INFINITY
         } else {
             0.0

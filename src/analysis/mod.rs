@@ -1,4 +1,5 @@
-//! Error curves: the paper's closed forms, exact discrete curves, Monte Carlo.
+//! Error curves: the paper's closed forms, exact discrete curves (in total and per error
+//! source), the error budget, Monte Carlo.
 
 pub mod budget;
 pub mod closed_form;

@@ -359,16 +359,7 @@ impl DesignSteps {
                 Cov::Plain(p)
             }
         };
-        let cal = match (m.estimates_bias, s.estimators.calibration) {
-            (true, Some(c)) => {
-                let t_end = s.t_s(n - 1);
-                let count = (t_end * c.rate_hz + 1e-9).floor() as usize;
-                // Calibrations after the last sample are never used.
-                let count = (1..=count).rev().find(|&j| j as f64 / c.rate_hz <= t_end).unwrap_or(0);
-                Some(CalClock { rate_hz: c.rate_hz, next_j: 1, count, t_start: s.t_s(1) })
-            }
-            _ => None,
-        };
+        let cal = if m.estimates_bias { CalClock::of(s) } else { None };
         let cal_r = s.estimators.calibration.map_or(1.0, |c| c.sigma * c.sigma);
         let mut steps = Self {
             s: s.clone(),
