@@ -11,7 +11,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use svme_lab::analysis::sweep::SweepJob;
-use svme_lab::analysis::table::{self, Table};
+use svme_lab::analysis::table::Table;
 use svme_lab::model::SvmeModel;
 use svme_lab::study::Study;
 use svme_lab::study::flags::{PlanFlags, ScenarioFlags, parse_source};
