@@ -1,4 +1,5 @@
-//! The headless command line: `svme-lab curves`, `svme-lab mc` and `svme-lab sweep` write CSV to stdout.
+//! The headless command line: `svme-lab curves`, `svme-lab mc` and `svme-lab sweep` write CSV to stdout;
+//! `svme-lab figure` writes an SVG or PNG figure.
 //!
 //! Bad arguments give one line on stderr naming the argument and its valid range,
 //! exit code 2, and nothing on stdout.
@@ -43,6 +44,9 @@ pub enum Command {
     /// Radar plan view as CSV: true track, plots, estimated tracks, Monte Carlo tracks and
     /// scatter, and the error ellipses at a time cursor (`series,t,x_m,y_m`).
     Plan(PlanArgs),
+    /// An error-view plot (RMS total, SVME and noise parts of each estimator's exact curves)
+    /// as an SVG or PNG figure file.
+    Figure(FigureArgs),
     /// Prints a hash of a fixed set of computations, to check that another build (the
     /// browser's `#selftest`) computes the same bits.
     Digest,
@@ -113,6 +117,34 @@ pub struct CurvesArgs {
     /// Discrete methods: write every K-th sample (and the last) (≥ 1).
     #[arg(long, default_value_t = 1, value_parser = parse_count, allow_hyphen_values = true)]
     every: usize,
+}
+
+/// Options of `figure`.
+#[derive(Args, Debug)]
+pub struct FigureArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// The plot: velocity, position (now), position0 (at epoch 0).
+    #[arg(long, default_value = "velocity")]
+    plot: String,
+    /// Estimators, comma-separated: ls, recursive, memory, kalman, augmented, consider
+    /// (default: the file's, or all but kalman as the app starts).
+    #[arg(long, value_delimiter = ',')]
+    estimators: Option<Vec<String>>,
+    /// The file to write; `.png` writes a PNG, anything else an SVG; `-` writes the SVG to stdout.
+    #[arg(long, value_name = "FILE")]
+    out: std::path::PathBuf,
+    /// Width×height in px (16 … 16384 each), e.g. 1200x800.
+    #[arg(long, default_value = "1200x800", value_parser = parse_size)]
+    size: (u32, u32),
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("'{s}' is not WIDTHxHEIGHT with each between 16 and 16384, e.g. 1200x800");
+    let (w, h) = s.trim().split_once(['x', 'X', '×']).ok_or_else(bad)?;
+    let (w, h) = (w.trim().parse::<u32>().map_err(|_| bad())?, h.trim().parse::<u32>().map_err(|_| bad())?);
+    let ok = |v: u32| (16..=crate::figure::MAX_SIZE_PX).contains(&v);
+    if ok(w) && ok(h) { Ok((w, h)) } else { Err(bad()) }
 }
 
 /// Options of `mc`.
@@ -502,6 +534,45 @@ impl PlanArgs {
     }
 }
 
+/// Writes an error-view plot as an SVG (to `--out`, or stdout for `-`) or a PNG.
+pub fn figure(args: &FigureArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    use crate::figure::errors::{ErrorPlot, error_figure};
+    let plot = ErrorPlot::from_name(&args.plot)
+        .ok_or_else(|| usage(format!("--plot '{}' is unknown: one of velocity, position, position0", args.plot)))?;
+    let study = args.scenario.study()?;
+    let s = args.scenario.flags().resolve(study.as_ref()).map_err(UsageError)?.scenario;
+    let kinds: Vec<crate::EstimatorKind> = match (&args.estimators, &study) {
+        (Some(names), _) => names
+            .iter()
+            .map(|n| {
+                crate::EstimatorKind::from_name(n.trim()).ok_or_else(|| {
+                    usage(format!("--estimators '{n}' is unknown: ls, recursive, memory, kalman, augmented, consider"))
+                })
+            })
+            .collect::<Result<_, _>>()?,
+        (None, Some(st)) => st.estimators.clone(),
+        (None, None) => crate::EstimatorKind::ALL.into_iter().filter(|&k| k != crate::EstimatorKind::Kalman).collect(),
+    };
+    let fig = error_figure(&s, plot, &kinds);
+    let (w, h) = args.size;
+    if args.out.as_os_str() == "-" {
+        return write_all(out, &fig.to_svg(w, h));
+    }
+    let is_png = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    let bytes = if is_png { png_bytes(&fig, w, h)? } else { fig.to_svg(w, h).into_bytes() };
+    std::fs::write(&args.out, bytes).map_err(|e| usage(format!("cannot write {}: {e}", args.out.display())))
+}
+
+#[cfg(feature = "png-figures")]
+fn png_bytes(fig: &crate::figure::Figure, w: u32, h: u32) -> Result<Vec<u8>, UsageError> {
+    fig.to_png(w, h).map_err(|e| usage(e.to_string()))
+}
+
+#[cfg(not(feature = "png-figures"))]
+fn png_bytes(_: &crate::figure::Figure, _: u32, _: u32) -> Result<Vec<u8>, UsageError> {
+    Err(usage("--out *.png: this build has no PNG figures (feature png-figures); write an .svg"))
+}
+
 /// Writes the `plan` CSV.
 pub fn plan(args: &PlanArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let study = args.scenario.as_deref().map(read_study).transpose().map_err(UsageError)?;
@@ -542,6 +613,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Mc(a) => mc(a, &mut lock),
         Command::Sweep(a) => sweep(a, &mut lock),
         Command::Plan(a) => plan(a, &mut lock),
+        Command::Figure(a) => figure(a, &mut lock),
         Command::Digest => write_all(&mut lock, &format!("{}\n", crate::analysis::digest::reference_digest())),
         Command::Errata => write_all(&mut lock, &format!("{}\n", crate::paper::errata::markdown())),
     };

@@ -15,6 +15,8 @@
 //! * [`radar`]: range and azimuth channels of a radar, the plan (x–y) picture with error ellipses.
 //! * [`paper`]: the paper's equations 1–13 as printed and as corrected, in English and
 //!   Ukrainian: the source of the app's Paper view and of `docs/errata.md`'s equation section.
+//! * [`figure`]: one plot (title, axis titles with units, ticks, legend, series) as a
+//!   standalone SVG or a PNG, for slides and papers.
 //! * [`study`]: a study file (scenario, estimators, Monte Carlo, plan and sweep settings),
 //!   the command-line flags over it, and the headless commands shared by the CLI and Python.
 //! * `cli` (native): the headless `curves`, `mc`, `sweep`, `plan`, `digest` and `errata` commands.
@@ -24,6 +26,7 @@
 
 pub mod analysis;
 pub mod estimate;
+pub mod figure;
 pub mod model;
 pub mod paper;
 pub mod radar;

@@ -1,0 +1,133 @@
+//! The error view's plots as figures, from the exact discrete curves: for each estimator
+//! the RMS total error (solid), its SVME part (dashed) and its white-noise part (dotted),
+//! in the estimator's colour, as the app draws them.
+
+use crate::EstimatorKind;
+use crate::analysis::exact::{CurvePoint, exact_curves};
+use crate::model::Scenario;
+
+use super::{Figure, Pattern, Series};
+
+/// The most points a curve keeps (every n-th sample and the last beyond that).
+pub const MAX_CURVE_POINTS: usize = 2_000;
+
+/// Which error the figure shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ErrorPlot {
+    /// Velocity, u/s.
+    Velocity,
+    /// Position at the last sample, u.
+    PositionNow,
+    /// Position at epoch 0, u.
+    PositionEpoch0,
+}
+
+impl ErrorPlot {
+    /// Every plot, in the error view's order.
+    pub const ALL: [Self; 3] = [Self::PositionEpoch0, Self::PositionNow, Self::Velocity];
+
+    /// The command-line name: `velocity`, `position`, `position0`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Velocity => "velocity",
+            Self::PositionNow => "position",
+            Self::PositionEpoch0 => "position0",
+        }
+    }
+
+    /// The plot of a command-line name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// Title and y-axis title (with its unit), in English.
+    fn titles(self) -> (&'static str, &'static str) {
+        match self {
+            Self::Velocity => ("Velocity error, RMS", "RMS velocity error (u/s)"),
+            Self::PositionNow => ("Position error now, RMS", "RMS position error (u)"),
+            Self::PositionEpoch0 => ("Position error at epoch 0, RMS", "RMS position error at epoch 0 (u)"),
+        }
+    }
+
+    /// `(SVME, noise)` variances of a point.
+    fn variances(self, p: &CurvePoint) -> (f64, f64) {
+        match self {
+            Self::Velocity => (p.svme_psin.p22, p.noise_psin.p22),
+            Self::PositionNow => (p.svme_psin.p11, p.noise_psin.p11),
+            Self::PositionEpoch0 => (p.svme_psi0.p11, p.noise_psi0().p11),
+        }
+    }
+}
+
+/// An estimator's colour, the same as the app's (`app::style::colour`).
+pub fn estimator_colour(kind: EstimatorKind) -> [u8; 3] {
+    match kind {
+        EstimatorKind::FixedSample => [0x1f, 0x77, 0xb4],
+        EstimatorKind::Recursive => [0xff, 0x7f, 0x0e],
+        EstimatorKind::MemoryLimited => [0x2c, 0xa0, 0x2c],
+        EstimatorKind::Kalman => [0xd6, 0x27, 0x28],
+        EstimatorKind::Augmented => [0x94, 0x67, 0xbd],
+        EstimatorKind::Consider => [0x8c, 0x56, 0x4b],
+    }
+}
+
+/// Ink of the legend's pattern key.
+const KEY: [u8; 3] = [0x44, 0x44, 0x44];
+
+/// The figure of `plot` for `kinds` in scenario `s`: per estimator the RMS total (solid,
+/// 2 px), SVME part (dashed) and noise part (dotted), one legend entry per estimator
+/// (its label) and a key of the three patterns.
+pub fn error_figure(s: &Scenario, plot: ErrorPlot, kinds: &[EstimatorKind]) -> Figure {
+    let (title, y_label) = plot.titles();
+    let mut fig = Figure::new(title, "time t (s)", y_label);
+    let rms = |v: f64| v.max(0.0).sqrt();
+    for &kind in kinds {
+        let curves = exact_curves(s, kind);
+        let pts = &curves.points;
+        let step = pts.len().div_ceil(MAX_CURVE_POINTS).max(1);
+        let tail = pts.last().filter(|_| (pts.len() - 1) % step != 0);
+        let (mut total, mut svme, mut noise) = (Vec::new(), Vec::new(), Vec::new());
+        for p in pts.iter().step_by(step).chain(tail) {
+            let (a, b) = plot.variances(p);
+            total.push([p.t_s, rms(a + b)]);
+            svme.push([p.t_s, rms(a)]);
+            noise.push([p.t_s, rms(b)]);
+        }
+        let colour = estimator_colour(kind);
+        let name = kind.label();
+        fig.series.push(Series::line(name, colour, 2.0, Pattern::Solid, total));
+        fig.series.push(Series::line(name, colour, 1.5, Pattern::Dashed, svme).hidden_from_legend());
+        fig.series.push(Series::line(name, colour, 1.5, Pattern::Dotted, noise).hidden_from_legend());
+    }
+    for (name, width, pattern) in
+        [("total", 2.0, Pattern::Solid), ("SVME part", 1.5, Pattern::Dashed), ("noise part", 1.5, Pattern::Dotted)]
+    {
+        fig.series.push(Series::line(name, KEY, width, pattern, Vec::new()));
+    }
+    fig
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_velocity_figure_has_three_curves_per_estimator_and_total_is_the_root_sum() {
+        let s = Scenario::default();
+        let kinds = [EstimatorKind::FixedSample, EstimatorKind::Kalman];
+        let fig = error_figure(&s, ErrorPlot::Velocity, &kinds);
+        assert_eq!(fig.series.len(), 3 * kinds.len() + 3);
+        let names: Vec<&str> = fig.legend_entries().iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(names, [kinds[0].label(), kinds[1].label(), "total", "SVME part", "noise part"]);
+        for k in 0..kinds.len() {
+            let (t, a, b) = (&fig.series[3 * k], &fig.series[3 * k + 1], &fig.series[3 * k + 2]);
+            assert!(!t.points.is_empty() && t.points.len() <= MAX_CURVE_POINTS + 1);
+            for ((pt, pa), pb) in t.points.iter().zip(&a.points).zip(&b.points) {
+                assert!((pt[1] - pa[1].hypot(pb[1])).abs() <= 1e-12 * pt[1].max(1.0));
+            }
+        }
+        for p in ErrorPlot::ALL {
+            assert_eq!(ErrorPlot::from_name(p.name()), Some(p));
+        }
+    }
+}
