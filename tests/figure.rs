@@ -31,20 +31,23 @@ fn series_polylines(doc: &Document<'_>, name: &str) -> Vec<Vec<(f64, f64)>> {
         .into_iter()
         .find(|g| g.children().any(|c| c.has_tag_name("title") && c.text() == Some(name)))
         .unwrap_or_else(|| panic!("no series group {name}"));
-    g.children().filter(|c| c.has_tag_name("polyline")).map(|p| parse_points(p.attribute("points").unwrap())).collect()
+    g.children()
+        .filter(|c| c.has_tag_name("polyline"))
+        .map(|p| parse_points(p.attribute("points").expect("points")))
+        .collect()
 }
 
 fn parse_points(s: &str) -> Vec<(f64, f64)> {
     s.split_whitespace()
         .map(|xy| {
-            let (x, y) = xy.split_once(',').unwrap();
-            (x.parse().unwrap(), y.parse().unwrap())
+            let (x, y) = xy.split_once(',').expect("present");
+            (x.parse().expect("a number"), y.parse().expect("a number"))
         })
         .collect()
 }
 
 fn attr_f64(n: Node<'_, '_>, name: &str) -> f64 {
-    n.attribute(name).unwrap_or_else(|| panic!("{name}")).parse().unwrap()
+    n.attribute(name).unwrap_or_else(|| panic!("{name}")).parse().expect("a number")
 }
 
 /// The layout formula, written out: data → px.
@@ -90,9 +93,11 @@ fn svg_parses_with_title_axis_titles_with_units_and_every_legend_name() {
         assert!(texts.iter().any(|x| x == t), "{t} missing from {texts:?}");
     }
     // The y title is turned.
-    let y_title =
-        doc.descendants().find(|n| n.has_tag_name("text") && texts_of(*n) == "RMS velocity error (u/s)").unwrap();
-    assert!(y_title.attribute("transform").unwrap().starts_with("rotate(-90"));
+    let y_title = doc
+        .descendants()
+        .find(|n| n.has_tag_name("text") && texts_of(*n) == "RMS velocity error (u/s)")
+        .expect("present");
+    assert!(y_title.attribute("transform").expect("present").starts_with("rotate(-90"));
     let legend = group(&doc, "legend");
     assert_eq!(legend.len(), 1);
     let legend_texts: Vec<String> = legend[0].descendants().filter(|n| n.has_tag_name("text")).map(texts_of).collect();
@@ -111,7 +116,7 @@ fn polyline_points_map_back_to_the_series_values_within_the_resolution() {
     let fig = velocity_figure();
     for (w, h) in [(1200, 800), (640, 480), (390, 844)] {
         let svg = fig.to_svg(w, h);
-        let doc = Document::parse(&svg).unwrap();
+        let doc = Document::parse(&svg).expect("the SVG parses");
         let layout = fig.layout(w, h);
         let [left, top, right, bottom] = layout.plot_px;
         let units_per_px_x = (layout.x_range[1] - layout.x_range[0]) / (right - left);
@@ -137,11 +142,11 @@ fn polyline_points_map_back_to_the_series_values_within_the_resolution() {
         let markers: Vec<(f64, f64)> = group(&doc, "series")
             .into_iter()
             .find(|g| g.children().any(|c| c.has_tag_name("title") && c.text() == Some("Monte Carlo")))
-            .unwrap()
+            .expect("present")
             .children()
             .filter(|c| c.has_tag_name("polygon"))
             .map(|c| {
-                let pts = parse_points(c.attribute("points").unwrap());
+                let pts = parse_points(c.attribute("points").expect("points"));
                 // A diamond: its top and bottom vertices share the centre's x, its left and right the centre's y.
                 (pts[0].0, pts[1].1)
             })
@@ -159,15 +164,15 @@ fn polyline_points_map_back_to_the_series_values_within_the_resolution() {
 fn the_band_is_a_translucent_polygon_between_its_edges() {
     let fig = velocity_figure();
     let svg = fig.to_svg(1000, 700);
-    let doc = Document::parse(&svg).unwrap();
+    let doc = Document::parse(&svg).expect("the SVG parses");
     let layout = fig.layout(1000, 700);
     let band = group(&doc, "series")
         .into_iter()
         .find(|g| g.children().any(|c| c.has_tag_name("title") && c.text() == Some("Monte Carlo 95 %")))
-        .unwrap();
-    let poly = band.children().find(|c| c.has_tag_name("polygon")).unwrap();
+        .expect("present");
+    let poly = band.children().find(|c| c.has_tag_name("polygon")).expect("present");
     assert_eq!(poly.attribute("fill-opacity"), Some("0.25"));
-    let pts = parse_points(poly.attribute("points").unwrap());
+    let pts = parse_points(poly.attribute("points").expect("points"));
     let n = fig.series[0].points.len();
     assert_eq!(pts.len(), 2 * n);
     let svme_lab::figure::SeriesKind::Band { upper, .. } = &fig.series[0].kind else { panic!() };
@@ -187,7 +192,7 @@ fn log_axes_put_decades_at_their_pixels() {
         .with_log_axes(true, true)
         .with_series(Series::line("bias", [0, 0x72, 0xb2], 2.0, Pattern::Solid, pts.clone()));
     let svg = fig.to_svg(900, 700);
-    let doc = Document::parse(&svg).unwrap();
+    let doc = Document::parse(&svg).expect("the SVG parses");
     let layout = fig.layout(900, 700);
     let [left, top, right, bottom] = layout.plot_px;
     let (lx0, lx1) = (layout.x_range[0].log10(), layout.x_range[1].log10());
@@ -208,14 +213,14 @@ fn log_axes_put_decades_at_their_pixels() {
             })
             .filter(|n| (attr_f64(**n, "x") - expect_x).abs() <= HALF_RES_PX)
             .unwrap_or_else(|| panic!("no label 10^{k} at x = {expect_x}"));
-        let sup = label.children().find(|c| c.has_tag_name("tspan")).unwrap();
+        let sup = label.children().find(|c| c.has_tag_name("tspan")).expect("present");
         assert!(attr_f64(sup, "dy") < 0.0, "raised");
     }
     // y: the major grid lines at the decades.
     let grid: Vec<Vec<(f64, f64)>> = group(&doc, "grid")[0]
         .children()
         .filter(|c| c.has_tag_name("polyline") && c.attribute("stroke") == Some("#d9d9d9"))
-        .map(|c| parse_points(c.attribute("points").unwrap()))
+        .map(|c| parse_points(c.attribute("points").expect("points")))
         .collect();
     let mut found = 0;
     for k in -4..=7 {
@@ -268,7 +273,7 @@ fn cyrillic_and_greek_texts_survive() {
         vec![[0.0, 1.0], [1.0, 2.0]],
     ));
     let doc_text = fig.to_svg(800, 600);
-    let doc = Document::parse(&doc_text).unwrap();
+    let doc = Document::parse(&doc_text).expect("the SVG parses");
     let texts = all_texts(&doc);
     for t in ["Похибка швидкості", "час t (с)", "σ швидкості (u/с)", "повна"] {
         assert!(texts.iter().any(|x| x == t));
@@ -290,7 +295,7 @@ fn non_finite_points_break_the_line() {
     ];
     let fig = Figure::new("gaps", "x", "y").with_series(Series::line("s", [0, 0, 0], 1.0, Pattern::Solid, pts.clone()));
     let svg = fig.to_svg(800, 600);
-    let doc = Document::parse(&svg).unwrap();
+    let doc = Document::parse(&svg).expect("the SVG parses");
     let layout = fig.layout(800, 600);
     let lines = series_polylines(&doc, "s");
     assert_eq!(lines.iter().map(Vec::len).collect::<Vec<_>>(), [2, 2, 3]);
@@ -315,7 +320,7 @@ fn non_positive_values_on_a_log_axis_are_skipped() {
         pts,
     ));
     let doc_text = fig.to_svg(800, 600);
-    let doc = Document::parse(&doc_text).unwrap();
+    let doc = Document::parse(&doc_text).expect("the SVG parses");
     assert_eq!(series_polylines(&doc, "s").iter().map(Vec::len).collect::<Vec<_>>(), [2, 2]);
 }
 
@@ -333,11 +338,11 @@ fn given_bounds_are_respected_and_the_series_clipped_to_the_data_area() {
     assert_eq!(layout.x_range, [2.0, 18.0]);
     assert_eq!(layout.y_range, [-1.0, 1.0]);
     let svg = fig.to_svg(800, 600);
-    let doc = Document::parse(&svg).unwrap();
+    let doc = Document::parse(&svg).expect("the SVG parses");
     // The clip path is the data area, and the series' group uses it.
-    let clip = doc.descendants().find(|n| n.has_tag_name("clipPath")).unwrap();
-    let id = clip.attribute("id").unwrap();
-    let rect = clip.children().find(|n| n.has_tag_name("rect")).unwrap();
+    let clip = doc.descendants().find(|n| n.has_tag_name("clipPath")).expect("present");
+    let id = clip.attribute("id").expect("present");
+    let rect = clip.children().find(|n| n.has_tag_name("rect")).expect("present");
     let [left, top, right, bottom] = layout.plot_px;
     assert!((attr_f64(rect, "x") - left).abs() <= HALF_RES_PX && (attr_f64(rect, "y") - top).abs() <= HALF_RES_PX);
     assert!((attr_f64(rect, "width") - (right - left)).abs() <= 2.0 * HALF_RES_PX);
@@ -353,7 +358,12 @@ fn given_bounds_are_respected_and_the_series_clipped_to_the_data_area() {
         assert!(px >= left - 4.0 * font - 0.01 && px <= right + 4.0 * font + 0.01);
         assert!(py >= top - 4.0 * font - 0.01 && py <= bottom + 4.0 * font + 0.01);
     }
-    let dash = g.children().find(|c| c.has_tag_name("polyline")).unwrap().attribute("stroke-dasharray").unwrap();
+    let dash = g
+        .children()
+        .find(|c| c.has_tag_name("polyline"))
+        .expect("present")
+        .attribute("stroke-dasharray")
+        .expect("present");
     assert_eq!(dash.split_whitespace().count(), 4, "dash-dot");
     for p in pts.iter().filter(|p| (2.0..=18.0).contains(&p[0]) && (-1.0..=1.0).contains(&p[1])) {
         let e = expected_px(&layout, p[0], p[1]);
@@ -399,16 +409,16 @@ fn linear_ticks_fall_on_one_two_five_steps_at_their_pixels() {
     let mantissa = step / 10f64.powf(step.log10().floor());
     assert!([1.0, 2.0, 5.0].iter().any(|m| (mantissa - m).abs() < 1e-9), "{step}");
     let svg = fig.to_svg(1000, 600);
-    let doc = Document::parse(&svg).unwrap();
+    let doc = Document::parse(&svg).expect("the SVG parses");
     for t in &l.x_ticks {
-        let label = t.label.as_deref().unwrap();
+        let label = t.label.as_deref().expect("present");
         let node = doc
             .descendants()
             .find(|n| n.has_tag_name("text") && n.attribute("text-anchor") == Some("middle") && texts_of(*n) == label)
             .unwrap_or_else(|| panic!("{label}"));
         let expect = l.plot_px[0] + (t.value - 0.0) / 10.0 * (l.plot_px[2] - l.plot_px[0]);
         assert!((attr_f64(node, "x") - expect).abs() <= HALF_RES_PX);
-        assert!((label.replace('\u{2212}', "-").parse::<f64>().unwrap() - t.value).abs() < 1e-9);
+        assert!((label.replace('\u{2212}', "-").parse::<f64>().expect("present") - t.value).abs() < 1e-9);
     }
 }
 
@@ -416,7 +426,7 @@ fn linear_ticks_fall_on_one_two_five_steps_at_their_pixels() {
 fn an_empty_figure_still_draws() {
     let fig = Figure::new("", "", "");
     let doc_text = fig.to_svg(200, 100);
-    let doc = Document::parse(&doc_text).unwrap();
+    let doc = Document::parse(&doc_text).expect("the SVG parses");
     assert!(group(&doc, "legend").is_empty());
     #[cfg(feature = "png-figures")]
     assert!(fig.to_png(200, 100).is_ok());
@@ -436,7 +446,7 @@ fn png_is_the_asked_size_and_draws_the_series_in_its_colour() {
     assert_eq!((pixmap.width(), pixmap.height()), (640, 400));
     let layout = fig.layout(640, 400);
     let at = |x: f64, y: f64| {
-        let p = pixmap.pixel(x.round() as u32, y.round() as u32).unwrap().demultiply();
+        let p = pixmap.pixel(x.round() as u32, y.round() as u32).expect("present").demultiply();
         [p.red(), p.green(), p.blue()]
     };
     assert_eq!(at(1.0, 1.0), [255, 255, 255], "white background");
@@ -467,13 +477,13 @@ fn png_refuses_an_empty_or_huge_size() {
 #[test]
 fn the_figure_command_writes_the_velocity_plot_as_svg() {
     let dir = std::env::temp_dir().join(format!("svme-figure-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&dir).expect("present");
     let out = dir.join("velocity.svg");
     let args = ["svme-lab", "figure", "--plot", "velocity", "--estimators", "ls,kalman", "--size", "900x600", "--out"];
     let code = svme_lab::cli::main_with_args(args.iter().map(Into::into).chain([out.clone().into_os_string()]));
     assert_eq!(code, Some(0));
-    let svg = std::fs::read_to_string(&out).unwrap();
-    let doc = Document::parse(&svg).unwrap();
+    let svg = std::fs::read_to_string(&out).expect("present");
+    let doc = Document::parse(&svg).expect("the SVG parses");
     assert_eq!(doc.root_element().attribute("width"), Some("900"));
     let texts = all_texts(&doc);
     for t in ["Velocity error, RMS", "time t (s)", "RMS velocity error (u/s)", "total", "SVME part", "noise part"] {
@@ -484,5 +494,5 @@ fn the_figure_command_writes_the_velocity_plot_as_svg() {
     assert_eq!(bad, Some(2));
     let bad = svme_lab::cli::main_with_args(["svme-lab", "figure", "--size", "10x10", "--out", "-"].map(Into::into));
     assert_eq!(bad, Some(2));
-    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_dir_all(&dir).expect("present");
 }

@@ -71,6 +71,19 @@ pub fn estimator_colour(kind: EstimatorKind) -> [u8; 3] {
     }
 }
 
+/// As the app fits its error plots: x over `[0, t_end]`, y from 0 to 5 % above the
+/// largest value after the first 4 % of the time (the start's transient runs off the top).
+fn fitted_bounds(fig: &Figure) -> Option<[f64; 4]> {
+    let t_end = fig.series.iter().flat_map(|s| s.points.iter().map(|p| p[0])).fold(0.0, f64::max);
+    let y_max = fig
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|p| p[0] >= 0.04 * t_end && p[1].is_finite())
+        .fold(0.0, |m: f64, p| m.max(p[1]));
+    (t_end > 0.0 && y_max > 0.0).then_some([0.0, t_end, 0.0, 1.05 * y_max])
+}
+
 /// Ink of the legend's pattern key.
 const KEY: [u8; 3] = [0x44, 0x44, 0x44];
 
@@ -99,6 +112,7 @@ pub fn error_figure(s: &Scenario, plot: ErrorPlot, kinds: &[EstimatorKind]) -> F
         fig.series.push(Series::line(name, colour, 1.5, Pattern::Dashed, svme).hidden_from_legend());
         fig.series.push(Series::line(name, colour, 1.5, Pattern::Dotted, noise).hidden_from_legend());
     }
+    fig.bounds = fitted_bounds(&fig);
     for (name, width, pattern) in
         [("total", 2.0, Pattern::Solid), ("SVME part", 1.5, Pattern::Dashed), ("noise part", 1.5, Pattern::Dotted)]
     {

@@ -116,15 +116,15 @@ impl Layout {
         let xr = given_x.unwrap_or_else(|| fit(xs, figure.x_log));
         let yr = given_y.unwrap_or_else(|| fit(ys, figure.y_log));
 
-        // The legend: a column right of the data area when it takes at most a third of
-        // the width, else rows between the title and the data area.
+        // The legend: a column right of the data area when it takes at most 30 % of a
+        // landscape-ish drawing, else rows between the title and the data area.
         let entries = figure.legend_entries();
         let inner = font * 0.5;
         let entry_w: Vec<f64> =
             entries.iter().map(|s| SAMPLE_EM * font + gap + text::width_px(&s.name, font)).collect();
         let row_h = ROW_EM * font;
         let column_w = entry_w.iter().copied().fold(0.0, f64::max) + 2.0 * inner;
-        let legend_right = !entries.is_empty() && column_w <= w / 3.0;
+        let legend_right = !entries.is_empty() && column_w <= 0.3 * w && w >= 0.8 * h;
 
         let mut top = pad;
         if !figure.title.is_empty() {
@@ -148,6 +148,8 @@ impl Layout {
             legend_px = Some([left, top, right, bottom]);
             top = bottom + gap;
         }
+        // Room for the top y label (half a line and a superscript) without a title above.
+        top = top.max(pad + font * 0.6);
 
         let mut bottom = h - pad - tick_len - gap - font * LINE_EM;
         if !figure.x_label.is_empty() {
@@ -166,7 +168,7 @@ impl Layout {
         if !figure.y_label.is_empty() {
             left += label_font * LINE_EM + gap;
         }
-        let (left, right) = (left.min(w - 2.0), right.max(left.min(w - 2.0) + 1.0));
+        let (mut left, mut right) = (left.min(w - 2.0), right.max(left.min(w - 2.0) + 1.0));
         let (top, bottom) = (top.min(h - 2.0), bottom.max(top.min(h - 2.0) + 1.0));
         let mut x_target = (((right - left) / (font * 6.0)).floor() as usize).clamp(3, 12);
         let mut x_ticks = axis_ticks(xr, figure.x_log, x_target);
@@ -177,6 +179,25 @@ impl Layout {
             }
             x_target -= 1;
             x_ticks = axis_ticks(xr, figure.x_log, x_target);
+        }
+        // The end x labels, centred on their ticks, stay inside the drawing: the data area
+        // narrows where one would stick out (the ticks' values stay).
+        let label_half = |t: &Tick| t.label.as_deref().map(|l| text::runs_width_px(&super::scene::runs(l), font) / 2.0);
+        let frac = |v: f64| (axis(v, figure.x_log) - xr[0]) / (xr[1] - xr[0]);
+        for _ in 0..3 {
+            let (l0, r0) = (left, right);
+            if let Some((t, half)) = x_ticks.iter().rev().find_map(|t| label_half(t).map(|h| (t, h))) {
+                let over = l0 + frac(t.value) * (r0 - l0) + half - (w - pad);
+                if over > 0.0 && !legend_right {
+                    right = (right - over).max(left + 1.0);
+                }
+            }
+            if let Some((t, half)) = x_ticks.iter().find_map(|t| label_half(t).map(|h| (t, h))) {
+                let over = pad - (l0 + frac(t.value) * (r0 - l0) - half);
+                if over > 0.0 {
+                    left = (left + over).min(right - 1.0);
+                }
+            }
         }
 
         if legend_right {
