@@ -127,7 +127,7 @@ mod tests {
 
     #[test]
     fn the_velocity_figure_has_three_curves_per_estimator_and_total_is_the_root_sum() {
-        let s = Scenario::default();
+        let s = Scenario { sigma_n: 0.5, ..Scenario::default() };
         let kinds = [EstimatorKind::FixedSample, EstimatorKind::Kalman];
         let fig = error_figure(&s, ErrorPlot::Velocity, &kinds);
         assert_eq!(fig.series.len(), 3 * kinds.len() + 3);
@@ -140,6 +140,10 @@ mod tests {
                 assert!((pt[1] - pa[1].hypot(pb[1])).abs() <= 1e-12 * pt[1].max(1.0));
             }
         }
+        // Fitted as the app fits: from t = 0 and y = 0, the start's noise transient off the top.
+        let [x0, x1, y0, y1] = fig.bounds.expect("bounds");
+        assert_eq!((x0, y0), (0.0, 0.0));
+        assert!(x1 >= s.t_max_s * 0.99 && y1 > 0.0 && y1 < fig.series[0].points[0][1]);
         for p in ErrorPlot::ALL {
             assert_eq!(ErrorPlot::from_name(p.name()), Some(p));
         }
