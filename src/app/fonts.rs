@@ -10,7 +10,8 @@
 
 use std::sync::Arc;
 
-const DEJAVU: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans-subset.ttf");
+// The same bytes as the exported figures use: one copy in the binary.
+const DEJAVU: &[u8] = crate::figure::FONT_TTF;
 const HACK: &[u8] = include_bytes!("../../assets/fonts/Hack-subset.ttf");
 
 /// Installs the fonts; call once, before the first frame.
