@@ -1,4 +1,5 @@
-//! The headless command line: `svme-lab curves`, `svme-lab mc` and `svme-lab sweep` write CSV to stdout.
+//! The headless command line: `svme-lab curves`, `mc`, `sweep`, `budget` and `plan` write CSV to stdout;
+//! `svme-lab figure` writes an SVG or PNG figure.
 //!
 //! Bad arguments give one line on stderr naming the argument and its valid range,
 //! exit code 2, and nothing on stdout.
@@ -12,9 +13,9 @@ use crate::analysis::csv;
 use crate::analysis::exact::CurveStream;
 use crate::analysis::sweep::{SweepJob, SweepSpec};
 use crate::model::scenario::SizeCheck;
-use crate::model::{Scenario, SvmeModel};
+use crate::model::{Scenario, Source, SvmeModel};
 use crate::study::Study;
-use crate::study::flags::{PlanFlags, ScenarioFlags};
+use crate::study::flags::{PlanFlags, ScenarioFlags, parse_source};
 use crate::study::run::{self, CurvesMethod, SweepFlags, read_study};
 
 /// Exit code for bad arguments.
@@ -40,9 +41,16 @@ pub enum Command {
     Mc(McArgs),
     /// A metric at the end of tracking over a grid of two parameters, as long-format CSV `x,y,value`.
     Sweep(SweepArgs),
+    /// Error budget as CSV: each source's share of the position and velocity error variance,
+    /// the noise's and the total, per estimator, at the last sample or at `--t`
+    /// (`source,estimator,pos_rms,vel_rms,pos_share,vel_share,pos_rms_without,vel_rms_without`).
+    Budget(BudgetArgs),
     /// Radar plan view as CSV: true track, plots, estimated tracks, Monte Carlo tracks and
     /// scatter, and the error ellipses at a time cursor (`series,t,x_m,y_m`).
     Plan(PlanArgs),
+    /// An error-view plot (RMS total, SVME and noise parts of each estimator's exact curves)
+    /// as an SVG or PNG figure file.
+    Figure(FigureArgs),
     /// Prints a hash of a fixed set of computations, to check that another build (the
     /// browser's `#selftest`) computes the same bits.
     Digest,
@@ -97,6 +105,26 @@ pub struct ScenarioArgs {
     /// Random seed (default: 1).
     #[arg(long, value_parser = parse_seed, allow_hyphen_values = true)]
     pub seed: Option<u64>,
+    /// An error source, NAME:MODEL:TN:SIGMA_AM[:unmodelled] (repeatable; MODEL: linear, sine,
+    /// sine-phase, constant, gauss-markov; TN s, SIGMA_AM u; `:unmodelled` keeps it out of the
+    /// augmented and consider filters). Given, the sources replace --shape/--tn/--sigma-am and
+    /// the file's; --t-max then defaults to the first source's TN.
+    #[arg(long = "source", value_name = "NAME:MODEL:TN:SIGMA_AM", value_parser = parse_source, allow_hyphen_values = true)]
+    pub sources: Vec<Source>,
+}
+
+/// Options of `budget`.
+#[derive(Args, Debug)]
+pub struct BudgetArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Time of the budget, s: the last sample at or before it (default: the last sample).
+    #[arg(long = "t", value_parser = parse_f64, allow_hyphen_values = true)]
+    t: Option<f64>,
+    /// ls | recursive | memory | kalman | augmented | consider (repeatable; default: the
+    /// file's estimators, or all).
+    #[arg(long = "estimator")]
+    estimators: Vec<String>,
 }
 
 /// Options of `curves`.
@@ -113,6 +141,34 @@ pub struct CurvesArgs {
     /// Discrete methods: write every K-th sample (and the last) (≥ 1).
     #[arg(long, default_value_t = 1, value_parser = parse_count, allow_hyphen_values = true)]
     every: usize,
+}
+
+/// Options of `figure`.
+#[derive(Args, Debug)]
+pub struct FigureArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// The plot: velocity, position (now), position0 (at epoch 0).
+    #[arg(long, default_value = "velocity")]
+    plot: String,
+    /// Estimators, comma-separated: ls, recursive, memory, kalman, augmented, consider
+    /// (default: the file's, or all but kalman as the app starts).
+    #[arg(long, value_delimiter = ',')]
+    estimators: Option<Vec<String>>,
+    /// The file to write; `.png` writes a PNG, anything else an SVG; `-` writes the SVG to stdout.
+    #[arg(long, value_name = "FILE")]
+    out: std::path::PathBuf,
+    /// Width×height in px (16 … 16384 each), e.g. 1200x800.
+    #[arg(long, default_value = "1200x800", value_parser = parse_size)]
+    size: (u32, u32),
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("'{s}' is not WIDTHxHEIGHT with each between 16 and 16384, e.g. 1200x800");
+    let (w, h) = s.trim().split_once(['x', 'X', '×']).ok_or_else(bad)?;
+    let (w, h) = (w.trim().parse::<u32>().map_err(|_| bad())?, h.trim().parse::<u32>().map_err(|_| bad())?);
+    let ok = |v: u32| (16..=crate::figure::MAX_SIZE_PX).contains(&v);
+    if ok(w) && ok(h) { Ok((w, h)) } else { Err(bad()) }
 }
 
 /// Options of `mc`.
@@ -267,6 +323,7 @@ impl ScenarioArgs {
             cal_rate: self.cal_rate,
             cal_noise: self.cal_noise,
             seed: self.seed,
+            sources: self.sources.clone(),
         }
     }
 
@@ -337,11 +394,20 @@ fn write_all(out: &mut dyn Write, text: &str) -> Result<(), UsageError> {
 /// the conditioning monitor's `reliable` column and its warning on stderr.
 pub fn curves(args: &CurvesArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let study = args.scenario.study()?;
-    let shape = args.scenario.shape.or(study.as_ref().map(|st| st.scenario.svme)).unwrap_or(SvmeModel::Sine);
+    let first = args.scenario.sources.first().map(|src| src.model.to_svme().0);
+    let shape = args.scenario.shape.or(first).or(study.as_ref().map(|st| st.scenario.svme)).unwrap_or(SvmeModel::Sine);
     let method = run::curves_method(&args.method, shape).map_err(UsageError)?;
     let size = if matches!(method, CurvesMethod::Closed(_)) { SizeCheck::ClosedForm } else { SizeCheck::Streamed };
     let s = args.scenario.flags().resolve_with(study.as_ref(), size).map_err(UsageError)?.scenario;
     let kind = match method {
+        CurvesMethod::Closed(_) if !s.is_single_source() => {
+            return Err(usage(format!(
+                "--method {}: the closed forms are of one source of a classic model (sine, linear, constant); this scenario has {} source(s){}: use an estimator's exact curves",
+                args.method,
+                s.n_sources(),
+                if s.random_phase { " with a random phase" } else { "" }
+            )));
+        }
         CurvesMethod::Closed(_) => {
             let text = run::curves(&s, &args.method, args.points, args.every).map_err(UsageError)?.to_csv();
             return write_all(out, &text);
@@ -403,6 +469,14 @@ impl Progress {
             eprintln!();
         }
     }
+}
+
+/// Writes the `budget` CSV.
+pub fn budget(args: &BudgetArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    let study = args.scenario.study()?;
+    let s = args.scenario.flags().resolve(study.as_ref()).map_err(UsageError)?.scenario;
+    let text = run::budget(&s, &args.estimators, args.t, study.as_ref()).map_err(UsageError)?.to_csv();
+    write_all(out, &text)
 }
 
 /// Runs the Monte Carlo and writes its CSV.
@@ -502,6 +576,45 @@ impl PlanArgs {
     }
 }
 
+/// Writes an error-view plot as an SVG (to `--out`, or stdout for `-`) or a PNG.
+pub fn figure(args: &FigureArgs, out: &mut dyn Write) -> Result<(), UsageError> {
+    use crate::figure::errors::{ErrorPlot, error_figure};
+    let plot = ErrorPlot::from_name(&args.plot)
+        .ok_or_else(|| usage(format!("--plot '{}' is unknown: one of velocity, position, position0", args.plot)))?;
+    let study = args.scenario.study()?;
+    let s = args.scenario.flags().resolve(study.as_ref()).map_err(UsageError)?.scenario;
+    let kinds: Vec<crate::EstimatorKind> = match (&args.estimators, &study) {
+        (Some(names), _) => names
+            .iter()
+            .map(|n| {
+                crate::EstimatorKind::from_name(n.trim()).ok_or_else(|| {
+                    usage(format!("--estimators '{n}' is unknown: ls, recursive, memory, kalman, augmented, consider"))
+                })
+            })
+            .collect::<Result<_, _>>()?,
+        (None, Some(st)) => st.estimators.clone(),
+        (None, None) => crate::EstimatorKind::ALL.into_iter().filter(|&k| k != crate::EstimatorKind::Kalman).collect(),
+    };
+    let fig = error_figure(&s, plot, &kinds);
+    let (w, h) = args.size;
+    if args.out.as_os_str() == "-" {
+        return write_all(out, &fig.to_svg(w, h));
+    }
+    let is_png = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    let bytes = if is_png { png_bytes(&fig, w, h)? } else { fig.to_svg(w, h).into_bytes() };
+    std::fs::write(&args.out, bytes).map_err(|e| usage(format!("cannot write {}: {e}", args.out.display())))
+}
+
+#[cfg(feature = "png-figures")]
+fn png_bytes(fig: &crate::figure::Figure, w: u32, h: u32) -> Result<Vec<u8>, UsageError> {
+    fig.to_png(w, h).map_err(|e| usage(e.to_string()))
+}
+
+#[cfg(not(feature = "png-figures"))]
+fn png_bytes(_: &crate::figure::Figure, _: u32, _: u32) -> Result<Vec<u8>, UsageError> {
+    Err(usage("--out *.png: this build has no PNG figures (feature png-figures); write an .svg"))
+}
+
 /// Writes the `plan` CSV.
 pub fn plan(args: &PlanArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let study = args.scenario.as_deref().map(read_study).transpose().map_err(UsageError)?;
@@ -542,6 +655,8 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Mc(a) => mc(a, &mut lock),
         Command::Sweep(a) => sweep(a, &mut lock),
         Command::Plan(a) => plan(a, &mut lock),
+        Command::Budget(a) => budget(a, &mut lock),
+        Command::Figure(a) => figure(a, &mut lock),
         Command::Digest => write_all(&mut lock, &format!("{}\n", crate::analysis::digest::reference_digest())),
         Command::Errata => write_all(&mut lock, &format!("{}\n", crate::paper::errata::markdown())),
     };

@@ -1,5 +1,7 @@
-//! Error curves: the paper's closed forms, exact discrete curves, Monte Carlo.
+//! Error curves: the paper's closed forms, exact discrete curves (in total and per error
+//! source), the error budget, Monte Carlo.
 
+pub mod budget;
 pub mod closed_form;
 pub mod conclusions;
 pub mod conditioning;
@@ -8,6 +10,7 @@ pub mod csv;
 pub mod digest;
 pub mod exact;
 pub mod monte_carlo;
+pub mod sources;
 pub mod stats;
 pub mod sweep;
 pub mod table;

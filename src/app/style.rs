@@ -9,14 +9,9 @@ use crate::estimate::EstimatorKind;
 /// pale on white, is left out). Each estimator also has its own marker ([`marker`]), so a
 /// grey-scale print tells them apart.
 pub fn colour(kind: EstimatorKind) -> Color32 {
-    match kind {
-        EstimatorKind::FixedSample => Color32::from_rgb(0x00, 0x72, 0xb2),
-        EstimatorKind::Recursive => Color32::from_rgb(0xe6, 0x9f, 0x00),
-        EstimatorKind::MemoryLimited => Color32::from_rgb(0x00, 0x9e, 0x73),
-        EstimatorKind::Kalman => Color32::from_rgb(0xd5, 0x5e, 0x00),
-        EstimatorKind::Augmented => Color32::from_rgb(0xcc, 0x79, 0xa7),
-        EstimatorKind::Consider => Color32::from_rgb(0x56, 0xb4, 0xe9),
-    }
+    // One table for the app and the exported figures.
+    let [r, g, b] = crate::figure::errors::estimator_colour(kind);
+    Color32::from_rgb(r, g, b)
 }
 
 /// The marker of an estimator, drawn along its lines every few points (circles mark
@@ -272,7 +267,7 @@ pub fn tick_label(m: egui_plot::GridMark) -> String {
 }
 
 /// A short sample of a line pattern, for a legend drawn outside a plot.
-pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: Color32) {
+pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: Color32) -> egui::Rect {
     let (rect, _) = ui.allocate_exact_size(egui::vec2(30.0, 14.0), egui::Sense::hover());
     let y = rect.center().y;
     let (a, b) = (egui::pos2(rect.left(), y), egui::pos2(rect.right(), y));
@@ -288,6 +283,7 @@ pub fn pattern_sample(ui: &mut egui::Ui, pattern: egui_plot::LineStyle, colour: 
             ui.painter().extend(egui::Shape::dotted_line(&[a, b], colour, spacing.max(3.0), 1.2));
         }
     }
+    rect
 }
 
 /// Paints a plot marker of `radius` at `c` (the legend's sample of a series' marker).
