@@ -10,7 +10,7 @@
 // * A slider is found in the drawer's screenshot as its rail: a bar of one flat colour
 //   (not the background), 4–12 points tall with other colours above and below it, at
 //   least 40 points long, in one or two pieces (the handle interrupts it). The first rail from the top is the first
-//   slider (Tn); the drag runs along it from 25 % to 85 % of its length.
+//   slider (Tn); the drag runs along it from 25 % to 60 % of its length.
 // * "Nothing cut off": every panel has a margin of 8 points at the left and right, so
 //   in each row the rightmost and leftmost 4 points of the screen must be one colour
 //   (the row's background; a full-width separator line is one colour too). A widget,
@@ -206,16 +206,21 @@ try {
       const r = rails[0];
       const before = hashKeys(await page.evaluate(() => location.hash));
       const cdp = await ctx.newCDPSession(page);
-      const xa = r.x0 + 0.25 * (r.x1 - r.x0), xb = r.x0 + 0.85 * (r.x1 - r.x0);
+      const xa = r.x0 + 0.25 * (r.x1 - r.x0), xb = r.x0 + 0.6 * (r.x1 - r.x0);
       await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x: xa, y: r.y, id: 1 }] });
-      for (let i = 1; i <= 10; i++) {
+      for (let i = 1; i <= 4; i++) {
         await page.waitForTimeout(60);
-        await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: xa + ((xb - xa) * i) / 10, y: r.y, id: 1 }] });
+        await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: xa + ((xb - xa) * i) / 4, y: r.y, id: 1 }] });
       }
       await page.waitForTimeout(60);
       await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-      await page.waitForFunction((h) => location.hash !== h, "#" + [...before].map(([k, v]) => (v ? `${k}=${v}` : k)).join("&"), { timeout: 10000 }).catch(() => {});
-      const after = hashKeys(await page.evaluate(() => location.hash));
+      // The app publishes the new value into the fragment on its next frames.
+      let after = before;
+      for (let i = 0; i < 50; i++) {
+        await page.waitForTimeout(100);
+        after = hashKeys(await page.evaluate(() => location.hash));
+        if ([...after].some(([k, v]) => before.get(k) !== v)) break;
+      }
       const diff = [...after].filter(([k, v]) => before.get(k) !== v).map(([k, v]) => `${k}: ${before.get(k)} → ${v}`);
       const where = `rail at x ${r.x0.toFixed(0)}–${r.x1.toFixed(0)}, y ${r.y.toFixed(0)} CSS px`;
       if (diff.length) {
