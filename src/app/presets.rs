@@ -14,17 +14,12 @@ pub struct Preset {
     pub apply: fn(&mut Settings),
 }
 
-/// The set showing exactly these estimators.
-pub(crate) fn only(kinds: &[EstimatorKind]) -> EstimatorSet {
-    EstimatorSet::of(kinds)
-}
-
 /// "Linear drift": the fixed-sample, memory-limited and Kalman trackers on a linear SVME,
 /// in the tracks view.
 pub(crate) fn linear_drift(s: &mut Settings) {
     *s = Settings {
         scenario: Scenario { svme: SvmeModel::Linear, u0: 0.0, u_dot: 0.2, sigma_n: 0.3, ..Scenario::default() },
-        enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::MemoryLimited, EstimatorKind::Kalman]),
+        enabled: EstimatorSet::of(&[EstimatorKind::FixedSample, EstimatorKind::MemoryLimited, EstimatorKind::Kalman]),
         view: View::Tracks,
         ..Settings::default()
     };
@@ -37,7 +32,7 @@ pub(crate) fn linear_drift(s: &mut Settings) {
 pub(crate) fn bias_augmented(s: &mut Settings) {
     *s = Settings {
         scenario: Scenario { u0: 0.0, u_dot: 0.2, sigma_n: 0.5, ..Scenario::default() },
-        enabled: only(&[EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider]),
+        enabled: EstimatorSet::of(&[EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider]),
         view: View::Errors,
         ..Settings::default()
     };
@@ -52,7 +47,7 @@ pub const PRESETS: [Preset; 4] = [
         apply: |s| {
             *s = Settings {
                 scenario: Scenario { u0: 0.0, u_dot: 0.2, ..Scenario::default() },
-                enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::Recursive]),
+                enabled: EstimatorSet::of(&[EstimatorKind::FixedSample, EstimatorKind::Recursive]),
                 view: View::Errors,
                 normalised: true,
                 show_noise: false,
@@ -76,7 +71,7 @@ pub const PRESETS: [Preset; 4] = [
         apply: |s| {
             *s = Settings {
                 scenario: Scenario { rate_hz: 1000.0, sigma_n: 1.0, u0: 0.0, u_dot: 0.2, ..Scenario::default() },
-                enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::Augmented]),
+                enabled: EstimatorSet::of(&[EstimatorKind::FixedSample, EstimatorKind::Augmented]),
                 view: View::Errors,
                 mc_runs: 100,
                 ..Settings::default()

@@ -29,11 +29,11 @@ pub fn marker(kind: EstimatorKind) -> egui_plot::MarkerShape {
 }
 
 /// About a dozen points of an estimator's line, where its markers go.
-pub fn marker_points(kind: EstimatorKind, points: &[egui_plot::PlotPoint]) -> Vec<[f64; 2]> {
+pub fn marker_points(kind: EstimatorKind, points: &[egui_plot::PlotPoint]) -> Vec<egui_plot::PlotPoint> {
     let every = (points.len() / 12).max(1);
     // Each estimator starts at its own offset: markers of nearby curves do not overlap.
     let i = EstimatorKind::ALL.iter().position(|&k| k == kind).unwrap_or(0);
-    points.iter().skip(every * (i + 1) / 7).step_by(every).map(|p| [p.x, p.y]).collect()
+    points.iter().skip(every * (i + 1) / 7).step_by(every).copied().collect()
 }
 
 /// Short legend name of an estimator, in English (the key of its translation: draw it through

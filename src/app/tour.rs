@@ -3,10 +3,10 @@
 
 use super::highlight::{HIGHLIGHT, Target};
 use super::i18n::{fill, t};
-use super::presets::{self, only};
+use super::presets;
 use super::settings::{PaperPage, Settings, View};
 use super::views::{Action, Changes};
-use crate::estimate::EstimatorKind;
+use crate::estimate::{EstimatorKind, EstimatorSet};
 use crate::model::Scenario;
 
 /// One step of the tour; the texts are English keys (drawn through `t`).
@@ -25,7 +25,7 @@ pub struct Step {
 
 /// Settings of the error view with these estimators and a scenario.
 fn errors_with(scenario: Scenario, kinds: &[EstimatorKind]) -> Settings {
-    Settings { scenario, enabled: only(kinds), view: View::Errors, ..Settings::default() }
+    Settings { scenario, enabled: EstimatorSet::of(kinds), view: View::Errors, ..Settings::default() }
 }
 
 fn sine(rate_hz: f64, sigma_n: f64) -> Scenario {
@@ -81,7 +81,7 @@ pub const STEPS: [Step; 8] = [
         target: Target::PositionNow,
         apply: |s| {
             presets::bias_augmented(s);
-            s.enabled = only(&[EstimatorKind::Recursive, EstimatorKind::Augmented]);
+            s.enabled = EstimatorSet::of(&[EstimatorKind::Recursive, EstimatorKind::Augmented]);
         },
     },
     Step {
@@ -99,7 +99,7 @@ pub const STEPS: [Step; 8] = [
         apply: |s| {
             *s = Settings {
                 scenario: Scenario { tn_s: 50.0, t_max_s: 50.0, u0: 0.0, u_dot: 0.2, ..Scenario::default() },
-                enabled: only(&[EstimatorKind::FixedSample, EstimatorKind::Recursive]),
+                enabled: EstimatorSet::of(&[EstimatorKind::FixedSample, EstimatorKind::Recursive]),
                 view: View::Paper,
                 paper_page: PaperPage::Figure,
                 ..Settings::default()
@@ -115,7 +115,7 @@ pub const STEPS: [Step; 8] = [
             use crate::paper::stability;
             *s = Settings {
                 scenario: stability::lecture_scenario(300.0),
-                enabled: only(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
+                enabled: EstimatorSet::of(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
                 view: View::Errors,
                 ..Settings::default()
             };

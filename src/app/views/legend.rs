@@ -52,30 +52,52 @@ impl Entry {
 pub fn strip(ui: &mut Ui, entries: &[Entry], hidden: &mut Vec<EstimatorKind>) {
     ui.horizontal_wrapped(|ui| {
         for e in entries {
-            let off = e.toggles.is_some_and(|k| hidden.contains(&k));
-            let colour = if off { e.colour.gamma_multiply(0.3) } else { e.colour };
-            sample_ui(ui, e.sample, colour);
-            let text =
-                if off { egui::RichText::new(&e.name).strikethrough().weak() } else { egui::RichText::new(&e.name) };
-            match e.toggles {
-                Some(kind) => {
-                    let clicked = ui
-                        .selectable_label(false, text)
-                        .on_hover_text(t("Click to hide or show this estimator's curves in every plot"))
-                        .clicked();
-                    if clicked && off {
-                        hidden.retain(|k| *k != kind);
-                    } else if clicked {
-                        hidden.push(kind);
-                    }
-                }
-                None => {
-                    ui.label(text);
-                }
-            }
+            // A sample and its name stay together when the strip wraps: the entry asks for
+            // its whole width, so the row breaks before it, not inside it.
+            let size = entry_size(ui, e);
+            ui.allocate_ui_with_layout(size, egui::Layout::left_to_right(egui::Align::Center), |ui| {
+                entry_ui(ui, e, hidden);
+            });
             ui.add_space(6.0);
         }
     });
+}
+
+/// The room an entry takes: its sample, the spacing, its name with a button's padding.
+fn entry_size(ui: &Ui, e: &Entry) -> egui::Vec2 {
+    let sample_w = match e.sample {
+        Sample::Line(..) => 30.0,
+        Sample::Marker(_) => 14.0,
+        Sample::Band => 22.0,
+    };
+    let font = egui::TextStyle::Button.resolve(ui.style());
+    let text_w = ui.fonts_mut(|f| f.layout_no_wrap(e.name.clone(), font, Color32::WHITE).size().x);
+    let spacing = ui.spacing();
+    egui::vec2(
+        sample_w + spacing.item_spacing.x + text_w + 2.0 * spacing.button_padding.x + 2.0,
+        spacing.interact_size.y,
+    )
+}
+
+/// One entry: its sample and its name (a toggle for an estimator).
+fn entry_ui(ui: &mut Ui, e: &Entry, hidden: &mut Vec<EstimatorKind>) {
+    let off = e.toggles.is_some_and(|k| hidden.contains(&k));
+    let colour = if off { e.colour.gamma_multiply(0.3) } else { e.colour };
+    sample_ui(ui, e.sample, colour);
+    let text = if off { egui::RichText::new(&e.name).strikethrough().weak() } else { egui::RichText::new(&e.name) };
+    let Some(kind) = e.toggles else {
+        ui.label(text);
+        return;
+    };
+    let clicked = ui
+        .selectable_label(false, text)
+        .on_hover_text(t("Click to hide or show this estimator's curves in every plot"))
+        .clicked();
+    if clicked && off {
+        hidden.retain(|k| *k != kind);
+    } else if clicked {
+        hidden.push(kind);
+    }
 }
 
 /// The sample of an entry: 30 × 14 points.

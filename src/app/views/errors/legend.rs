@@ -9,58 +9,41 @@ use crate::app::i18n::{fill, t};
 use crate::app::settings::{PaperPage, View};
 use crate::app::style;
 use crate::app::views::Changes;
+use crate::app::views::legend::{self, Entry, Sample};
 use crate::estimate::EstimatorKind;
 
 /// The legend of every plot of the view, above them: each estimator (a click hides or
 /// shows it; coinciding ones are named together), then what each line pattern means.
 pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<EstimatorKind>) {
-    ui.horizontal_wrapped(|ui| {
-        for es in &series.estimators {
-            let Some(kind) = es.kind else { continue };
-            let shown = !hidden.contains(&kind);
-            let name = match es.same_as {
-                Some(other) => {
-                    fill("{a} = {b} (rings)", &[("a", &t(style::short(kind))), ("b", &t(style::short(other)))])
-                }
-                None => t(style::short(kind)).to_owned(),
-            };
-            let col = if shown { style::colour(kind) } else { style::colour(kind).gamma_multiply(0.3) };
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(22.0, 14.0), egui::Sense::hover());
-            ui.painter().line_segment(
-                [egui::pos2(rect.left(), rect.center().y), egui::pos2(rect.right(), rect.center().y)],
-                egui::Stroke::new(3.0, col),
-            );
-            style::paint_marker(ui.painter(), rect.center(), style::marker(kind), 4.5, col);
-            let text = if shown { egui::RichText::new(name) } else { egui::RichText::new(name).strikethrough().weak() };
-            if ui
-                .selectable_label(false, text)
-                .on_hover_text(t("Click to hide or show this estimator's curves in every plot"))
-                .clicked()
-            {
-                if shown {
-                    hidden.push(kind);
-                } else {
-                    hidden.retain(|k| *k != kind);
-                }
-            }
-        }
-    });
+    let entries: Vec<Entry> = series
+        .estimators
+        .iter()
+        .filter_map(|es| {
+            let kind = es.kind?;
+            let entry = Entry::estimator(kind);
+            Some(match es.same_as {
+                Some(other) => Entry {
+                    name: fill("{a} = {b} (rings)", &[("a", &entry.name), ("b", &t(style::short(other)))]),
+                    ..entry
+                },
+                None => entry,
+            })
+        })
+        .collect();
+    legend::strip(ui, &entries, hidden);
     let ink = ui.visuals().text_color();
-    ui.horizontal_wrapped(|ui| {
-        for (pattern, name) in [
-            (LineStyle::Solid, "total"),
-            (LineStyle::dashed_loose(), "SVME part"),
-            (LineStyle::dotted_dense(), "noise part"),
-        ] {
-            style::pattern_sample(ui, pattern, ink);
-            ui.small(t(name));
-        }
-        let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
-        style::paint_marker(ui.painter(), rect.center(), egui_plot::MarkerShape::Diamond, 4.0, ink);
-        ui.small(t("Monte Carlo RMS with its 95 % band"));
-        style::pattern_sample(ui, LineStyle::Solid, style::ink(ui.visuals().dark_mode));
-        ui.small(t("the paper's continuous formula (SVME part)"));
-    });
+    let key = [
+        Entry::key("total", ink, Sample::Line(LineStyle::Solid, None)),
+        Entry::key("SVME part", ink, Sample::Line(LineStyle::dashed_loose(), None)),
+        Entry::key("noise part", ink, Sample::Line(LineStyle::dotted_dense(), None)),
+        Entry::key("Monte Carlo RMS with its 95 % band", ink, Sample::Marker(egui_plot::MarkerShape::Diamond)),
+        Entry::key(
+            "the paper's continuous formula (SVME part)",
+            style::ink(ui.visuals().dark_mode),
+            Sample::Line(LineStyle::Solid, None),
+        ),
+    ];
+    legend::strip(ui, &key, hidden);
 }
 
 /// Says which estimators' curves rounding decides (the shaded stretches), and where to

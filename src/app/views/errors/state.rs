@@ -7,6 +7,7 @@ use crate::analysis::exact::CurvePoint;
 use crate::app::i18n::Lang;
 use crate::app::results::{McShown, McStatus, Results};
 use crate::app::settings::Settings;
+use crate::app::style;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 
@@ -25,6 +26,8 @@ pub struct Components {
     pub noise: Vec<PlotPoint>,
     /// Total RMS.
     pub total: Vec<PlotPoint>,
+    /// Where the estimator's markers go: along the first component shown.
+    pub markers: Vec<PlotPoint>,
 }
 
 /// The four error plots of one estimator.
@@ -264,6 +267,15 @@ pub fn error_series(settings: &Settings, results: &Results, mc: &McShown) -> Err
         })
         .collect::<Vec<_>>();
     let mut estimators = estimators;
+    let shown = [settings.show_total, settings.show_svme, settings.show_noise];
+    for es in &mut estimators {
+        let Some(kind) = es.kind else { continue };
+        for c in [&mut es.pos0, &mut es.posn, &mut es.vel, &mut es.cross] {
+            let lines = [&c.total, &c.svme, &c.noise];
+            let first = shown.iter().zip(lines).find(|(on, _)| **on).map(|(_, line)| line);
+            c.markers = first.map(|line| style::marker_points(kind, line)).unwrap_or_default();
+        }
+    }
     for j in 1..results.curves.len() {
         let same = (0..j).find(|&i| coincide(&results.curves[i].points, &results.curves[j].points));
         if let (Some(i), Some(e)) = (same, estimators.get_mut(j)) {

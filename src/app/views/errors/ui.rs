@@ -190,11 +190,8 @@ fn estimator_lines<'a>(pu: &mut PlotUi<'a>, es: &'a EstimatorSeries, q: Quantity
         pu.line(Line::new(name, PlotPoints::Borrowed(&c.noise)).color(col).width(1.5).style(LineStyle::dotted_dense()));
     }
     // Its own marker along the first component shown: grey-scale prints tell estimators apart.
-    let marked = [(st.show_total, &c.total), (st.show_svme, &c.svme), (st.show_noise, &c.noise)];
-    if let Some((_, line)) = marked.into_iter().find(|(on, _)| *on) {
-        let pts = style::marker_points(kind, line);
-        pu.add(Points::new(name, pts).color(col).shape(style::marker(kind)).filled(true).radius(4.0));
-    }
+    let marks = PlotPoints::Borrowed(&c.markers);
+    pu.add(Points::new(name, marks).color(col).shape(style::marker(kind)).filled(true).radius(4.0));
 }
 
 /// The Monte Carlo RMS (diamonds: never mistaken for the dotted noise part) with its 95 % band.

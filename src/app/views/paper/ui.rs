@@ -14,11 +14,10 @@ use crate::analysis::conclusions::{
 };
 use crate::app::highlight::{self, Target};
 use crate::app::i18n::{Lang, fill, lang, scenario_error, t};
-use crate::app::presets::only;
 use crate::app::settings::{PaperPage, Settings, View};
 use crate::app::style;
 use crate::app::views::{Changes, ViewCtx};
-use crate::estimate::EstimatorKind;
+use crate::estimate::{EstimatorKind, EstimatorSet};
 use crate::paper::diff::{Run, diff};
 use crate::paper::errata::EQUATIONS;
 
@@ -77,7 +76,7 @@ fn stability_ui(ui: &mut Ui, settings: &mut Settings) {
                     let keep = settings.preferences();
                     *settings = Settings {
                         scenario: s,
-                        enabled: only(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
+                        enabled: EstimatorSet::of(&[EstimatorKind::Kalman, stability::ESTIMATOR, EstimatorKind::Augmented]),
                         view: View::Errors,
                         ..Settings::default()
                     };

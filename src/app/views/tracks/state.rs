@@ -5,6 +5,7 @@
 use egui_plot::PlotPoint;
 
 use crate::app::results::{Results, TrackEstimates};
+use crate::app::style;
 use crate::estimate::EstimatorKind;
 
 /// Most points of a plotted line.
@@ -24,6 +25,10 @@ pub struct EstimateSeries {
     pub positions: Vec<PlotPoint>,
     /// Sample index of each point of `positions`.
     pub samples: Vec<usize>,
+    /// Where its markers go along `positions` (drawn up to the cursor).
+    pub position_markers: Vec<PlotPoint>,
+    /// Where its markers go along `errors`.
+    pub error_markers: Vec<PlotPoint>,
     /// Position error `Û − U` (decimated), u.
     pub errors: Vec<PlotPoint>,
     /// Time axis of the bands, s.
@@ -94,6 +99,8 @@ pub fn track_series(results: &Results) -> TrackSeries {
             .step_by(step)
             .filter_map(|(j, v)| Some(PlotPoint::new(*tr.t_s.get(j + 1)?, v[0] - tr.truth.get(j + 1)?)))
             .collect();
+        e.position_markers = style::marker_points(est.kind, &e.positions);
+        e.error_markers = style::marker_points(est.kind, &e.errors);
         ts.estimates.push(e);
     }
     for faded in &results.faded {

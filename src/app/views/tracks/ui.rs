@@ -2,7 +2,7 @@
 //! plot of the highlighted run (one function each).
 
 use egui::{Id, Ui};
-use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoint, PlotPoints, PlotUi, Points, VLine};
+use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints, PlotUi, Points, VLine};
 
 use super::state::{EstimateSeries, TrackSeries, TracksState};
 use crate::app::highlight::{self, Target};
@@ -153,11 +153,11 @@ fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
 
 /// One estimator in the tracks plot: the fixed sample as its line fitted over `[0, t_k]`,
 /// a recursive one as its estimates up to sample `k`.
-fn estimate_line(
-    pu: &mut PlotUi<'_>,
+fn estimate_line<'a>(
+    pu: &mut PlotUi<'a>,
     kind: EstimatorKind,
     at_k: Option<[f64; 2]>,
-    e: &EstimateSeries,
+    e: &'a EstimateSeries,
     k: usize,
     t_k: f64,
 ) {
@@ -170,14 +170,14 @@ fn estimate_line(
         pu.add(Points::new(name, vec![[t_k, u]]).color(col).shape(shape).filled(true).radius(4.0));
     } else {
         let upto = e.samples.partition_point(|&j| j <= k);
-        let mut pts: Vec<PlotPoint> = e.positions[..upto].to_vec();
+        let drawn = &e.positions[..upto];
+        pu.line(Line::new(name, PlotPoints::Borrowed(drawn)).color(col).width(2.0));
         // The decimated line ends exactly at the cursor.
-        if e.samples.get(upto.wrapping_sub(1)) != Some(&k) {
-            pts.push(PlotPoint::new(t_k, u));
+        if let Some(last) = drawn.last().filter(|_| e.samples.get(upto - 1) != Some(&k)) {
+            pu.line(Line::new(name, PlotPoints::from(vec![[last.x, last.y], [t_k, u]])).color(col).width(2.0));
         }
-        let marks = style::marker_points(kind, &pts);
-        pu.line(Line::new(name, PlotPoints::Owned(pts)).color(col).width(2.0));
-        pu.add(Points::new(name, marks).color(col).shape(shape).filled(true).radius(4.0));
+        let marks = &e.position_markers[..e.position_markers.partition_point(|p| p.x <= t_k)];
+        pu.add(Points::new(name, PlotPoints::Borrowed(marks)).color(col).shape(shape).filled(true).radius(4.0));
     }
 }
 
@@ -207,7 +207,7 @@ fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>, h: Option<f32>) -> egui::Rect {
             let col = style::colour(kind);
             let name = t(style::short(kind));
             pu.line(Line::new(name, PlotPoints::Borrowed(&e.errors)).color(col).width(1.5));
-            let marks = style::marker_points(kind, &e.errors);
+            let marks = PlotPoints::Borrowed(&e.error_markers);
             pu.add(Points::new(name, marks).color(col).shape(style::marker(kind)).filled(true).radius(4.0));
             // Every item of an estimator shares its name, so one legend entry toggles them all
             // (the line first: the legend takes its colour from the first item).
@@ -219,57 +219,44 @@ fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>, h: Option<f32>) -> egui::Rect {
     shown.response.rect
 }
 
-/// The values of every estimator at sample `k`.
+/// The values of every estimator at sample `k`; `compact` (a narrow window) shows the
+/// errors alone, not the estimates.
 fn readout_ui(ui: &mut Ui, res: &Results, k: usize, compact: bool) {
-    if compact {
-        return compact_readout_ui(ui, res, k);
-    }
     let s = &res.scenario;
     let truth = res.track.truth.get(k).copied().unwrap_or(0.0);
+    let full = !compact;
     egui::Grid::new("readout").striped(true).show(ui, |ui| {
         ui.strong(fill("at t = {t} s", &[("t", &format!("{:.3}", s.t_s(k)))]));
-        ui.strong(t("Û (u)"));
+        if full {
+            ui.strong(t("Û (u)"));
+        }
         ui.strong(t("error (u)"));
         ui.strong(t("±1σ exact (u)"));
-        ui.strong(t("U̇̂ (u/s)"));
+        if full {
+            ui.strong(t("U̇̂ (u/s)"));
+        }
         ui.strong(t("error (u/s)"));
         ui.end_row();
-        ui.label(t("truth"));
-        ui.label(format!("{truth:.4}"));
-        ui.label("");
-        ui.label("");
-        ui.label(format!("{:.4}", s.u_dot));
-        ui.end_row();
-        for (est, curves) in res.estimates.iter().zip(&res.curves) {
-            let Some(&[u, v]) = est.values.get(k - 1) else { continue };
-            let sd = curves.points.get(k - 1).map_or(0.0, |p| p.total_psin().p11.max(0.0).sqrt());
-            ui.colored_label(style::colour(est.kind), t(style::short(est.kind)));
-            ui.label(format!("{u:.4}"));
-            ui.label(format!("{:+.4}", u - truth));
-            ui.label(format!("{sd:.4}"));
-            ui.label(format!("{v:.5}"));
-            ui.label(format!("{:+.5}", v - s.u_dot));
+        if full {
+            ui.label(t("truth"));
+            ui.label(format!("{truth:.4}"));
+            ui.label("");
+            ui.label("");
+            ui.label(format!("{:.4}", s.u_dot));
             ui.end_row();
         }
-    });
-}
-
-/// The readout of a narrow window: each estimator's errors at sample `k` (no estimates).
-fn compact_readout_ui(ui: &mut Ui, res: &Results, k: usize) {
-    let s = &res.scenario;
-    let truth = res.track.truth.get(k).copied().unwrap_or(0.0);
-    egui::Grid::new("readout").striped(true).show(ui, |ui| {
-        ui.strong(fill("at t = {t} s", &[("t", &format!("{:.3}", s.t_s(k)))]));
-        ui.strong(t("error (u)"));
-        ui.strong(t("±1σ exact (u)"));
-        ui.strong(t("error (u/s)"));
-        ui.end_row();
         for (est, curves) in res.estimates.iter().zip(&res.curves) {
             let Some(&[u, v]) = est.values.get(k - 1) else { continue };
             let sd = curves.points.get(k - 1).map_or(0.0, |p| p.total_psin().p11.max(0.0).sqrt());
             ui.colored_label(style::colour(est.kind), t(style::short(est.kind)));
+            if full {
+                ui.label(format!("{u:.4}"));
+            }
             ui.label(format!("{:+.4}", u - truth));
             ui.label(format!("{sd:.4}"));
+            if full {
+                ui.label(format!("{v:.5}"));
+            }
             ui.label(format!("{:+.5}", v - s.u_dot));
             ui.end_row();
         }
