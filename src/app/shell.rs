@@ -7,7 +7,7 @@ use super::layout::Mode;
 use super::results::{self, McStatus};
 use super::settings::{Theme, View};
 use super::views::{self, Action, Changes, ViewCtx};
-use super::{SvmeApp, files};
+use super::{SvmeApp, files, style};
 
 impl SvmeApp {
     /// The drawing: panels and the current view, as the layout has them.
@@ -153,6 +153,8 @@ fn embed_link_ui(ui: &mut egui::Ui) {
 
 /// The presentation's slim strip: controls (a drawer), previous/next, the UI scale, leave.
 fn strip_ui(ui: &mut egui::Ui, cx: &ViewCtx<'_>, drawer_open: bool, out: &mut Changes) {
+    // Short labels: they never wrap inside the slim strip.
+    ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
     ui.vertical_centered(|ui| {
         if ui.selectable_label(drawer_open, "☰").on_hover_text(t("Controls")).clicked() {
             out.push(Action::ToggleDrawer);
@@ -176,7 +178,7 @@ fn strip_ui(ui: &mut egui::Ui, cx: &ViewCtx<'_>, drawer_open: bool, out: &mut Ch
         if ui.add_enabled(scale < 2.0, egui::Button::new("A+")).on_hover_text(t("Larger text and lines")).clicked() {
             out.push(Action::PresentScale(scale + 0.25));
         }
-        ui.label(format!("{scale:.2}×"));
+        ui.label(format!("{}×", style::format_value(f64::from(scale))));
         if ui.add_enabled(scale > 1.0, egui::Button::new("A−")).on_hover_text(t("Smaller text and lines")).clicked() {
             out.push(Action::PresentScale(scale - 0.25));
         }
