@@ -167,8 +167,9 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let bad = || format!("'{s}' is not WIDTHxHEIGHT with each between 16 and 16384, e.g. 1200x800");
     let (w, h) = s.trim().split_once(['x', 'X', '×']).ok_or_else(bad)?;
     let (w, h) = (w.trim().parse::<u32>().map_err(|_| bad())?, h.trim().parse::<u32>().map_err(|_| bad())?);
-    let ok = |v: u32| (16..=crate::figure::MAX_SIZE_PX).contains(&v);
-    if ok(w) && ok(h) { Ok((w, h)) } else { Err(bad()) }
+    use crate::model::ranges::{FIGURE_HEIGHT_PX, FIGURE_WIDTH_PX};
+    let ok = FIGURE_WIDTH_PX.contains(f64::from(w)) && FIGURE_HEIGHT_PX.contains(f64::from(h));
+    if ok { Ok((w, h)) } else { Err(bad()) }
 }
 
 /// Options of `mc`.

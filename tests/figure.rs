@@ -496,3 +496,37 @@ fn the_figure_command_writes_the_velocity_plot_as_svg() {
     assert_eq!(bad, Some(2));
     std::fs::remove_dir_all(&dir).expect("present");
 }
+
+#[test]
+fn heat_map_cells_fill_their_edges_on_log_axes() {
+    let (xe, ye) = (vec![1.0, 10.0, 100.0], vec![0.5, 5.0, 50.0]);
+    let colours = vec![[10, 0, 0], [20, 0, 0], [30, 0, 0], [40, 0, 0]];
+    let fig = Figure::new("cells", "x (s)", "y (Hz)").with_log_axes(true, true).with_series(Series::cells(
+        "map",
+        xe.clone(),
+        ye.clone(),
+        colours,
+    ));
+    let l = fig.layout(800, 600);
+    // The fit spans the edges (with its margin), so every cell is inside.
+    assert!(l.x_range[0] <= 1.0 && l.x_range[1] >= 100.0 && l.y_range[0] <= 0.5 && l.y_range[1] >= 50.0);
+    let svg = fig.to_svg(800, 600);
+    let doc = Document::parse(&svg).expect("parses");
+    let g = group(&doc, "series").into_iter().next().expect("the map's group");
+    let rects: Vec<Node<'_, '_>> = g.children().filter(|n| n.has_tag_name("rect")).collect();
+    assert_eq!(rects.len(), 4);
+    // Row by row, x fastest: cell (i, j) has colour j·2 + i and spans its edges' px (± the
+    // quarter-px overlap that hides seams).
+    for (k, r) in rects.iter().enumerate() {
+        let (i, j) = (k % 2, k / 2);
+        assert_eq!(r.attribute("fill"), Some(format!("#{:02x}0000", 10 * (k + 1)).as_str()));
+        let (x0, y1) = expected_px(&l, xe[i], ye[j]);
+        let (x1, y0) = expected_px(&l, xe[i + 1], ye[j + 1]);
+        assert!((attr_f64(*r, "x") - (x0 - 0.25)).abs() < 0.01, "cell {k}");
+        assert!((attr_f64(*r, "y") - (y0 - 0.25)).abs() < 0.01, "cell {k}");
+        assert!((attr_f64(*r, "width") - (x1 - x0 + 0.5)).abs() < 0.02, "cell {k}");
+        assert!((attr_f64(*r, "height") - (y1 - y0 + 0.5)).abs() < 0.02, "cell {k}");
+    }
+    // A heat map is named by its key, not in the legend.
+    assert!(group(&doc, "legend").is_empty());
+}

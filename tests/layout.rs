@@ -146,7 +146,15 @@ fn a_phone_screen_gets_a_drawer_and_one_plot_at_a_time() {
     let frame = drawn_frame(&mut h, PlotKey::Position).expect("one plot is drawn");
     assert!(window.expand(0.5).contains_rect(frame), "the plot {frame:?} fits the phone {window:?}");
     assert!(drawn_frame(&mut h, PlotKey::Velocity).is_none(), "one plot at a time");
-    // The selector shows another plot.
+    // Most of the screen is the plot: the bar, the options and the legend stay short.
+    assert!(frame.height() >= 0.45 * window.height(), "the plot {frame:?} has most of the phone {window:?}");
+    // The top bar keeps to one row: its buttons are folded into a menu.
+    let (controls, more) = (h.get_by_label("☰ Controls").rect(), h.get_by_label("⋯").rect());
+    assert!((controls.center().y - more.center().y).abs() < 4.0, "one row: {controls:?} {more:?}");
+    assert!(h.query_by_label_contains("computed in").is_none(), "no timings on a phone");
+    // The plot menu shows another plot.
+    h.get_by_label("Plot").click();
+    h.run_steps(2);
     h.get_by_label("Velocity").click();
     h.run_steps(2);
     assert!(drawn_frame(&mut h, PlotKey::Velocity).is_some());
@@ -164,6 +172,12 @@ fn a_phone_screen_gets_a_drawer_and_one_plot_at_a_time() {
     assert!(h.query_all_by_label("Tn (s)").next().is_some(), "the drawer shows the controls");
     let button = h.get_by_label("Reset to defaults").rect();
     assert!(button.height() >= 38.0, "a finger-sized button: {button:?}");
+    let tn = h.get_by_label("= Tn").rect();
+    assert!(tn.height() >= 38.0, "a finger-sized '= Tn': {tn:?}");
+    // Every slider starts at the same x (the names sit above them).
+    let lefts: Vec<f32> =
+        h.root().query_all(egui_kittest::kittest::by().role(Role::Slider)).map(|n| n.rect().left()).collect();
+    assert!(lefts.len() >= 5 && lefts.iter().all(|x| (x - lefts[0]).abs() < 1.0), "slider lefts {lefts:?}");
     h.get_by_label("× Close the controls").click();
     h.run_steps(2);
     assert!(h.query_all_by_label("Tn (s)").next().is_none());

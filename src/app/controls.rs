@@ -83,7 +83,7 @@ fn scenario_ui(ui: &mut Ui, st: &mut Settings) {
         &mut sc.sigma_n,
     );
     param::number_ui(ui, &ranges::T_MAX_S, t("Tracking time (s)"), t("Time of the last sample"), &mut sc.t_max_s);
-    if ui.small_button(t("= Tn")).on_hover_text(t("Track over one correlation interval, as in the paper")).clicked() {
+    if ui.button(t("= Tn")).on_hover_text(t("Track over one correlation interval, as in the paper")).clicked() {
         sc.t_max_s = sc.tn_s;
     }
     param::number_ui(ui, &ranges::U0, t("True start U0 (u)"), t("True coordinate at t = 0"), &mut sc.u0);

@@ -43,7 +43,8 @@ pub(super) fn files_ui(ui: &mut egui::Ui, out: &mut Changes) {
         });
     }
     #[cfg(target_arch = "wasm32")]
-    ui.weak(t("Files are available in the desktop app."));
+    ui.weak(t("Curves, scenarios and window pictures are saved in the desktop app; figures download here."));
+    super::figure_export::figure_ui(ui, out);
 }
 
 #[cfg(not(target_arch = "wasm32"))]

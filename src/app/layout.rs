@@ -24,6 +24,9 @@ pub struct Layout {
     /// The side panel's controls are a drawer (narrow windows, presentation): shown in
     /// place of the view while open.
     pub drawer: bool,
+    /// A phone's width: the top bar folds its buttons into a menu, the status bar leaves
+    /// out the timings, the views put their options into menus.
+    pub compact: bool,
 }
 
 /// Below this width (points) views show one plot at a time.
@@ -40,7 +43,12 @@ impl Layout {
     /// The layout of a window of `size` points in `mode`.
     pub fn of(size: egui::Vec2, mode: Mode) -> Self {
         let single = mode != Mode::Normal || size.x < NARROW_PX || size.y < LOW_PX;
-        Self { mode, single, drawer: size.x < DRAWER_PX || mode == Mode::Presentation }
+        Self {
+            mode,
+            single,
+            drawer: size.x < DRAWER_PX || mode == Mode::Presentation,
+            compact: size.x < NARROW_PX && mode == Mode::Normal,
+        }
     }
 }
 

@@ -11,6 +11,8 @@ mod background;
 pub mod controls;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod export;
+mod figure_export;
+pub mod figures;
 mod files;
 pub mod fonts;
 pub mod highlight;

@@ -14,6 +14,20 @@ use crate::model::ranges::{ParamRange, quote};
 /// Width of a parameter's name, so that the sliders line up.
 const LABEL_W: f32 = 128.0;
 
+/// Whether parameter names go above their sliders this frame ([`set_stacked`]).
+fn stacked(ctx: &egui::Context) -> bool {
+    ctx.data(|d| d.get_temp::<bool>(stacked_id())).unwrap_or(false)
+}
+
+/// Puts parameter names above their sliders (a phone's drawer) or beside them (the side panel).
+pub fn set_stacked(ctx: &egui::Context, on: bool) {
+    ctx.data_mut(|d| d.insert_temp(stacked_id(), on));
+}
+
+fn stacked_id() -> egui::Id {
+    egui::Id::unique("svme-param-names-above")
+}
+
 /// Dragging with Shift moves the value this much slower.
 const FINE: f64 = 0.1;
 
@@ -47,16 +61,23 @@ pub fn number_ui(ui: &mut Ui, range: &ParamRange, label: &str, hint: &str, value
     let before = *value;
     // One id for the typed field's state, made here: the row's inner `Ui` has its own scope.
     let id = ui.scope_id().with(("param", range.field));
+    // A phone's drawer puts the name above its slider: every slider then starts at the
+    // same x, whatever the name's length in either language.
+    let above = stacked(ui.ctx()).then(|| ui.label(label));
     ui.horizontal(|ui| {
-        let (label_w, field_w) = (LABEL_W, 78.0);
+        let field_w = 78.0;
         // One label names both the slider and the typed field (for AccessKit too).
-        let name = ui
-            .allocate_ui_with_layout(
-                egui::vec2(label_w, 18.0),
-                egui::Layout::left_to_right(egui::Align::Center),
-                |ui| ui.label(label),
-            )
-            .inner;
+        let name = match &above {
+            Some(name) => name.clone(),
+            None => {
+                ui.allocate_ui_with_layout(
+                    egui::vec2(LABEL_W, 18.0),
+                    egui::Layout::left_to_right(egui::Align::Center),
+                    |ui| ui.label(label),
+                )
+                .inner
+            }
+        };
         ui.spacing_mut().slider_width = (ui.available_width() - field_w - 16.0).clamp(60.0, 260.0);
         let mut v = *value;
         let mut slider = Slider::new(&mut v, range.slider_span())

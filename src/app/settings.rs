@@ -247,6 +247,47 @@ impl Default for SweepSettings {
     }
 }
 
+/// The file format of an exported figure.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FigureFormat {
+    /// A vector figure (SVG 1.1).
+    #[default]
+    Svg,
+    /// A raster figure (PNG).
+    Png,
+}
+
+impl FigureFormat {
+    /// The file name's extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Self::Svg => "svg",
+            Self::Png => "png",
+        }
+    }
+}
+
+/// How "Save figure" writes a plot.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FigureSettings {
+    /// The plot (of the current view: another view's plot means its first).
+    pub plot: PlotKey,
+    /// SVG or PNG.
+    pub format: FigureFormat,
+    /// Width, px ([`ranges::FIGURE_WIDTH_PX`]).
+    pub width_px: u32,
+    /// Height, px ([`ranges::FIGURE_HEIGHT_PX`]).
+    pub height_px: u32,
+}
+
+impl Default for FigureSettings {
+    /// A slide's figure: 1200 × 800 px, as the CLI's `figure`.
+    fn default() -> Self {
+        Self { plot: PlotKey::Velocity, format: FigureFormat::Svg, width_px: 1200, height_px: 800 }
+    }
+}
+
 /// The app's persistent settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -294,6 +335,8 @@ pub struct Settings {
     pub plot: PlotKey,
     /// The UI scale of the presentation mode (1 … 2): fonts, lines and legends for the back row.
     pub present_scale: f32,
+    /// "Save figure": format and size.
+    pub figure: FigureSettings,
 }
 
 impl Default for Settings {
@@ -320,6 +363,7 @@ impl Default for Settings {
             theme: Theme::System,
             plot: PlotKey::Position,
             present_scale: 1.5,
+            figure: FigureSettings::default(),
         }
     }
 }
@@ -338,6 +382,8 @@ pub struct Preferences {
     pub theme: Theme,
     /// The presentation's UI scale.
     pub present_scale: f32,
+    /// "Save figure"'s format and size.
+    pub figure: FigureSettings,
 }
 
 impl Settings {
@@ -349,6 +395,7 @@ impl Settings {
             scenario_file: self.scenario_file.clone(),
             theme: self.theme,
             present_scale: self.present_scale,
+            figure: self.figure,
         }
     }
 
@@ -359,6 +406,13 @@ impl Settings {
         self.scenario_file = p.scenario_file;
         self.theme = p.theme;
         self.present_scale = p.present_scale;
+        self.figure = p.figure;
+    }
+
+    /// The plot "Save figure" writes: the chosen one when it is of the current view, else
+    /// the plot shown alone.
+    pub fn figure_plot(&self) -> PlotKey {
+        if self.figure.plot.view() == self.view { self.figure.plot } else { self.single_plot() }
     }
 
     /// The plot shown alone in the current view.
@@ -387,6 +441,8 @@ impl Settings {
         self.scenario.validate()?;
         ranges::MC_RUNS.check(self.mc_runs as f64)?;
         ranges::HIGHLIGHTED_RUN.check(self.highlighted_run as f64)?;
+        ranges::FIGURE_WIDTH_PX.check(f64::from(self.figure.width_px))?;
+        ranges::FIGURE_HEIGHT_PX.check(f64::from(self.figure.height_px))?;
         if !(self.present_scale.is_finite() && (1.0..=2.0).contains(&self.present_scale)) {
             return Err(ScenarioError {
                 field: "present_scale",

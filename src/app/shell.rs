@@ -29,10 +29,11 @@ impl SvmeApp {
                     .show(ui, |ui| strip_ui(ui, cx, self.drawer_open, out));
             }
             _ => {
-                egui::Panel::top("top").show(ui, |ui| top_bar_ui(ui, layout.drawer, self.drawer_open, out));
+                egui::Panel::top("top").show(ui, |ui| top_bar_ui(ui, layout, self.drawer_open, out));
             }
         }
-        egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui, out));
+        egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui, layout.compact, out));
+        super::param::set_stacked(ui.ctx(), layout.compact);
         let controls = |ui: &mut egui::Ui, out: &mut Changes| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 controls::controls_ui(ui, out);
@@ -67,22 +68,28 @@ impl SvmeApp {
         }
     }
 
-    fn status_ui(&self, ui: &mut egui::Ui, out: &mut Changes) {
+    /// The status bar; `compact` (a phone) leaves out the timings and the sample count.
+    fn status_ui(&self, ui: &mut egui::Ui, compact: bool, out: &mut Changes) {
         ui.horizontal_wrapped(|ui| {
             ui.strong(t("error = estimate − truth")).on_hover_text(t(
                 "Sign convention of every error, curve and CSV column; u is the unit of the coordinate (m, mrad, …)",
             ));
-            ui.separator();
-            ui.label(fill(
-                "computed in {compute} ms · frame {frame} ms",
-                &[("compute", &format!("{:.2}", self.results.compute_ms)), ("frame", &format!("{:.1}", self.frame_ms))],
-            ));
-            let s = &self.results.scenario;
-            ui.separator();
-            ui.label(fill(
-                "{n} samples at {rate} Hz",
-                &[("n", &s.n_samples()), ("rate", &format!("{:.4}", s.rate_hz))],
-            ));
+            if !compact {
+                ui.separator();
+                ui.label(fill(
+                    "computed in {compute} ms · frame {frame} ms",
+                    &[
+                        ("compute", &format!("{:.2}", self.results.compute_ms)),
+                        ("frame", &format!("{:.1}", self.frame_ms)),
+                    ],
+                ));
+                let s = &self.results.scenario;
+                ui.separator();
+                ui.label(fill(
+                    "{n} samples at {rate} Hz",
+                    &[("n", &s.n_samples()), ("rate", &format!("{:.4}", s.rate_hz))],
+                ));
+            }
             if self.runner.is_running() {
                 let (done, total) = self.runner.progress();
                 ui.separator();
@@ -93,7 +100,7 @@ impl SvmeApp {
                 if ui.button(t("Cancel")).clicked() {
                     out.push(Action::CancelMonteCarlo);
                 }
-            } else if let Some(mc) = &self.mc.result {
+            } else if let Some(mc) = self.mc.result.as_ref().filter(|_| !compact) {
                 ui.separator();
                 ui.label(fill("Monte Carlo: {n} runs", &[("n", &mc.first().map_or(0, |m| m.runs))]));
             }
@@ -191,8 +198,10 @@ fn strip_ui(ui: &mut egui::Ui, cx: &ViewCtx<'_>, drawer_open: bool, out: &mut Ch
 
 /// The view tabs, Reset view, the tour, the presentation, the link (browser), the theme,
 /// the language, the sign convention. A narrow window folds the tabs into a menu and
-/// opens the controls from a button.
-fn top_bar_ui(ui: &mut egui::Ui, drawer: bool, drawer_open: bool, out: &mut Changes) {
+/// opens the controls from a button; a phone folds the buttons into a "⋯" menu too, so
+/// the bar keeps to one row.
+fn top_bar_ui(ui: &mut egui::Ui, layout: super::layout::Layout, drawer_open: bool, out: &mut Changes) {
+    let drawer = layout.drawer;
     ui.horizontal_wrapped(|ui| {
         if drawer {
             if ui.selectable_label(drawer_open, t("☰ Controls")).clicked() {
@@ -213,9 +222,19 @@ fn top_bar_ui(ui: &mut egui::Ui, drawer: bool, drawer_open: bool, out: &mut Chan
             view_tabs(ui, out);
         }
         ui.separator();
-        bar_buttons(ui, out);
-        ui.separator();
-        preferences_ui(ui, out);
+        if layout.compact {
+            ui.menu_button("⋯", |ui| {
+                bar_buttons(ui, out);
+                ui.separator();
+                preferences_ui(ui, out);
+            })
+            .response
+            .on_hover_text(t("Reset view, guided tour, presentation, link, theme, language"));
+        } else {
+            bar_buttons(ui, out);
+            ui.separator();
+            preferences_ui(ui, out);
+        }
     });
 }
 

@@ -330,3 +330,20 @@ pub fn paint_marker(
         _ => {}
     }
 }
+
+/// Remembers the data range `[x0, x1, y0, y1]` a plot shows this frame, so that "Save
+/// figure" draws what the screen shows (the user's zoom included).
+pub fn remember_bounds<R>(ui: &egui::Ui, key: crate::app::settings::PlotKey, shown: &egui_plot::PlotResponse<R>) {
+    let b = shown.transform.bounds();
+    let bounds = [b.min()[0], b.max()[0], b.min()[1], b.max()[1]];
+    let pass = ui.ctx().cumulative_pass_nr();
+    ui.ctx().data_mut(|d| d.insert_temp(egui::Id::unique(("figure-bounds", key.code())), (pass, bounds)));
+}
+
+/// The data range a plot showed in this frame or the last one ([`remember_bounds`]);
+/// `None` for a plot not on the screen (its figure fits its data).
+pub fn shown_bounds(ctx: &egui::Context, key: crate::app::settings::PlotKey) -> Option<[f64; 4]> {
+    let (pass, bounds) =
+        ctx.data(|d| d.get_temp::<(u64, [f64; 4])>(egui::Id::unique(("figure-bounds", key.code()))))?;
+    (pass + 1 >= ctx.cumulative_pass_nr()).then_some(bounds)
+}

@@ -149,6 +149,7 @@ impl SvmeApp {
                 let path = std::path::PathBuf::from(&self.settings.scenario_file);
                 self.open_scenario(&path);
             }
+            Action::SaveFigure => self.save_figure(ctx),
             Action::Present(on) => self.present(on, ctx),
             Action::ToggleDrawer => self.drawer_open = !self.drawer_open,
             Action::StepBy(by) => self.step(by),

@@ -103,13 +103,20 @@ impl Layout {
         let gap = font * 0.4;
         let tick_len = font * 0.4;
 
-        let xs = figure.series.iter().flat_map(|s| s.points.iter().map(|p| p[0]));
-        let ys = figure.series.iter().flat_map(|s| {
-            let upper: &[f64] = match &s.kind {
-                SeriesKind::Band { upper, .. } => upper,
+        let xs = figure.series.iter().flat_map(|s| {
+            let edges: &[f64] = match &s.kind {
+                SeriesKind::Cells { x_edges, .. } => x_edges,
                 _ => &[],
             };
-            s.points.iter().map(|p| p[1]).chain(upper.iter().copied())
+            s.points.iter().map(|p| p[0]).chain(edges.iter().copied())
+        });
+        let ys = figure.series.iter().flat_map(|s| {
+            let more: &[f64] = match &s.kind {
+                SeriesKind::Band { upper, .. } => upper,
+                SeriesKind::Cells { y_edges, .. } => y_edges,
+                _ => &[],
+            };
+            s.points.iter().map(|p| p[1]).chain(more.iter().copied())
         });
         let given_x = figure.bounds.and_then(|b| given(b[0], b[1], figure.x_log));
         let given_y = figure.bounds.and_then(|b| given(b[2], b[3], figure.y_log));

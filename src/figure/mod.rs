@@ -71,6 +71,9 @@ pub struct Figure {
     /// axes); `None`, or an axis whose bounds are not finite, not increasing or not
     /// positive on a log axis: fit the data with a margin of 5 % of the span on each side.
     pub bounds: Option<[f64; 4]>,
+    /// One data unit is as long on both axes (a map, a plan): the shorter range grows
+    /// about its middle to the data area's shape (linear axes only).
+    pub equal_aspect: bool,
 }
 
 /// One named series of a plot.
@@ -115,6 +118,17 @@ pub enum SeriesKind {
         /// Fill opacity, 0…1.
         alpha: f32,
     },
+    /// A grid of filled cells (a heat map): cell `(i, j)` spans `x_edges[i] … x_edges[i+1]`
+    /// by `y_edges[j] … y_edges[j+1]` and is filled with `colours[j * nx + i]`, where
+    /// `nx = x_edges.len() − 1`. The series' `points` are not used.
+    Cells {
+        /// Cell edges along x, increasing, data units.
+        x_edges: Vec<f64>,
+        /// Cell edges along y, increasing, data units.
+        y_edges: Vec<f64>,
+        /// One colour per cell, row by row (x fastest).
+        colours: Vec<[u8; 3]>,
+    },
 }
 
 /// A line's pattern: dash lengths scale with its width.
@@ -141,8 +155,14 @@ pub enum Marker {
     Square,
     /// ▲
     Triangle,
+    /// ▼
+    TriangleDown,
     /// ✕ (always outlined)
     Cross,
+    /// ＋ (always outlined)
+    Plus,
+    /// ✳, three strokes (always outlined)
+    Asterisk,
 }
 
 /// Why a figure could not be rasterised ([`Figure::to_png`], feature `png-figures`).
@@ -197,9 +217,28 @@ impl Series {
         Self { name: name.into(), colour, kind: SeriesKind::Band { upper, alpha }, points: lower, in_legend: true }
     }
 
+    /// A heat map of `(x_edges.len() − 1) × (y_edges.len() − 1)` cells, left out of the
+    /// legend (a key of swatches names its colours).
+    pub fn cells(name: impl Into<String>, x_edges: Vec<f64>, y_edges: Vec<f64>, colours: Vec<[u8; 3]>) -> Self {
+        let colour = colours.get(colours.len() / 2).copied().unwrap_or([0x80; 3]);
+        Self {
+            name: name.into(),
+            colour,
+            kind: SeriesKind::Cells { x_edges, y_edges, colours },
+            points: Vec::new(),
+            in_legend: false,
+        }
+    }
+
     /// The same series, left out of the legend.
     pub fn hidden_from_legend(mut self) -> Self {
         self.in_legend = false;
+        self
+    }
+
+    /// The same series, listed in the legend.
+    pub fn shown_in_legend(mut self) -> Self {
+        self.in_legend = true;
         self
     }
 }
@@ -215,6 +254,7 @@ impl Figure {
             y_log: false,
             series: Vec::new(),
             bounds: None,
+            equal_aspect: false,
         }
     }
 
@@ -239,7 +279,25 @@ impl Figure {
 
     /// Where everything goes at `width_px` × `height_px`, and the data ↔ px mapping.
     pub fn layout(&self, width_px: u32, height_px: u32) -> Layout {
-        Layout::new(self, width_px, height_px)
+        let first = Layout::new(self, width_px, height_px);
+        if !self.equal_aspect || self.x_log || self.y_log {
+            return first;
+        }
+        // Grow the shorter range to the data area's shape; the tick labels of the new
+        // ranges move the area by a few px at most, so a second pass settles it.
+        let mut fig = self.clone();
+        let mut layout = first;
+        for _ in 0..2 {
+            let [l, t, r, b] = layout.plot_px;
+            let (w, h) = ((r - l).max(1.0), (b - t).max(1.0));
+            let (xr, yr) = (layout.x_range, layout.y_range);
+            let per_px = ((xr[1] - xr[0]) / w).max((yr[1] - yr[0]) / h);
+            let (xm, ym) = ((xr[0] + xr[1]) / 2.0, (yr[0] + yr[1]) / 2.0);
+            let (hx, hy) = (per_px * w / 2.0, per_px * h / 2.0);
+            fig.bounds = Some([xm - hx, xm + hx, ym - hy, ym + hy]);
+            layout = Layout::new(&fig, width_px, height_px);
+        }
+        layout
     }
 
     /// A standalone SVG 1.1 document of the figure at `width_px` × `height_px`.

@@ -105,9 +105,22 @@ pub(crate) fn marker_outline(shape: Marker, c: P, r: f64) -> Outline {
             let s = r * 3f64.sqrt() / 2.0;
             Outline::Polygon(vec![(x, y - r), (x + s, y + r / 2.0), (x - s, y + r / 2.0)])
         }
+        Marker::TriangleDown => {
+            let s = r * 3f64.sqrt() / 2.0;
+            Outline::Polygon(vec![(x, y + r), (x + s, y - r / 2.0), (x - s, y - r / 2.0)])
+        }
         Marker::Cross => {
             let h = r * 0.8;
             Outline::Strokes(vec![[(x - h, y - h), (x + h, y + h)], [(x - h, y + h), (x + h, y - h)]])
+        }
+        Marker::Plus => Outline::Strokes(vec![[(x - r, y), (x + r, y)], [(x, y - r), (x, y + r)]]),
+        Marker::Asterisk => {
+            let (c, s) = (r * 3f64.sqrt() / 2.0, r / 2.0);
+            Outline::Strokes(vec![
+                [(x, y - r), (x, y + r)],
+                [(x - c, y - s), (x + c, y + s)],
+                [(x - c, y + s), (x + c, y - s)],
+            ])
         }
     }
 }
@@ -125,6 +138,24 @@ fn px_points(layout: &Layout, points: impl Iterator<Item = (f64, f64)>) -> Vec<O
             (p.0.is_finite() && p.1.is_finite()).then_some(p)
         })
         .collect()
+}
+
+/// A heat map's cells as rectangles (in a clipped group: the drawing cuts them to the
+/// data area); a cell without a colour or with an edge that has no px is left out.
+fn cells(items: &mut Vec<Item>, layout: &Layout, [xe, ye]: [&Vec<f64>; 2], colours: &[Rgb]) {
+    let nx = xe.len().saturating_sub(1);
+    for (j, y) in ye.windows(2).enumerate() {
+        for (i, x) in xe.windows(2).enumerate() {
+            let Some(&fill) = colours.get(j * nx + i) else { continue };
+            let (x0, y0) = layout.to_px(x[0], y[0]);
+            let (x1, y1) = layout.to_px(x[1], y[1]);
+            if [x0, y0, x1, y1].iter().all(|v| v.is_finite()) {
+                // Half a px of overlap: no hairline seams between neighbours.
+                let rect = [x0.min(x1) - 0.25, y0.min(y1) - 0.25, x0.max(x1) + 0.25, y0.max(y1) + 0.25];
+                items.push(Item::Rect { rect, fill: Some(fill), stroke: None });
+            }
+        }
+    }
 }
 
 /// Draws `figure` as laid out.
@@ -189,6 +220,7 @@ pub(crate) fn build(figure: &Figure, layout: &Layout) -> Scene {
                     }
                 }
             }
+            SeriesKind::Cells { x_edges, y_edges, colours } => cells(&mut items, layout, [x_edges, y_edges], colours),
         }
         items.push(Item::End);
     }
@@ -296,6 +328,11 @@ pub(crate) fn build(figure: &Figure, layout: &Layout) -> Scene {
                     let points =
                         vec![(cx - half, cy - h), (cx + half, cy - h), (cx + half, cy + h), (cx - half, cy + h)];
                     items.push(Item::Polygon { points, colour: s.colour, alpha: f64::from(*alpha).clamp(0.0, 1.0) });
+                }
+                SeriesKind::Cells { .. } => {
+                    let h = font * 0.4;
+                    let rect = [cx - half, cy - h, cx + half, cy + h];
+                    items.push(Item::Rect { rect, fill: Some(s.colour), stroke: None });
                 }
             }
             let at = (cx + half + gap, cy + (ASCENT_EM - 0.36) * font);

@@ -246,8 +246,25 @@ pub const HIGHLIGHTED_RUN: ParamRange = ParamRange {
     log: false,
 };
 
+/// Width of an exported figure, px (the app's and the CLI's `figure --size`).
+pub const FIGURE_WIDTH_PX: ParamRange = ParamRange {
+    field: "figure.width_px",
+    lo: 16.0,
+    hi: 16_384.0,
+    lo_open: false,
+    integer: true,
+    tiny: 0.0,
+    text: "must be a whole number between 16 and 16,384 px",
+    unit: "px",
+    slider: [200.0, 4000.0],
+    log: true,
+};
+
+/// Height of an exported figure, px.
+pub const FIGURE_HEIGHT_PX: ParamRange = ParamRange { field: "figure.height_px", ..FIGURE_WIDTH_PX };
+
 /// Every range of the table, for tests and documentation.
-pub const ALL: [&ParamRange; 13] = [
+pub const ALL: [&ParamRange; 15] = [
     &TN_S,
     &SIGMA_AM,
     &RATE_HZ,
@@ -261,6 +278,8 @@ pub const ALL: [&ParamRange; 13] = [
     &CAL_SIGMA,
     &MC_RUNS,
     &HIGHLIGHTED_RUN,
+    &FIGURE_WIDTH_PX,
+    &FIGURE_HEIGHT_PX,
 ];
 
 /// The range of a field by its saved name.

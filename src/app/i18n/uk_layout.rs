@@ -49,4 +49,14 @@ pub static UK: &[(&str, &str)] = &[
     ("SVME 1σ, 2σ", "ПВПЗ 1σ, 2σ"),
     ("noise 1σ, 2σ", "шум 1σ, 2σ"),
     ("±1σ, ±2σ of the exact total covariance", "±1σ, ±2σ точної сумарної коваріації"),
+    // The phone's menus.
+    ("Curves ▾", "Криві ▾"),
+    (
+        "Which parts are drawn (SVME, noise, total, the paper's curve) and the normalised units",
+        "Які складові показано (ПВПЗ, шум, сумарна, крива статті) і нормовані одиниці",
+    ),
+    (
+        "Reset view, guided tour, presentation, link, theme, language",
+        "Скинути вигляд, екскурсія, показ, посилання, тема, мова",
+    ),
 ];

@@ -44,7 +44,21 @@ impl ViewCtx<'_> {
 pub fn plot_selector(ui: &mut egui::Ui, cx: &ViewCtx<'_>, out: &mut Changes) -> PlotKey {
     let shown = cx.settings.single_plot();
     let plots = PlotKey::of_view(cx.settings.view);
-    if cx.layout.mode != Mode::Embed && plots.len() > 1 {
+    if cx.layout.compact && plots.len() > 1 {
+        // A phone: one row, a menu of the plots.
+        let label = ui.label(t("Plot"));
+        egui::ComboBox::from_id_salt("plot-selector")
+            .selected_text(t(shown.label()))
+            .show_ui(ui, |ui| {
+                for p in plots {
+                    if ui.selectable_label(p == shown, t(p.label())).clicked() {
+                        out.settings.plot = p;
+                    }
+                }
+            })
+            .response
+            .labelled_by(label.id);
+    } else if cx.layout.mode != Mode::Embed && plots.len() > 1 {
         ui.horizontal_wrapped(|ui| {
             for p in plots {
                 if ui.selectable_label(p == shown, t(p.label())).clicked() {
@@ -81,6 +95,8 @@ pub enum Action {
     ExportCurves,
     /// Save a picture of the window (desktop).
     SavePng,
+    /// Save (desktop) or download (browser) one plot as SVG or PNG, as the figure settings say.
+    SaveFigure,
     /// Save the settings as a study file (desktop).
     SaveScenario,
     /// Open a study or scenario file (desktop).

@@ -13,8 +13,9 @@ use crate::app::views::legend::{self, Entry, Sample};
 use crate::estimate::EstimatorKind;
 
 /// The legend of every plot of the view, above them: each estimator (a click hides or
-/// shows it; coinciding ones are named together), then what each line pattern means.
-pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<EstimatorKind>) {
+/// shows it; coinciding ones are named together), then (`with_key`) what each line
+/// pattern means.
+pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<EstimatorKind>, with_key: bool) {
     let entries: Vec<Entry> = series
         .estimators
         .iter()
@@ -31,6 +32,13 @@ pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<Esti
         })
         .collect();
     legend::strip(ui, &entries, hidden);
+    if with_key {
+        key_ui(ui, hidden);
+    }
+}
+
+/// What each line pattern and mark means (on a phone, in the "Curves" menu).
+pub(super) fn key_ui(ui: &mut Ui, hidden: &mut Vec<EstimatorKind>) {
     let ink = ui.visuals().text_color();
     let key = [
         Entry::key("total", ink, Sample::Line(LineStyle::Solid, None)),

@@ -6,4 +6,4 @@ mod state;
 mod ui;
 
 pub use self::state::{Components, ErrorSeries, ErrorsState, EstimatorSeries, McSeries, Quantity, Scale, error_series};
-pub use self::ui::ui;
+pub use self::ui::{NEES_TITLE, titles, ui};

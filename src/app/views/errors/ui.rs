@@ -4,7 +4,7 @@
 use egui::{Id, Ui};
 use egui_plot::{FilledArea, Line, LineStyle, MarkerShape, Plot, PlotPoints, PlotUi, Points};
 
-use super::legend::{legend_ui, unreliable_ui};
+use super::legend::{key_ui, legend_ui, unreliable_ui};
 use super::state::{ErrorSeries, ErrorsState, EstimatorSeries, Quantity, Scale};
 use crate::app::highlight::{self, Target};
 use crate::app::i18n::{fill, t};
@@ -31,11 +31,24 @@ struct Layout<'a> {
 /// Draws the view.
 pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &ErrorsState, out: &mut Changes) {
     let Some(sc) = state.scale else { return };
-    if !cx.embed() {
+    // A phone: the plot menu and the curve switches share one row.
+    let mut selected = None;
+    if cx.layout.compact {
+        ui.horizontal_wrapped(|ui| {
+            selected = Some(plot_selector(ui, cx, out));
+            ui.menu_button(t("Curves ▾"), |ui| {
+                toggles_ui(ui, &mut out.settings);
+                ui.separator();
+                key_ui(ui, &mut out.settings.hidden);
+            })
+            .response
+            .on_hover_text(t("Which parts are drawn (SVME, noise, total, the paper's curve) and the normalised units"));
+        });
+    } else if !cx.embed() {
         toggles_ui(ui, &mut out.settings);
     }
     // The legend sits above the plots, so it never covers a curve.
-    legend_ui(ui, &state.series, &mut out.settings.hidden);
+    legend_ui(ui, &state.series, &mut out.settings.hidden, !cx.layout.compact);
     unreliable_ui(ui, &state.series, out);
     let x_label = if sc.normalised { t("t / Tn") } else { t("tracking time t (s)") };
     let mut lay = Layout {
@@ -50,9 +63,10 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &ErrorsState, out: &mut Changes)
         highlight: cx.highlight,
     };
     if cx.layout.single {
-        let shown = plot_selector(ui, cx, out);
+        let shown = selected.unwrap_or_else(|| plot_selector(ui, cx, out));
         let avail = ui.available_size();
-        (lay.w, lay.h) = (avail.x, (avail.y - 60.0).max(160.0));
+        // Room for the plot's title above it and the Monte Carlo note under it.
+        (lay.w, lay.h) = (avail.x, (avail.y - 40.0).max(160.0));
         match shown {
             PlotKey::Velocity => quantity_plot(ui, &lay, Quantity::Vel),
             PlotKey::Position0 => quantity_plot(ui, &lay, Quantity::Pos0),
@@ -156,6 +170,7 @@ fn quantity_plot(ui: &mut Ui, lay: &Layout<'_>, q: Quantity) {
             mc_points(pu, series, q, &st.hidden);
         }
     });
+    style::remember_bounds(ui, plot_key(q), &shown);
     let target = match q {
         Quantity::PosN => Some(Target::PositionNow),
         Quantity::Vel => Some(Target::Velocity),
@@ -215,9 +230,12 @@ fn mc_points<'a>(pu: &mut PlotUi<'a>, series: &'a ErrorSeries, q: Quantity, hidd
     }
 }
 
+/// The NEES plot's title (the exported figure's too).
+pub const NEES_TITLE: &str = "Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator";
+
 /// The mean NEES of every Monte Carlo with its χ² band.
 fn nees_plot(ui: &mut Ui, lay: &Layout<'_>) {
-    ui.label(egui::RichText::new(t("Mean NEES of [U, U̇] against each estimator's own covariance (Monte Carlo), with the 95 % χ² band of a consistent estimator")).strong());
+    ui.label(egui::RichText::new(t(NEES_TITLE)).strong());
     let x_label = lay.x_label;
     let plot = Plot::new("nees")
         .x_grid_spacer(style::nice_grid(62.0))
@@ -243,11 +261,12 @@ fn nees_plot(ui: &mut Ui, lay: &Layout<'_>) {
             pu.line(Line::new(t(style::short(kind)), PlotPoints::Borrowed(&m.nees)).color(col).width(2.0));
         }
     });
+    style::remember_bounds(ui, PlotKey::Nees, &shown);
     highlight::outline(ui, lay.highlight, Target::Nees, shown.response.rect);
 }
 
-/// Title and unit of a plot, in English (drawn through `t`).
-fn titles(q: Quantity, sc: Scale) -> (&'static str, &'static str) {
+/// Title and unit of a plot, in English (drawn through `t`; the exported figure's too).
+pub fn titles(q: Quantity, sc: Scale) -> (&'static str, &'static str) {
     match (q, sc.normalised) {
         (Quantity::Pos0, false) => ("Position error at epoch 0, RMS", "u"),
         (Quantity::PosN, false) => ("Position error now, RMS", "u"),
@@ -257,6 +276,16 @@ fn titles(q: Quantity, sc: Scale) -> (&'static str, &'static str) {
         (Quantity::PosN, true) => ("Current position error (Fig. 3 curve 2: ΔÛn/ΔUmax)", "per unit"),
         (Quantity::Vel, true) => ("Velocity error (Fig. 3 curve 1: ΔU̇0·Tn/ΔUmax)", "per unit"),
         (Quantity::Cross, true) => ("Mixed moment (Fig. 3 curve 3: 10·ψ0₁₂·Tn/σ_am²)", "per unit"),
+    }
+}
+
+/// The plot's key (its code in links and figure file names).
+fn plot_key(q: Quantity) -> PlotKey {
+    match q {
+        Quantity::Pos0 => PlotKey::Position0,
+        Quantity::PosN => PlotKey::Position,
+        Quantity::Vel => PlotKey::Velocity,
+        Quantity::Cross => PlotKey::Cross,
     }
 }
 

@@ -7,4 +7,4 @@ mod state;
 mod ui;
 
 pub use self::state::{Fig3, PaperState, fig3_scenario};
-pub use self::ui::ui;
+pub use self::ui::{CURVE_NAMES, ui};

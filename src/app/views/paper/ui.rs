@@ -14,7 +14,7 @@ use crate::analysis::conclusions::{
 };
 use crate::app::highlight::{self, Target};
 use crate::app::i18n::{Lang, fill, lang, scenario_error, t};
-use crate::app::settings::{PaperPage, Settings, View};
+use crate::app::settings::{PaperPage, PlotKey, Settings, View};
 use crate::app::style;
 use crate::app::views::{Changes, ViewCtx};
 use crate::estimate::{EstimatorKind, EstimatorSet};
@@ -169,8 +169,8 @@ fn formula(runs: &[Run], col: Color32, changed_col: Color32) -> LayoutJob {
     job
 }
 
-/// Names of the three curves, in English (drawn through `t`).
-const CURVE_NAMES: [&str; 3] =
+/// The names of Fig. 3's three curves, in English (the keys of their translations).
+pub const CURVE_NAMES: [&str; 3] =
     ["1: rate error ΔU̇₀/ΔUₘₐₓ (1/s)", "2: current coordinate ΔÛₙ/ΔUₘₐₓ", "3: mixed moment 10·ΔÛ₀·ΔU̇₀/ΔUₘₐₓ² (1/s)"];
 
 fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit, current: Option<Target>, single: bool) {
@@ -225,6 +225,7 @@ fn figure_ui(ui: &mut Ui, fig: &Fig3, fit: style::Fit, current: Option<Target>, 
             );
         }
     });
+    style::remember_bounds(ui, PlotKey::Fig3, &shown);
     highlight::outline(ui, current, Target::Fig3, shown.response.rect);
     if let Some(c) = &fig.conclusions {
         conclusions_ui(ui, c, fig.continuous_conclusions.as_ref(), fig.mixed_range);

@@ -7,5 +7,5 @@ mod controls;
 mod state;
 mod ui;
 
-pub use self::state::{PlanSeries, PlanState};
+pub use self::state::{ELLIPSES, Part, PlanSeries, PlanState};
 pub use self::ui::ui;

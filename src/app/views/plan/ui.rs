@@ -156,7 +156,7 @@ fn overview_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style:
         });
     let ink = style::ink(ui.visuals().dark_mode);
     let col = style::colour(kind);
-    fit.apply(ui, "plan-overview", plot).show(ui, |pu| {
+    let shown = fit.apply(ui, "plan-overview", plot).show(ui, |pu| {
         pu.add(Points::new(t("radar"), vec![[0.0, 0.0]]).shape(MarkerShape::Diamond).radius(7.0).color(ink));
         pu.add(Line::new(t("true track"), PlotPoints::Borrowed(&ser.truth)).color(ink).width(1.5));
         pu.add(
@@ -175,6 +175,7 @@ fn overview_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style:
                 .color(ink),
         );
     });
+    style::remember_bounds(ui, PlotKey::Plan, &shown);
 }
 
 /// The neighbourhood of the cursor in m from the ellipses' centre: the 1σ and 2σ
@@ -199,7 +200,7 @@ fn zoom_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style::Fit
     let ui_dark = ui.visuals().dark_mode;
     let ink = style::ink(ui_dark);
     let col = style::colour(kind);
-    fit.apply(ui, "plan-zoom", plot).show(ui, |pu| {
+    let shown = fit.apply(ui, "plan-zoom", plot).show(ui, |pu| {
         pu.add(
             Points::new(t("Monte Carlo estimates"), PlotPoints::Borrowed(&ser.scatter))
                 .color(col.gamma_multiply(0.6))
@@ -223,6 +224,7 @@ fn zoom_plot(ui: &mut Ui, ser: &PlanSeries, kind: EstimatorKind, fit: style::Fit
                 .color(ink),
         );
     });
+    style::remember_bounds(ui, PlotKey::PlanZoom, &shown);
 }
 
 /// The legend of both plots, above them (it never covers data or the truth's cross).

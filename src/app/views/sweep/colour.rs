@@ -23,7 +23,7 @@ const VIRIDIS: [[u8; 3]; 9] = [
 ];
 
 /// The colour of a fraction `f` in `[0, 1]` of the colour scale.
-pub(super) fn viridis(f: f64) -> Color32 {
+pub(crate) fn viridis(f: f64) -> Color32 {
     let f = f.clamp(0.0, 1.0) * (VIRIDIS.len() - 1) as f64;
     let i = (f.floor() as usize).min(VIRIDIS.len() - 2);
     let t = f - i as f64;
@@ -33,11 +33,11 @@ pub(super) fn viridis(f: f64) -> Color32 {
 }
 
 /// The line styles of the contour levels, in order.
-pub(super) const CONTOUR_STYLES: [LineStyle; 3] =
+pub(crate) const CONTOUR_STYLES: [LineStyle; 3] =
     [LineStyle::Solid, LineStyle::Dashed { length: 10.0 }, LineStyle::Dotted { spacing: 8.0 }];
 
 /// A contour level's name: the metric's label, the level and its unit.
-pub(super) fn contour_name(metric: Metric, level: f64, unit: &str) -> String {
+pub(crate) fn contour_name(metric: Metric, level: f64, unit: &str) -> String {
     format!("{} = {} {unit}", t(metric.label()), style::format_value(level)).trim_end().to_owned()
 }
 

@@ -112,7 +112,7 @@ pub(super) fn unit_text(m: Metric) -> &'static str {
 }
 
 /// The metric's unit in the current language, empty for a plain number.
-pub(super) fn unit_of(m: Metric) -> &'static str {
+pub(crate) fn unit_of(m: Metric) -> &'static str {
     match m.unit() {
         "" => "",
         u => t(u),

@@ -10,6 +10,7 @@ use super::state::{Grid, SweepState};
 use crate::analysis::sweep::{AxisScale, SweepAxis, SweepResult};
 use crate::app::i18n::{fill, t};
 use crate::app::messages::{Arg, Message};
+use crate::app::settings::PlotKey;
 use crate::app::style;
 use crate::app::views::{Action, Changes, ViewCtx};
 
@@ -101,7 +102,7 @@ fn status_ui(ui: &mut Ui, state: &SweepState, out: &mut Changes) {
 }
 
 /// An axis title, saying when it is logarithmic.
-fn axis_title(a: &SweepAxis) -> String {
+pub(crate) fn axis_title(a: &SweepAxis) -> String {
     if a.scale == AxisScale::Log {
         fill("{label} — log scale", &[("label", &t(a.param.label()))])
     } else {
@@ -180,6 +181,7 @@ fn map_plot(
         }
         pu.pointer_coordinate()
     });
+    style::remember_bounds(ui, PlotKey::Sweep, &resp);
     if resp.response.clicked() { resp.inner.and_then(|p| grid.cell_at(p.x, p.y)) } else { None }
 }
 

@@ -5,5 +5,5 @@
 mod state;
 mod ui;
 
-pub use self::state::{EstimateSeries, TrackSeries, TracksState, track_series};
+pub use self::state::{EstimateSeries, TrackSeries, TracksState, cursor_sample, track_series};
 pub use self::ui::ui;

@@ -67,6 +67,15 @@ fn positions(t_s: &[f64], est: &TrackEstimates) -> (Vec<PlotPoint>, Vec<usize>) 
         .unzip()
 }
 
+/// The sample at or before the cursor (estimates exist from sample 1); a cursor past a
+/// shortened track reads at its end.
+pub fn cursor_sample(results: &Results, cursor_s: f64) -> usize {
+    let n = results.track.t_s.len();
+    let t_end = results.track.t_s.last().copied().unwrap_or(0.0);
+    let cursor_s = cursor_s.clamp(0.0, t_end);
+    ((cursor_s * results.scenario.rate_hz + 1e-9).floor() as usize).clamp(1, n.saturating_sub(1).max(1))
+}
+
 /// Builds the series of the results' highlighted run.
 pub fn track_series(results: &Results) -> TrackSeries {
     let tr = &results.track;

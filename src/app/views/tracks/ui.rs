@@ -4,7 +4,7 @@
 use egui::{Id, Ui};
 use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints, PlotUi, Points, VLine};
 
-use super::state::{EstimateSeries, TrackSeries, TracksState};
+use super::state::{EstimateSeries, TrackSeries, TracksState, cursor_sample};
 use crate::app::highlight::{self, Target};
 use crate::app::i18n::{fill, t};
 use crate::app::results::Results;
@@ -17,15 +17,12 @@ use crate::estimate::EstimatorKind;
 /// Draws the view (the app moves a playing cursor in its update step, before drawing).
 pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &TracksState, out: &mut Changes) {
     let res = cx.results;
-    let n = res.track.t_s.len();
     let t_end = res.track.t_s.last().copied().unwrap_or(0.0);
     if !cx.embed() {
         cursor_ui(ui, state.playing, t_end, out);
     }
-    // Sample at or before the cursor (estimates exist from sample 1); the cursor itself is
-    // kept as set (a cursor past a shortened track reads at its end).
-    let cursor_s = cx.settings.cursor_s.clamp(0.0, t_end);
-    let k = ((cursor_s * res.scenario.rate_hz + 1e-9).floor() as usize).clamp(1, n.saturating_sub(1).max(1));
+    // The cursor itself is kept as set; the readout is of the sample at or before it.
+    let k = cursor_sample(res, cx.settings.cursor_s);
     // Too low for both plots (a zoomed or small window): one at a time.
     let single = cx.layout.single || ui.available_height() < 420.0;
     if single && !cx.embed() {
@@ -122,7 +119,7 @@ fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
         .label_formatter(hover);
     let plot = fit.apply(ui, "tracks", plot);
     let dark = ui.visuals().dark_mode;
-    plot.show(ui, |pu| {
+    let shown = plot.show(ui, |pu| {
         for (kind, pts) in ser.faded.iter().filter(|(k, _)| !hidden.contains(k)) {
             let col = style::colour(*kind).gamma_multiply(0.15);
             pu.line(
@@ -149,6 +146,7 @@ fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
         }
         pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
+    style::remember_bounds(ui, PlotKey::Tracks, &shown);
 }
 
 /// One estimator in the tracks plot: the fixed sample as its line fitted over `[0, t_k]`,
@@ -216,6 +214,7 @@ fn errors_plot(ui: &mut Ui, at: &AtCursor<'_>, h: Option<f32>) -> egui::Rect {
         }
         pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
+    style::remember_bounds(ui, PlotKey::TrackErrors, &shown);
     shown.response.rect
 }
 
