@@ -58,35 +58,34 @@ fn variants(lang: Lang) -> Vec<Settings> {
     out.push(cal);
     for metric in Metric::ALL {
         let mut s = Settings { view: View::Sweep, ..base.clone() };
-        s.sweep.metric = metric;
+        s.sweep.study.metric = metric;
         out.push(s);
     }
     for param in SweepParam::ALL {
         let mut s = Settings { view: View::Sweep, ..base.clone() };
-        s.sweep.x.param = param;
+        s.sweep.study.x.param = param;
         out.push(s);
     }
     for kind in EstimatorKind::ALL {
         let mut s = Settings { view: View::Sweep, ..base.clone() };
-        s.sweep.estimator = kind;
+        s.sweep.study.estimator = kind;
         out.push(s.clone());
         s.view = View::Plan;
-        s.radar.ellipse_kind = kind;
+        s.radar.estimator = kind;
         out.push(s);
     }
     // Bad input shown in the status bar and in the sweep view.
     let mut bad = Settings { view: View::Errors, ..base.clone() };
     bad.scenario.tn_s = -1.0;
     out.push(bad);
-    let mut bad_sweep = Settings { view: View::Sweep, ..base.clone() };
-    bad_sweep.sweep.levels = "1, x".to_owned();
+    let bad_sweep = Settings { view: View::Sweep, ..base.clone() };
     out.push(bad_sweep.clone());
     for (lo, hi, n) in
         [(700.0, 600.0, 40), (-1.0, 600.0, 40), (10.0, 600.0, 1), (10.0, 600.0, 1000), (f64::NAN, 1.0, 4)]
     {
         let mut s = bad_sweep.clone();
-        (s.sweep.x.lo, s.sweep.x.hi, s.sweep.x.n) = (lo, hi, n);
-        s.sweep.y.n = 1000;
+        (s.sweep.study.x.lo, s.sweep.study.x.hi, s.sweep.study.x.n) = (lo, hi, n);
+        s.sweep.study.y.n = 1000;
         out.push(s);
     }
     // A course through the radar, and too many revisits.

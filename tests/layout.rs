@@ -59,8 +59,8 @@ fn wait_for_sweep(h: &mut Harness<'static, SvmeApp>) {
 fn the_presentation_fills_a_projector_with_one_plot_at_scales_1_5_and_2() {
     for scale in [1.5f32, 2.0] {
         let mut st = Settings { present_scale: scale, mc_runs: 50, ..Settings::default() };
-        st.sweep.x.n = 8;
-        st.sweep.y.n = 6;
+        st.sweep.study.x.n = 8;
+        st.sweep.study.y.n = 6;
         let mut h = harness([1280.0, 720.0], st);
         h.key_press(egui::Key::F5);
         h.run_steps(3);

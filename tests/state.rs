@@ -181,8 +181,8 @@ fn the_plan_keeps_the_truth_inside_its_zoom() {
     let plan = svme_lab::radar::plan::plan(
         &h.state().settings.radar.scenario,
         &[svme_lab::estimate::EstimatorKind::FixedSample, svme_lab::estimate::EstimatorKind::Recursive],
-        h.state().settings.radar.ellipse_kind,
-        h.state().settings.radar.cursor_s,
+        h.state().settings.radar.estimator,
+        h.state().settings.radar.cursor_s.expect("the app sets the cursor"),
         0,
         0,
     );
@@ -335,14 +335,14 @@ fn wait_for_sweep(h: &mut Harness<'static, SvmeApp>) {
 #[test]
 fn a_cancelled_sweep_keeps_the_last_map_and_says_so() {
     let mut st = Settings { view: View::Sweep, ..Settings::default() };
-    st.sweep.x.n = 8;
-    st.sweep.y.n = 6;
+    st.sweep.study.x.n = 8;
+    st.sweep.study.y.n = 6;
     let mut h = harness(st);
     wait_for_sweep(&mut h);
     let values = h.state().sweep.result().expect("the first sweep finished").values.clone();
     // A grid that takes seconds: cancelled at once.
-    h.state_mut().settings.sweep.x.n = 400;
-    h.state_mut().settings.sweep.y.n = 400;
+    h.state_mut().settings.sweep.study.x.n = 400;
+    h.state_mut().settings.sweep.study.y.n = 400;
     h.run_steps(1);
     assert!(h.state().sweep.is_running(), "the new sweep started");
     assert!(h.query_by_label_contains("updating…: the map shown is of the previous sweep").is_some());
@@ -419,4 +419,27 @@ fn a_language_switch_refits_and_keeps_the_data() {
     h.run_steps(3);
     let b = y_bounds(&h, "errors-vel");
     assert!(b[1] >= want && b[0] <= 0.0, "the velocity plot holds its data after the switch: {b:?}");
+}
+
+#[test]
+fn a_store_of_before_the_typed_sweep_and_radar_settings_loads_unchanged() {
+    // The store's form of the last release: the sweep's axes beside its levels as typed,
+    // the radar's estimator as `ellipse_kind` and its cursor always set.
+    let old = r#"{"sweep": {"x": {"param": "Noise", "lo": 1.0, "hi": 5.0, "scale": "Linear", "n": 7},
+        "y": {"param": "Rate", "lo": 0.5, "hi": 50.0, "scale": "Log", "n": 9},
+        "metric": "TotalRmsVel", "estimator": "kalman", "levels": "0.01, 0.05", "log_colour": false},
+        "radar": {"scenario": {}, "ellipse_kind": "consider", "cursor_s": 42.0, "runs": 120}}"#;
+    let s = Settings::from_json(old).expect("loads");
+    let sw = &s.sweep.study;
+    assert_eq!((sw.x.param, sw.x.lo, sw.x.hi, sw.x.n), (svme_lab::analysis::sweep::SweepParam::Noise, 1.0, 5.0, 7));
+    assert_eq!((sw.y.n, sw.estimator), (9, svme_lab::estimate::EstimatorKind::Kalman));
+    assert_eq!(sw.levels, [0.01, 0.05]);
+    assert!(!s.sweep.log_colour);
+    assert_eq!(s.radar.estimator, svme_lab::estimate::EstimatorKind::Consider);
+    assert_eq!((s.radar.cursor_s, s.radar.runs), (Some(42.0), 120));
+    // And today's form round-trips.
+    assert_eq!(Settings::from_json(&s.to_json()).expect("loads"), s);
+    // The study file the app saves holds the same sweep and radar, by value.
+    let study = s.to_study();
+    assert_eq!((&study.sweep, &study.radar), (&s.sweep.study, &s.radar));
 }

@@ -183,8 +183,8 @@ fn wait_for_sweep(h: &mut Harness<'static, SvmeApp>) {
 fn sweep_view_computes_and_a_click_loads_the_grid_point() {
     use svme_lab::analysis::sweep::SweepParam;
     let mut st = Settings { view: View::Sweep, ..Settings::default() };
-    st.sweep.x.n = 12;
-    st.sweep.y.n = 10;
+    st.sweep.study.x.n = 12;
+    st.sweep.study.y.n = 10;
     let mut h = harness(st);
     for label in ["x:", "y:", "Metric", "Contour levels (u/s)", "Log colour scale", "Sweep"] {
         assert!(h.query_all_by_label(label).next().is_some(), "no control labelled {label}");
@@ -221,16 +221,25 @@ fn sweep_view_computes_and_a_click_loads_the_grid_point() {
 #[test]
 fn sweep_view_bad_input_is_named_and_keeps_the_map() {
     let mut st = Settings { view: View::Sweep, ..Settings::default() };
-    st.sweep.x.n = 6;
-    st.sweep.y.n = 5;
+    st.sweep.study.x.n = 6;
+    st.sweep.study.y.n = 5;
     let mut h = harness(st);
     wait_for_sweep(&mut h);
     let values = h.state().sweep.result().expect("the sweep finished").values.clone();
-    h.state_mut().settings.sweep.x.lo = 700.0; // above hi
-    h.state_mut().settings.sweep.levels = "0.02, abc".to_owned();
+    h.state_mut().settings.sweep.study.x.lo = 700.0; // above hi
+    let levels = h.state().settings.sweep.study.levels.clone();
+    let field = "Contour levels (u/s)";
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, field).focus();
+    h.run_steps(1);
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, field).set_text_value_accesskit("0.02, abc");
     h.run_steps(3);
     assert!(h.query_by_label_contains("lo must be below hi").is_some());
     assert!(h.query_by_label_contains("'abc' is not a number").is_some());
+    assert_eq!(h.state().settings.sweep.study.levels, levels, "a bad entry leaves the levels as they were");
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, field).set_text_value_accesskit("0.02; 0.05");
+    h.run_steps(3);
+    assert_eq!(h.state().settings.sweep.study.levels, [0.02, 0.05], "good levels are taken as typed");
+    assert!(h.query_by_label_contains("'abc' is not a number").is_none());
     assert_eq!(h.state().sweep.result().map(|x| &x.values), Some(&values), "the last map stays");
 }
 
@@ -238,7 +247,7 @@ fn sweep_view_bad_input_is_named_and_keeps_the_map() {
 fn plan_view_draws_ellipses_that_match_its_monte_carlo_and_opens_a_channel() {
     let mut st = Settings { view: View::Plan, ..Settings::default() };
     st.radar.runs = 400;
-    st.radar.cursor_s = 40.0;
+    st.radar.cursor_s = Some(40.0);
     let mut h = harness(st);
     for label in [
         "start east (km)",

@@ -3,13 +3,11 @@
 use serde::{Deserialize, Serialize};
 
 use super::i18n::Lang;
-use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam, SweepSpec};
+use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepParam};
 use crate::estimate::{EstimatorKind, EstimatorSet};
 use crate::model::{Scenario, ScenarioError, ranges};
+use crate::radar::RadarScenario;
 use crate::study::{FileKind, McSettings, PlanSettings, Study, SweepSettings as StudySweep};
-
-/// Faded Monte Carlo tracks of the plan view (a study file's `radar.tracks`).
-pub const PLAN_TRACKS: usize = 8;
 
 /// Contour levels typed as text (numbers separated by commas, semicolons or spaces): the
 /// valid ones, at most a study's [`crate::study::MAX_CONTOUR_LEVELS`].
@@ -20,7 +18,34 @@ pub fn levels_of(text: &str) -> Vec<f64> {
         .take(crate::study::MAX_CONTOUR_LEVELS)
         .collect()
 }
-use crate::radar::RadarScenario;
+
+/// The plan view's settings from a store: today's form (a study file's `radar`), or the
+/// form stores had before (`ellipse_kind` for the estimator, the cursor always set),
+/// which loads unchanged.
+fn radar_from_store<'de, D: serde::Deserializer<'de>>(d: D) -> Result<PlanSettings, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Before {
+        scenario: RadarScenario,
+        ellipse_kind: EstimatorKind,
+        cursor_s: f64,
+        runs: usize,
+    }
+    use serde::de::Error as _;
+    let v = serde_json::Value::deserialize(d)?;
+    if v.get("ellipse_kind").is_some() {
+        let b = Before::deserialize(v).map_err(D::Error::custom)?;
+        Ok(PlanSettings {
+            scenario: b.scenario,
+            estimator: b.ellipse_kind,
+            cursor_s: Some(b.cursor_s),
+            runs: b.runs,
+            ..radar_default()
+        })
+    } else {
+        PlanSettings::deserialize(v).map_err(D::Error::custom)
+    }
+}
 
 /// Which page of the Paper view is shown.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -194,40 +219,18 @@ pub enum View {
 /// the work per frame with a notice).
 pub const RADAR_MAX_RUNS: usize = crate::study::MAX_PLAN_RUNS;
 
-/// What the plan view shows.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct RadarSettings {
-    /// The radar scenario.
-    pub scenario: RadarScenario,
-    /// The estimator of the ellipses, the Monte Carlo tracks and scatter.
-    pub ellipse_kind: EstimatorKind,
-    /// Time of the ellipses, s.
-    pub cursor_s: f64,
-    /// Monte Carlo runs of the scatter at the cursor.
-    pub runs: usize,
-}
-
-impl Default for RadarSettings {
-    fn default() -> Self {
-        Self { scenario: RadarScenario::default(), ellipse_kind: EstimatorKind::Recursive, cursor_s: 60.0, runs: 300 }
-    }
+/// The plan view's settings: a study file's `radar` (the radar scenario, the ellipses'
+/// estimator and time, the Monte Carlo runs and faded tracks), as the app starts them.
+pub fn radar_default() -> PlanSettings {
+    PlanSettings { cursor_s: Some(60.0), runs: 300, ..PlanSettings::default() }
 }
 
 /// What the sweep view computes and how it draws it.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SweepSettings {
-    /// Horizontal axis.
-    pub x: SweepAxis,
-    /// Vertical axis.
-    pub y: SweepAxis,
-    /// The metric.
-    pub metric: Metric,
-    /// The estimator the metric is of.
-    pub estimator: EstimatorKind,
-    /// Contour levels, as typed (numbers separated by commas), in the metric's unit.
-    pub levels: String,
+    /// The axes, the metric, its estimator and the contour levels, as a study file's
+    /// `sweep` holds them.
+    pub study: StudySweep,
     /// Colour by the logarithm of the value.
     pub log_colour: bool,
 }
@@ -237,12 +240,62 @@ impl Default for SweepSettings {
     /// velocity error small.
     fn default() -> Self {
         Self {
-            x: SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 40 },
-            y: SweepAxis { param: SweepParam::Rate, lo: 0.5, hi: 50.0, scale: AxisScale::Log, n: 30 },
-            metric: Metric::TotalRmsVel,
-            estimator: EstimatorKind::Recursive,
-            levels: "0.01, 0.03".to_owned(),
+            study: StudySweep {
+                x: SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 40 },
+                y: SweepAxis { param: SweepParam::Rate, lo: 0.5, hi: 50.0, scale: AxisScale::Log, n: 30 },
+                metric: Metric::TotalRmsVel,
+                estimator: EstimatorKind::Recursive,
+                levels: vec![0.01, 0.03],
+            },
             log_colour: true,
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for SweepSettings {
+    /// Today's form `{study, log_colour}`, or the form stores had before (the axes, the
+    /// metric and the estimator beside the levels as typed), which loads unchanged.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct Now {
+            study: StudySweep,
+            #[serde(default = "yes")]
+            log_colour: bool,
+        }
+        #[derive(Deserialize)]
+        #[serde(default, deny_unknown_fields)]
+        struct Before {
+            x: SweepAxis,
+            y: SweepAxis,
+            metric: Metric,
+            estimator: EstimatorKind,
+            levels: String,
+            log_colour: bool,
+        }
+        impl Default for Before {
+            fn default() -> Self {
+                let d = SweepSettings::default();
+                let levels = d.study.levels.iter().map(|v| format!("{v}")).collect::<Vec<_>>().join(", ");
+                let StudySweep { x, y, metric, estimator, .. } = d.study;
+                Self { x, y, metric, estimator, levels, log_colour: d.log_colour }
+            }
+        }
+        fn yes() -> bool {
+            true
+        }
+        use serde::de::Error as _;
+        let v = serde_json::Value::deserialize(d)?;
+        if v.get("study").is_some() {
+            let Now { study, log_colour } = Now::deserialize(v).map_err(D::Error::custom)?;
+            Ok(Self { study, log_colour })
+        } else {
+            let b = Before::deserialize(v).map_err(D::Error::custom)?;
+            let levels = levels_of(&b.levels);
+            Ok(Self {
+                study: StudySweep { x: b.x, y: b.y, metric: b.metric, estimator: b.estimator, levels },
+                log_colour: b.log_colour,
+            })
         }
     }
 }
@@ -322,8 +375,9 @@ pub struct Settings {
     pub scenario_file: String,
     /// The sweep view.
     pub sweep: SweepSettings,
-    /// The plan view.
-    pub radar: RadarSettings,
+    /// The plan view: a study file's `radar`.
+    #[serde(deserialize_with = "radar_from_store")]
+    pub radar: PlanSettings,
     /// The interface language.
     pub lang: Lang,
     /// The page of the Paper view.
@@ -357,7 +411,7 @@ impl Default for Settings {
             export_dir: ".".to_owned(),
             scenario_file: "scenario.json".to_owned(),
             sweep: SweepSettings::default(),
-            radar: RadarSettings::default(),
+            radar: radar_default(),
             lang: Lang::En,
             paper_page: PaperPage::Equations,
             theme: Theme::System,
@@ -459,10 +513,10 @@ impl Settings {
         }
         let r = &self.radar;
         r.scenario.validate()?;
-        if !(r.cursor_s.is_finite() && r.cursor_s > 0.0 && r.cursor_s <= r.scenario.t_max_s) {
+        if let Some(c) = r.cursor_s.filter(|c| !(c.is_finite() && *c > 0.0 && *c <= r.scenario.t_max_s)) {
             return Err(ScenarioError {
                 field: "radar.cursor_s",
-                value: ranges::short_number(r.cursor_s),
+                value: ranges::short_number(c),
                 range: "must be > 0 s and ≤ the radar's tracking time",
             });
         }
@@ -473,14 +527,21 @@ impl Settings {
                 range: "must be a whole number between 0 and 100,000",
             });
         }
-        let spec = SweepSpec {
-            base: self.scenario.clone(),
-            x: self.sweep.x,
-            y: self.sweep.y,
-            metric: self.sweep.metric,
-            estimator: self.sweep.estimator,
-            t_max_follows_tn: false,
-        };
+        if r.tracks > crate::study::MAX_PLAN_TRACKS {
+            return Err(ScenarioError {
+                field: "radar.tracks",
+                value: r.tracks.to_string(),
+                range: "must be a whole number between 0 and 100",
+            });
+        }
+        if let Err(e) = self.sweep.study.validate() {
+            return Err(ScenarioError {
+                field: "sweep",
+                value: e.to_string(),
+                range: "must be a valid sweep (axes, points)",
+            });
+        }
+        let spec = self.sweep.study.spec(&self.scenario, false);
         if let Err(e) = spec.check_grid() {
             return Err(ScenarioError {
                 field: "sweep",
@@ -506,20 +567,8 @@ impl Settings {
             scenario: self.scenario.clone(),
             estimators: self.enabled_kinds(),
             mc: McSettings { runs: self.mc_runs },
-            radar: PlanSettings {
-                scenario: self.radar.scenario.clone(),
-                estimator: self.radar.ellipse_kind,
-                cursor_s: Some(self.radar.cursor_s),
-                runs: self.radar.runs,
-                tracks: PLAN_TRACKS,
-            },
-            sweep: StudySweep {
-                x: self.sweep.x,
-                y: self.sweep.y,
-                metric: self.sweep.metric,
-                estimator: self.sweep.estimator,
-                levels: levels_of(&self.sweep.levels),
-            },
+            radar: self.radar.clone(),
+            sweep: self.sweep.study.clone(),
         }
     }
 
@@ -532,19 +581,8 @@ impl Settings {
         if kind == FileKind::Study {
             s.enabled = EstimatorSet::of(&study.estimators);
             s.mc_runs = study.mc.runs;
-            let r = study.radar;
-            s.radar = RadarSettings {
-                cursor_s: r.cursor_s.unwrap_or(r.scenario.t_max_s),
-                scenario: r.scenario,
-                ellipse_kind: r.estimator,
-                runs: r.runs,
-            };
-            let w = study.sweep;
-            s.sweep.x = w.x;
-            s.sweep.y = w.y;
-            s.sweep.metric = w.metric;
-            s.sweep.estimator = w.estimator;
-            s.sweep.levels = w.levels.iter().map(|v| format!("{v}")).collect::<Vec<_>>().join(", ");
+            s.radar = study.radar;
+            s.sweep.study = study.sweep;
         }
         s.validate()?;
         Ok(s)

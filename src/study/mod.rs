@@ -266,6 +266,19 @@ impl PlanSettings {
 }
 
 impl SweepSettings {
+    /// The sweep of these axes, metric and estimator about the scenario `base`;
+    /// `t_max_follows_tn`: sweeping `Tn` moves the tracking time with it.
+    pub fn spec(&self, base: &crate::model::Scenario, t_max_follows_tn: bool) -> crate::analysis::sweep::SweepSpec {
+        crate::analysis::sweep::SweepSpec {
+            base: base.clone(),
+            x: self.x,
+            y: self.y,
+            metric: self.metric,
+            estimator: self.estimator,
+            t_max_follows_tn,
+        }
+    }
+
     /// Checks the axes, the grid size and the levels (paths start `sweep.`). Whether each
     /// grid point gives a valid scenario depends on the scenario; `svme-lab sweep` checks it.
     pub fn validate(&self) -> Result<(), StudyError> {

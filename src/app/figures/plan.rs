@@ -18,7 +18,7 @@ const INK: Color32 = Color32::from_gray(20);
 pub(super) fn overview(src: &Sources<'_>) -> Option<Figure> {
     src.plan.plan()?;
     let ser = &src.plan.series;
-    let kind = src.settings.radar.ellipse_kind;
+    let kind = src.settings.radar.estimator;
     let mut fig = Figure::new(t("Radar plan: the tracks in the horizontal plane"), t("east (km)"), t("north (km)"));
     fig.equal_aspect = true;
     fig.series.push(marks(t("radar"), INK, MarkerShape::Diamond, 7.0, &[PlotPoint::new(0.0, 0.0)]).shown_in_legend());
@@ -42,7 +42,7 @@ pub(super) fn overview(src: &Sources<'_>) -> Option<Figure> {
 pub(super) fn zoom(src: &Sources<'_>) -> Option<Figure> {
     src.plan.plan()?;
     let ser = &src.plan.series;
-    let kind: EstimatorKind = src.settings.radar.ellipse_kind;
+    let kind: EstimatorKind = src.settings.radar.estimator;
     let col = style::colour(kind);
     let title = t("The errors at the cursor: ellipses of the exact covariance and the Monte Carlo estimates");
     let mut fig = Figure::new(title, t("east − centre (m)"), t("north − centre (m)"));

@@ -5,11 +5,11 @@ use egui::{ComboBox, DragValue, Slider, Ui};
 
 use crate::app::controls::model_label;
 use crate::app::i18n::{fill, t};
-use crate::app::settings::RadarSettings;
 use crate::app::style;
 use crate::estimate::EstimatorKind;
 use crate::model::SvmeModel;
 use crate::radar::Channel;
+use crate::study::PlanSettings;
 
 /// A channel's controls; `name` and `unit` are English (shown through the table).
 fn channel_ui(ui: &mut Ui, name: &str, unit: &str, c: &mut Channel) {
@@ -36,7 +36,7 @@ fn channel_ui(ui: &mut Ui, name: &str, unit: &str, c: &mut Channel) {
 }
 
 /// The radar scenario, the channels, the ellipses' estimator, the cursor and the runs.
-pub(super) fn controls_ui(ui: &mut Ui, r: &mut RadarSettings) {
+pub(super) fn controls_ui(ui: &mut Ui, r: &mut PlanSettings) {
     let s = &mut r.scenario;
     ui.horizontal_wrapped(|ui| {
         ui.strong(t("Target"));
@@ -63,7 +63,7 @@ pub(super) fn controls_ui(ui: &mut Ui, r: &mut RadarSettings) {
     ui.horizontal_wrapped(|ui| {
         let e = ui.label(t("Ellipses of"));
         ComboBox::from_id_salt("plan-estimator")
-            .selected_text(t(style::short(r.ellipse_kind)))
+            .selected_text(t(style::short(r.estimator)))
             .show_ui(ui, |ui| {
                 for k in [
                     EstimatorKind::FixedSample,
@@ -71,13 +71,17 @@ pub(super) fn controls_ui(ui: &mut Ui, r: &mut RadarSettings) {
                     EstimatorKind::Augmented,
                     EstimatorKind::Consider,
                 ] {
-                    ui.selectable_value(&mut r.ellipse_kind, k, t(k.label()));
+                    ui.selectable_value(&mut r.estimator, k, t(k.label()));
                 }
             })
             .response
             .labelled_by(e.id);
         let t_max = r.scenario.t_max_s.max(1.0);
-        ui.add(Slider::new(&mut r.cursor_s, 0.0..=t_max).text(t("cursor (s)")));
+        // No cursor set means the end of tracking.
+        let mut cursor_s = r.cursor_s.unwrap_or(r.scenario.t_max_s);
+        if ui.add(Slider::new(&mut cursor_s, 0.0..=t_max).text(t("cursor (s)"))).changed() {
+            r.cursor_s = Some(cursor_s);
+        }
         let runs = ui.label(t("Monte Carlo runs"));
         ui.add(DragValue::new(&mut r.runs).range(0..=5000)).labelled_by(runs.id);
     });

@@ -5,16 +5,14 @@
 use egui_plot::PlotPoint;
 
 use crate::app::i18n::{fill, scenario_error};
-use crate::app::settings::RadarSettings;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 use crate::model::ScenarioError;
 use crate::radar::plan::{Plan, ellipse, plan};
+use crate::study::PlanSettings;
 
 /// Most Monte Carlo run × revisit steps of the scatter computed in one frame.
 const MAX_PLAN_STEPS: usize = 2_000_000;
-/// Faded Monte Carlo tracks drawn.
-const FADED: usize = 8;
 /// Most revisits the plan view computes (the CLI computes any size).
 const MAX_PLAN_REVISITS: usize = 20_000;
 
@@ -29,7 +27,7 @@ pub enum PlanError {
 /// The plan computed for the current radar settings.
 #[derive(Default)]
 pub struct PlanState {
-    computed_for: Option<RadarSettings>,
+    computed_for: Option<PlanSettings>,
     plan: Option<Plan>,
     /// Mean and sample covariance of the plan's Monte Carlo scatter, m and m².
     pub scatter_stats: Option<([f64; 2], Sym2)>,
@@ -137,7 +135,7 @@ impl PlanState {
     }
 
     /// Recomputes when the radar settings changed; an invalid scenario keeps the last plan.
-    pub fn update(&mut self, rs: &RadarSettings) {
+    pub fn update(&mut self, rs: &PlanSettings) {
         if self.computed_for.as_ref() == Some(rs) {
             return;
         }
@@ -155,7 +153,8 @@ impl PlanState {
         let runs = rs.runs.min(MAX_PLAN_STEPS / n.max(1));
         self.capped = (runs < rs.runs).then_some((runs, n));
         let kinds = [EstimatorKind::FixedSample, EstimatorKind::Recursive];
-        let p = plan(&rs.scenario, &kinds, rs.ellipse_kind, rs.cursor_s, FADED, runs);
+        let cursor_s = rs.cursor_s.unwrap_or(rs.scenario.t_max_s);
+        let p = plan(&rs.scenario, &kinds, rs.estimator, cursor_s, rs.tracks, runs);
         self.scatter_stats = sample_cov(&p.scatter);
         self.series = PlanSeries::of(&p);
         self.generation += 1;

@@ -19,7 +19,7 @@ use crate::radar::plan::Plan;
 
 /// Draws the view; a channel button asks to open that channel as the scenario in the error view.
 pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &PlanState, out: &mut Changes) {
-    let kind = cx.settings.radar.ellipse_kind;
+    let kind = cx.settings.radar.estimator;
     let above = |ui: &mut Ui, out: &mut Changes| {
         controls_ui(ui, &mut out.settings.radar);
         buttons_ui(ui, cx, state, out);

@@ -65,7 +65,8 @@ fn default_axis(param: SweepParam) -> SweepAxis {
 }
 
 /// The axes, the metric, the estimator, the contour levels and the colour scale.
-pub(super) fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings) {
+pub(super) fn controls_ui(ui: &mut Ui, settings: &mut SweepSettings) {
+    let sw = &mut settings.study;
     axis_ui(ui, "x", &mut sw.x);
     axis_ui(ui, "y", &mut sw.y);
     ui.horizontal_wrapped(|ui| {
@@ -96,11 +97,55 @@ pub(super) fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings) {
                 ));
         });
         let lv = ui.label(fill("Contour levels ({unit})", &[("unit", &unit_text(sw.metric))]));
-        ui.add(egui::TextEdit::singleline(&mut sw.levels).desired_width(120.0))
-            .labelled_by(lv.id)
-            .on_hover_text(t("Numbers separated by commas, in the metric's unit"));
-        ui.checkbox(&mut sw.log_colour, t("Log colour scale"));
+        levels_ui(ui, lv.id, &mut sw.levels);
+        ui.checkbox(&mut settings.log_colour, t("Log colour scale"));
     });
+    let id = levels_id();
+    for b in ui.data(|d| d.get_temp::<LevelsEdit>(id)).map(|e| e.bad).unwrap_or_default() {
+        ui.colored_label(ui.visuals().error_fg_color, fill("⚠ Contour levels: {problem}", &[("problem", &b)]));
+    }
+}
+
+/// The contour levels' text while it is edited, and what was wrong with it.
+#[derive(Clone, Debug, Default)]
+struct LevelsEdit {
+    text: String,
+    /// The levels the text was last made from.
+    shown: Option<Vec<f64>>,
+    /// A message per bad entry (worded when typed).
+    bad: Vec<String>,
+}
+
+fn levels_id() -> egui::Id {
+    egui::Id::unique("sweep-contour-levels")
+}
+
+/// The typed contour levels: the levels change when every entry is a number (at most
+/// eight); a bad entry is named, the field keeps its text and the levels their values.
+fn levels_ui(ui: &mut Ui, label: egui::Id, levels: &mut Vec<f64>) {
+    let id = levels_id();
+    let mut edit: LevelsEdit = ui.data(|d| d.get_temp(id)).unwrap_or_default();
+    let text_id = id.with("text");
+    if !ui.memory(|m| m.has_focus(text_id)) && edit.shown.as_ref() != Some(levels) {
+        // Changed elsewhere (a study file, a preset): show it.
+        edit.text = levels.iter().map(|v| style::format_value(*v)).collect::<Vec<_>>().join(", ");
+        edit.shown = Some(levels.clone());
+        edit.bad.clear();
+    }
+    let mut te = egui::TextEdit::singleline(&mut edit.text).id(text_id).desired_width(120.0);
+    if !edit.bad.is_empty() {
+        te = te.background_color(ui.visuals().error_fg_color.gamma_multiply(0.35));
+    }
+    let r = ui.add(te).labelled_by(label).on_hover_text(t("Numbers separated by commas, in the metric's unit"));
+    if r.changed() {
+        let (values, bad) = super::state::parse_levels(&edit.text);
+        if bad.is_empty() {
+            *levels = values;
+            edit.shown = Some(levels.clone());
+        }
+        edit.bad = bad;
+    }
+    ui.data_mut(|d| d.insert_temp(id, edit));
 }
 
 /// The metric's unit in the current language, or "no unit".

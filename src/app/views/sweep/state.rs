@@ -23,9 +23,7 @@ pub struct SweepState {
     /// Why some grid points stay blank.
     pub notice: Option<SweepError>,
     contours: Vec<Contour>,
-    contours_for: Option<(String, u64, crate::app::i18n::Lang)>,
-    /// A message for each contour level that is not a number.
-    pub levels_bad: Vec<String>,
+    contours_for: Option<(Vec<f64>, u64)>,
     grid: Option<Grid>,
     result_generation: u64,
     /// How long the last sweep took, ms.
@@ -101,15 +99,7 @@ pub struct Contour {
 /// scenario tracks over exactly one `Tn` (the paper's setting).
 pub fn spec_of(settings: &Settings) -> SweepSpec {
     let sc = &settings.scenario;
-    let sw = &settings.sweep;
-    SweepSpec {
-        base: sc.clone(),
-        x: sw.x,
-        y: sw.y,
-        metric: sw.metric,
-        estimator: sw.estimator,
-        t_max_follows_tn: (sc.t_max_s - sc.tn_s).abs() <= 1e-9 * sc.tn_s,
-    }
+    settings.sweep.study.spec(sc, (sc.t_max_s - sc.tn_s).abs() <= 1e-9 * sc.tn_s)
 }
 
 /// The spec with the swept parameters of the base set to fixed values: two specs with the
@@ -142,7 +132,7 @@ impl SweepState {
             ctx.request_repaint();
         }
         self.refresh_grid(settings.sweep.log_colour);
-        self.refresh_contours(&settings.sweep.levels);
+        self.refresh_contours(&settings.sweep.study.levels);
     }
 
     fn start(&mut self, key: SweepSpec) {
@@ -203,14 +193,12 @@ impl SweepState {
         }
     }
 
-    fn refresh_contours(&mut self, levels: &str) {
-        // The messages are worded in the current language: a switch rewords them.
-        let key = (levels.to_owned(), self.result_generation, crate::app::i18n::lang());
+    fn refresh_contours(&mut self, levels: &[f64]) {
+        let key = (levels.to_vec(), self.result_generation);
         if self.contours_for.as_ref() == Some(&key) {
             return;
         }
-        let (values, bad) = parse_levels(levels);
-        self.levels_bad = bad;
+        let values = levels;
         self.contours = match (&self.result, &self.grid) {
             (Some(r), Some(g)) => values
                 .iter()

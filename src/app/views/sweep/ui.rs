@@ -95,9 +95,6 @@ fn status_ui(ui: &mut Ui, state: &SweepState, out: &mut Changes) {
             let text = fill("⚠ blank grid points: {reason}", &[("reason", &sweep_error_text(e))]);
             ui.colored_label(ui.visuals().warn_fg_color, text);
         }
-        for b in &state.levels_bad {
-            ui.colored_label(ui.visuals().error_fg_color, fill("⚠ Contour levels: {problem}", &[("problem", b)]));
-        }
     });
 }
 
