@@ -32,6 +32,8 @@ fn plot_name(p: PlotKey) -> &'static str {
         PlotKey::Plan => "plan-overview",
         PlotKey::PlanZoom => "plan-zoom",
         PlotKey::Fig3 => "fig3",
+        PlotKey::BudgetPosition => "budget-position",
+        PlotKey::BudgetVelocity => "budget-velocity",
     }
 }
 
@@ -202,7 +204,7 @@ fn the_theme_follows_its_setting() {
 fn the_narrow_and_presentation_layouts_are_translated() {
     use svme_lab::app::i18n::{self, Lang};
     let _ = i18n::take_missing();
-    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper] {
+    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper, View::Budget] {
         let st = Settings { lang: Lang::Uk, view, mc_runs: 0, ..Settings::default() };
         // A phone, with the drawer closed and open.
         let mut h = harness([390.0, 844.0], st.clone());

@@ -3,13 +3,14 @@
 use egui::Ui;
 
 use super::i18n::t;
+use super::messages::{Arg, Message};
 use super::param;
 use super::presets::PRESETS;
 use super::settings::{Settings, View};
 use super::style;
 use super::views::{Action, Changes};
 use crate::estimate::EstimatorKind;
-use crate::model::{Calibration, SvmeModel, ranges};
+use crate::model::{Calibration, SvmeModel, presets, ranges};
 
 /// The English name of an SVME model (draw it through `t`).
 pub(crate) fn model_label(m: SvmeModel) -> &'static str {
@@ -36,6 +37,7 @@ pub fn controls_ui(ui: &mut Ui, out: &mut Changes) {
     if ui.button(t("Reset to defaults")).on_hover_text(t("Every parameter back to its default")).clicked() {
         out.push(Action::ResetDefaults);
     }
+    channel_presets_ui(ui, out);
     ui.separator();
     let st = &mut out.settings;
     let in_plan = st.view == View::Plan;
@@ -47,33 +49,30 @@ pub fn controls_ui(ui: &mut Ui, out: &mut Changes) {
     ui.add_enabled_ui(!in_plan, |ui| monte_carlo_ui(ui, st));
 }
 
+/// The error-budget presets: a radar channel's several sources at once, its rate, noise
+/// and track (from [`crate::model::presets`]), said in the status bar.
+fn channel_presets_ui(ui: &mut Ui, out: &mut Changes) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(t("Error budgets:"));
+        for (name, scenario) in presets::all() {
+            let hint = t("Several error sources of one radar channel at once (values and references in README)");
+            if ui.button(t(name)).on_hover_text(hint).clicked() {
+                let n = scenario.n_sources();
+                let m = Message::new(
+                    "Preset “{preset}”: {n} error sources, with its rate, noise and track (see the Budget view)",
+                    vec![("preset", Arg::Key(name)), ("n", Arg::Plain(n.to_string()))],
+                );
+                out.push(Action::UseScenario(Box::new(scenario), m));
+            }
+        }
+    });
+}
+
 /// The scenario's parameters.
 fn scenario_ui(ui: &mut Ui, st: &mut Settings) {
     let sc = &mut st.scenario;
-    // A fixed id: the label changes with the language.
-    egui::ComboBox::new("svme-model", t("SVME model"))
-        .selected_text(t(model_label(sc.svme)))
-        .show_ui(ui, |ui| {
-            for m in SvmeModel::ALL {
-                ui.selectable_value(&mut sc.svme, m, t(model_label(m)));
-            }
-        })
-        .response
-        .on_hover_text(t("Shape of the slowly varying error ΔU(t) = ΔUmax·s(t), or a random Gauss–Markov process"));
-    param::number_ui(
-        ui,
-        &ranges::TN_S,
-        t("Tn (s)"),
-        t("SVME correlation interval Tn (the paper takes it equal to the tracking interval)"),
-        &mut sc.tn_s,
-    );
-    param::number_ui(
-        ui,
-        &ranges::SIGMA_AM,
-        t("σ_am (u)"),
-        t("RMS of the SVME amplitude ΔUmax (u: the unit of the coordinate, e.g. m)"),
-        &mut sc.sigma_am,
-    );
+    super::sources_ui::sources_ui(ui, sc);
+    ui.separator();
     param::number_ui(ui, &ranges::RATE_HZ, t("Sample rate (Hz)"), t("Measurement (revisit) rate"), &mut sc.rate_hz);
     param::number_ui(
         ui,

@@ -3,6 +3,7 @@
 //! Fragment: `#v1&shape=sine&tn=60&sam=1&rate=10&noise=0.3&tmax=60&u0=0&udot=0.2&q=0&nmax=100
 //! &cal=0.2,0.2&seed=1&runs=200&run=0&est=ls,recursive,memory,augmented,consider&view=errors&norm=0&lang=en`.
 //! Every key is optional (missing ones take the defaults); a bad one is reported by name.
+//! Several error sources: one `src=NAME:MODEL:TN:SIGMA_AM[:unmodelled]` each (see `link_sources.rs`).
 
 use super::i18n::{Lang, fill, scenario_error};
 use super::settings::{PlotKey, Settings, Theme, View};
@@ -37,12 +38,17 @@ pub fn to_fragment(st: &Settings) -> String {
             View::Sweep => "sweep",
             View::Plan => "plan",
             View::Paper => "paper",
+            View::Budget => "budget",
         },
         u8::from(st.normalised),
         st.lang.code(),
     );
     if let Some(c) = e.calibration {
         f.push_str(&format!("&cal={},{}", c.rate_hz, c.sigma));
+    }
+    f.push_str(&super::link_sources::sources_fragment(s));
+    if st.by_source {
+        f.push_str("&bysrc=1");
     }
     f.push_str(&format!("&plot={}", st.plot.code()));
     if st.theme != Theme::System {
@@ -78,6 +84,7 @@ fn whole_in(range: &ranges::ParamRange, v: &str) -> Result<u64, String> {
 /// Settings from a fragment (with or without `#`), checked like a saved scenario.
 pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
     let mut st = Settings::default();
+    let mut sources = Vec::new();
     let body = fragment.trim_start_matches('#');
     for pair in body.split('&').filter(|p| !p.is_empty()) {
         let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
@@ -131,15 +138,18 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
                     "sweep" => View::Sweep,
                     "plan" => View::Plan,
                     "paper" => View::Paper,
+                    "budget" => View::Budget,
                     _ => {
                         return Err(fill(
-                            "view = '{value}': tracks, errors, sweep, plan or paper",
+                            "view = '{value}': tracks, errors, sweep, plan, paper or budget",
                             &[("value", &quote(value))],
                         ));
                     }
                 }
             }
             "norm" => st.normalised = value == "1",
+            "bysrc" => st.by_source = value == "1",
+            "src" => sources.push(super::link_sources::parse_source(sources.len(), value)?),
             "plot" => {
                 st.plot = PlotKey::from_code(value).ok_or_else(|| {
                     let all: Vec<&str> = PlotKey::ALL.iter().map(|p| p.code()).collect();
@@ -158,6 +168,7 @@ pub fn from_fragment(fragment: &str) -> Result<Settings, String> {
             _ => return Err(fill("unknown key '{key}'", &[("key", &quote(key))])),
         }
     }
+    st.scenario.set_sources(sources);
     st.validate().map_err(|e| scenario_error(&e))?;
     Ok(st)
 }

@@ -17,6 +17,7 @@ pub mod highlight;
 pub mod i18n;
 pub mod layout;
 pub mod link;
+mod link_sources;
 mod mc;
 pub mod messages;
 mod param;
@@ -24,6 +25,7 @@ pub mod presets;
 pub mod results;
 pub mod settings;
 mod shell;
+mod sources_ui;
 pub mod style;
 pub mod tour;
 mod update;
@@ -64,6 +66,8 @@ pub struct SvmeApp {
     pub plan: views::plan::PlanState,
     /// The Paper view's Fig. 3.
     pub paper: views::paper::PaperState,
+    /// The budget view's budget.
+    pub budget: views::budget::BudgetState,
     /// The guided tour.
     pub tour: tour::Tour,
     /// What the scenario's results and Monte Carlo depend on, when last computed.
@@ -110,6 +114,7 @@ impl SvmeApp {
             sweep: Default::default(),
             plan: Default::default(),
             paper: Default::default(),
+            budget: Default::default(),
             tour: tour::Tour::default(),
             computed_for: None,
             results_generation: 0,

@@ -44,6 +44,30 @@ fn smallest_positive(range: &ParamRange) -> f64 {
 /// Draws a parameter's slider and typed field; `value` changes only to a valid value.
 /// Returns whether it changed.
 pub fn number_ui(ui: &mut Ui, range: &ParamRange, label: &str, hint: &str, value: &mut f64) -> bool {
+    owned_number_ui(ui, range, None, label, hint, value)
+}
+
+/// [`number_ui`] of a parameter of one error source: a refusal names the source
+/// (`owner`, its name).
+pub fn source_number_ui(
+    ui: &mut Ui,
+    range: &ParamRange,
+    owner: &str,
+    label: &str,
+    hint: &str,
+    value: &mut f64,
+) -> bool {
+    owned_number_ui(ui, range, Some(owner), label, hint, value)
+}
+
+fn owned_number_ui(
+    ui: &mut Ui,
+    range: &ParamRange,
+    owner: Option<&str>,
+    label: &str,
+    hint: &str,
+    value: &mut f64,
+) -> bool {
     let before = *value;
     // One id for the typed field's state, made here: the row's inner `Ui` has its own scope.
     let id = ui.scope_id().with(("param", range.field));
@@ -87,7 +111,7 @@ pub fn number_ui(ui: &mut Ui, range: &ParamRange, label: &str, hint: &str, value
                 *value = v;
             }
         }
-        typed_field_ui(ui, id, range, label, name.id, field_w, value);
+        typed_field_ui(ui, id, range, (owner, label), name.id, field_w, value);
     });
     if let Some(why) = ui.data(|d| d.get_temp::<FieldEdit>(id)).and_then(|e| e.refused) {
         ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {why}"));
@@ -100,7 +124,7 @@ fn typed_field_ui(
     ui: &mut Ui,
     id: egui::Id,
     range: &ParamRange,
-    label: &str,
+    (owner, label): (Option<&str>, &str),
     label_id: egui::Id,
     width: f32,
     value: &mut f64,
@@ -132,10 +156,14 @@ fn typed_field_ui(
                 edit.refused = None;
             }
             _ => {
-                edit.refused = Some(fill(
+                let why = fill(
                     "{label} = '{value}': {range}",
                     &[("label", &label), ("value", &quote(&edit.text)), ("range", &t(range.text))],
-                ));
+                );
+                edit.refused = Some(match owner {
+                    Some(name) => fill("source “{name}”: {why}", &[("name", &quote(name)), ("why", &why)]),
+                    None => why,
+                });
             }
         }
     }

@@ -22,6 +22,8 @@ pub fn levels_of(text: &str) -> Vec<f64> {
 }
 use crate::radar::RadarScenario;
 
+pub use super::views::budget::BudgetSettings;
+
 /// Which page of the Paper view is shown.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum PaperPage {
@@ -101,11 +103,15 @@ pub enum PlotKey {
     PlanZoom,
     /// Paper view: Fig. 3.
     Fig3,
+    /// Budget view: the shares of the position error variance.
+    BudgetPosition,
+    /// Budget view: the shares of the velocity error variance.
+    BudgetVelocity,
 }
 
 impl PlotKey {
     /// Every plot.
-    pub const ALL: [Self; 11] = [
+    pub const ALL: [Self; 13] = [
         Self::Tracks,
         Self::TrackErrors,
         Self::Position,
@@ -117,6 +123,8 @@ impl PlotKey {
         Self::Plan,
         Self::PlanZoom,
         Self::Fig3,
+        Self::BudgetPosition,
+        Self::BudgetVelocity,
     ];
 
     /// The link's name (`plot=velocity`).
@@ -133,6 +141,8 @@ impl PlotKey {
             Self::Plan => "plan",
             Self::PlanZoom => "plan-zoom",
             Self::Fig3 => "fig3",
+            Self::BudgetPosition => "budget-position",
+            Self::BudgetVelocity => "budget-velocity",
         }
     }
 
@@ -149,6 +159,7 @@ impl PlotKey {
             Self::Sweep => View::Sweep,
             Self::Plan | Self::PlanZoom => View::Plan,
             Self::Fig3 => View::Paper,
+            Self::BudgetPosition | Self::BudgetVelocity => View::Budget,
         }
     }
 
@@ -171,6 +182,8 @@ impl PlotKey {
             Self::Plan => "Overview (km)",
             Self::PlanZoom => "Zoom (m)",
             Self::Fig3 => "Fig. 3",
+            Self::BudgetPosition => "Position shares",
+            Self::BudgetVelocity => "Velocity shares",
         }
     }
 }
@@ -188,6 +201,8 @@ pub enum View {
     Plan,
     /// The paper: equations printed and corrected, Fig. 3 and the conclusion computed live.
     Paper,
+    /// The error budget: each error source's share of the error variance.
+    Budget,
 }
 
 /// Most Monte Carlo runs of the plan view's scatter (as in a study file; the view caps
@@ -294,6 +309,10 @@ pub struct Settings {
     pub plot: PlotKey,
     /// The UI scale of the presentation mode (1 … 2): fonts, lines and legends for the back row.
     pub present_scale: f32,
+    /// The error view draws a curve per error source (with the noise and the total).
+    pub by_source: bool,
+    /// The budget view.
+    pub budget: BudgetSettings,
 }
 
 impl Default for Settings {
@@ -320,6 +339,8 @@ impl Default for Settings {
             theme: Theme::System,
             plot: PlotKey::Position,
             present_scale: 1.5,
+            by_source: false,
+            budget: BudgetSettings::default(),
         }
     }
 }

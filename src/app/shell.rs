@@ -64,6 +64,7 @@ impl SvmeApp {
             View::Sweep => views::sweep::ui(ui, cx, &self.sweep, out),
             View::Plan => views::plan::ui(ui, cx, &self.plan, out),
             View::Paper => views::paper::ui(ui, cx, &self.paper, out),
+            View::Budget => views::budget::ui(ui, cx, &self.budget, out),
         }
     }
 
@@ -160,8 +161,8 @@ fn strip_ui(ui: &mut egui::Ui, cx: &ViewCtx<'_>, drawer_open: bool, out: &mut Ch
             out.push(Action::ToggleDrawer);
         }
         ui.separator();
-        let tabs = [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper];
-        for (view, icon) in tabs.into_iter().zip(["T", "E", "S", "R", "P"]) {
+        let tabs = [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper, View::Budget];
+        for (view, icon) in tabs.into_iter().zip(["T", "E", "S", "R", "P", "B"]) {
             let name = t(super::update::view_name(view));
             ui.selectable_value(&mut out.settings.view, view, icon).on_hover_text(name);
         }
@@ -271,7 +272,7 @@ fn preferences_ui(ui: &mut egui::Ui, out: &mut Changes) {
         .on_hover_text(t("Interface language"));
 }
 
-/// The five view tabs.
+/// The view tabs.
 fn view_tabs(ui: &mut egui::Ui, out: &mut Changes) {
     let tabs = [
         (View::Tracks, "Tracks", "Truth, measurements and estimates over time"),
@@ -283,6 +284,7 @@ fn view_tabs(ui: &mut egui::Ui, out: &mut Changes) {
             "Paper",
             "The paper's equations as printed and as corrected, its Fig. 3 and conclusion computed live",
         ),
+        (View::Budget, "Budget", "Each error source's share of the error variance: which source to fix first"),
     ];
     for (view, name, hint) in tabs {
         ui.selectable_value(&mut out.settings.view, view, t(name)).on_hover_text(t(hint));

@@ -39,6 +39,7 @@ impl SvmeApp {
             View::Sweep => self.sweep.update(&self.settings, ctx),
             View::Plan => self.plan.update(&self.settings.radar),
             View::Paper => self.paper.update(&self.settings),
+            View::Budget => self.budget.update(&self.settings, &self.results),
         }
     }
 
@@ -278,6 +279,7 @@ pub(super) fn view_name(view: View) -> &'static str {
         View::Sweep => "Sweep",
         View::Plan => "Radar plan",
         View::Paper => "Paper",
+        View::Budget => "Budget",
     }
 }
 

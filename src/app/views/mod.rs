@@ -3,6 +3,7 @@
 //! draws it from a read-only [`ViewCtx`] and writes what the user asks for to
 //! [`Changes`], which the app applies after the frame's drawing.
 
+pub mod budget;
 pub mod errors;
 pub mod legend;
 pub mod paper;

@@ -14,7 +14,7 @@ use crate::estimate::EstimatorKind;
 
 /// The legend of every plot of the view, above them: each estimator (a click hides or
 /// shows it; coinciding ones are named together), then what each line pattern means.
-pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<EstimatorKind>) {
+pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, by_source: bool, hidden: &mut Vec<EstimatorKind>) {
     let entries: Vec<Entry> = series
         .estimators
         .iter()
@@ -32,9 +32,14 @@ pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<Esti
         .collect();
     legend::strip(ui, &entries, hidden);
     let ink = ui.visuals().text_color();
+    let svme = if by_source {
+        Entry::key("each source alone (its colour)", style::source_colour(0), Sample::Line(LineStyle::Solid, None))
+    } else {
+        Entry::key("SVME part", ink, Sample::Line(LineStyle::dashed_loose(), None))
+    };
     let key = [
         Entry::key("total", ink, Sample::Line(LineStyle::Solid, None)),
-        Entry::key("SVME part", ink, Sample::Line(LineStyle::dashed_loose(), None)),
+        svme,
         Entry::key("noise part", ink, Sample::Line(LineStyle::dotted_dense(), None)),
         Entry::key("Monte Carlo RMS with its 95 % band", ink, Sample::Marker(egui_plot::MarkerShape::Diamond)),
         Entry::key(

@@ -343,6 +343,7 @@ struct SeriesKey {
     normalised: bool,
     lang: Lang,
     shown: [bool; 4],
+    by_source: bool,
 }
 
 /// The error view's state.
@@ -354,6 +355,8 @@ pub struct ErrorsState {
     pub scale: Option<Scale>,
     /// y range of each plot ([`Quantity::ALL`] order) from the components shown.
     pub y_range: [[f64; 2]; 4],
+    /// The curves per error source ("by source" mode; empty when it is off).
+    pub by_source: Vec<super::by_source::SourceSeries>,
     built_for: Option<SeriesKey>,
     /// Counts rebuilds of the series: the plots refit when it changes.
     generation: u64,
@@ -377,12 +380,15 @@ impl ErrorsState {
             normalised: settings.normalised,
             lang: settings.lang,
             shown: [settings.show_svme, settings.show_noise, settings.show_total, settings.show_paper],
+            by_source: settings.by_source,
         };
         if self.built_for.as_ref() == Some(&key) {
             return;
         }
         self.series = error_series(settings, results, mc);
-        self.scale = Some(Scale::of(settings, results));
+        let scale = Scale::of(settings, results);
+        self.scale = Some(scale);
+        self.by_source = if settings.by_source { super::by_source::source_series(results, scale) } else { Vec::new() };
         self.y_range = Quantity::ALL.map(|q| y_range(&self.series, settings, q));
         self.built_for = Some(key);
         self.generation += 1;

@@ -4,6 +4,7 @@
 use egui::{Id, Ui};
 use egui_plot::{FilledArea, Line, LineStyle, MarkerShape, Plot, PlotPoints, PlotUi, Points};
 
+use super::by_source_ui;
 use super::legend::{legend_ui, unreliable_ui};
 use super::state::{ErrorSeries, ErrorsState, EstimatorSeries, Quantity, Scale};
 use crate::app::highlight::{self, Target};
@@ -35,7 +36,10 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &ErrorsState, out: &mut Changes)
         toggles_ui(ui, &mut out.settings);
     }
     // The legend sits above the plots, so it never covers a curve.
-    legend_ui(ui, &state.series, &mut out.settings.hidden);
+    legend_ui(ui, &state.series, cx.settings.by_source, &mut out.settings.hidden);
+    if cx.settings.by_source {
+        by_source_ui::sources_legend_ui(ui, &state.by_source, cx.settings.budget.highlight.as_deref());
+    }
     unreliable_ui(ui, &state.series, out);
     let x_label = if sc.normalised { t("t / Tn") } else { t("tracking time t (s)") };
     let mut lay = Layout {
@@ -113,6 +117,8 @@ fn toggles_ui(ui: &mut Ui, st: &mut Settings) {
             .on_hover_text(t("Black: the paper's continuous fixed-sample formula (corrected), SVME part"));
         ui.checkbox(&mut st.normalised, t("Normalised (Fig. 3)"))
             .on_hover_text(t("Divide by σ_am, σ_am/Tn; time as t/Tn; the SVME part signed per unit ΔUmax"));
+        ui.checkbox(&mut st.by_source, t("By source"))
+            .on_hover_text(t("A curve per error source (with the noise and the total) instead of the SVME part"));
     });
 }
 
@@ -139,7 +145,12 @@ fn quantity_plot(ui: &mut Ui, lay: &Layout<'_>, q: Quantity) {
     let dark = ui.visuals().dark_mode;
     let shown = plot.show(ui, |pu| {
         for es in &series.estimators {
-            if es.kind.is_some_and(|k| !st.hidden.contains(&k)) {
+            if es.kind.is_none_or(|k| st.hidden.contains(&k)) {
+                continue;
+            }
+            if st.by_source {
+                by_source_ui::source_lines(pu, es, &lay.state.by_source, q, st);
+            } else {
                 estimator_lines(pu, es, q, st);
             }
         }

@@ -7,6 +7,7 @@ use crate::app::i18n::{fill, scenario_error, t};
 use crate::app::settings::SweepSettings;
 use crate::app::style;
 use crate::estimate::EstimatorKind;
+use crate::model::Scenario;
 
 /// One axis: its parameter, range, scale and points.
 /// One axis: its parameter, range, scale and points.
@@ -65,17 +66,23 @@ fn default_axis(param: SweepParam) -> SweepAxis {
 }
 
 /// The axes, the metric, the estimator, the contour levels and the colour scale.
-pub(super) fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings) {
+pub(super) fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings, scenario: &Scenario) {
+    let names: Vec<String> = scenario.sources().into_iter().map(|s| s.name).collect();
     axis_ui(ui, "x", &mut sw.x);
     axis_ui(ui, "y", &mut sw.y);
     ui.horizontal_wrapped(|ui| {
         let label = ui.label(t("Metric"));
         ComboBox::from_id_salt("sweep-metric")
-            .selected_text(t(sw.metric.label()))
+            .selected_text(metric_text(sw.metric, &names))
             .width(300.0)
             .show_ui(ui, |ui| {
                 for m in Metric::ALL {
                     ui.selectable_value(&mut sw.metric, m, t(m.label()));
+                }
+                for i in 0..names.len().min(usize::from(u16::MAX)) {
+                    for m in [Metric::SourceSharePos(i as u16), Metric::SourceShareVel(i as u16)] {
+                        ui.selectable_value(&mut sw.metric, m, metric_text(m, &names));
+                    }
                 }
             })
             .response
@@ -101,6 +108,17 @@ pub(super) fn controls_ui(ui: &mut Ui, sw: &mut SweepSettings) {
             .on_hover_text(t("Numbers separated by commas, in the metric's unit"));
         ui.checkbox(&mut sw.log_colour, t("Log colour scale"));
     });
+}
+
+/// A metric's name in the current language; a share names its source.
+fn metric_text(m: Metric, names: &[String]) -> String {
+    let Some(i) = m.source_index() else { return t(m.label()).to_owned() };
+    let name = names.get(i).cloned().unwrap_or_else(|| format!("#{}", i + 1));
+    let template = match m {
+        Metric::SourceShareVel(_) => "share of source “{name}” in the velocity error variance (fraction)",
+        _ => "share of source “{name}” in the position error variance (fraction)",
+    };
+    fill(template, &[("name", &name)])
 }
 
 /// The metric's unit in the current language, or "no unit".

@@ -17,11 +17,11 @@ use crate::app::views::{Action, Changes, ViewCtx};
 pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &SweepState, out: &mut Changes) {
     if cx.layout.single && !cx.embed() {
         egui::CollapsingHeader::new(t("Sweep settings")).default_open(false).show(ui, |ui| {
-            controls_ui(ui, &mut out.settings.sweep);
+            controls_ui(ui, &mut out.settings.sweep, &cx.settings.scenario);
         });
         status_ui(ui, state, out);
     } else if !cx.embed() {
-        controls_ui(ui, &mut out.settings.sweep);
+        controls_ui(ui, &mut out.settings.sweep, &cx.settings.scenario);
         status_ui(ui, state, out);
     }
     ui.weak(t("Each grid point is the exact end-of-tracking value (no Monte Carlo). Click a grid point to load that scenario; the ring marks the current one."));
