@@ -86,10 +86,11 @@ pub fn parse_source(index: usize, value: &str) -> Result<Source, String> {
     for ((range, text), out) in [(&ranges::TN_S, parts[2]), (&ranges::SIGMA_AM, parts[3])].into_iter().zip(&mut numbers)
     {
         let field = source_field(index, &name, range.field);
-        let v =
-            text.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
-                fill("{field} = '{v}' is not a finite number", &[("field", &field), ("v", &quote(text))])
-            })?;
+        let v = text
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| fill("{key} = '{v}' is not a finite number", &[("key", &field), ("v", &quote(text))]))?;
         if !range.contains(v) {
             return Err(scenario_error(&ScenarioError { field, ..range.error(v) }));
         }

@@ -8,6 +8,7 @@
 //! The Ukrainian terms follow the paper: ПВПЗ (повільно змінні похибки вимірювань),
 //! фіксована вибірка, рекурентне згладжування, інтервал кореляції, темп зондування.
 
+mod uk_budget;
 mod uk_layout;
 mod uk_main;
 mod uk_paper;
@@ -81,7 +82,7 @@ fn uk_table() -> &'static HashMap<&'static str, &'static str> {
 
 /// Every (English, Ukrainian) pair of the tables, duplicates included (for the tests).
 pub fn uk_entries() -> impl Iterator<Item = (&'static str, &'static str)> {
-    [uk_main::UK, uk_views::UK, uk_plan_sweep::UK, uk_paper::UK, uk_state::UK, uk_layout::UK]
+    [uk_main::UK, uk_views::UK, uk_plan_sweep::UK, uk_paper::UK, uk_state::UK, uk_layout::UK, uk_budget::UK]
         .into_iter()
         .flatten()
         .copied()

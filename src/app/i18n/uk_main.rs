@@ -93,10 +93,6 @@ pub static UK: &[(&str, &str)] = &[
         "est: unknown estimator '{name}' (ls, recursive, memory, kalman, augmented, consider)",
         "est: невідомий алгоритм '{name}' (ls, recursive, memory, kalman, augmented, consider)",
     ),
-    (
-        "view = '{value}': tracks, errors, sweep, plan or paper",
-        "view = '{value}': tracks, errors, sweep, plan або paper",
-    ),
     ("lang = '{value}': en or uk", "lang = '{value}': en або uk"),
     ("unknown key '{key}'", "невідомий ключ '{key}'"),
     ("SVME Lab — {shape}, Tn {tn} s, σ_am {sam}, {rate} Hz", "SVME Lab — {shape}, Tn {tn} с, σ_ам {sam}, {rate} Гц"),
