@@ -13,6 +13,7 @@ use svme_lab::app::settings::PaperPage;
 use svme_lab::app::settings::{Settings, View};
 use svme_lab::app::tour::STEPS;
 use svme_lab::estimate::EstimatorKind;
+use svme_lab::model::source::{Source, SourceModel};
 use svme_lab::model::{Calibration, SvmeModel};
 
 fn harness(settings: Settings) -> Harness<'static, SvmeApp> {
@@ -26,7 +27,7 @@ fn harness(settings: Settings) -> Harness<'static, SvmeApp> {
 fn variants(lang: Lang) -> Vec<Settings> {
     let base = Settings { lang, enabled: svme_lab::estimate::EstimatorSet::ALL, ..Settings::default() };
     let mut out = Vec::new();
-    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper] {
+    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper, View::Budget] {
         out.push(Settings { view, ..base.clone() });
     }
     out.push(Settings { view: View::Errors, normalised: true, ..base.clone() });
@@ -74,6 +75,29 @@ fn variants(lang: Lang) -> Vec<Settings> {
         s.radar.ellipse_kind = kind;
         out.push(s);
     }
+    // Several error sources (named in Ukrainian, as a Ukrainian user would): the side
+    // panel's list, the budget at the end and at the cursor, the error view by source, the
+    // sweep's share metric.
+    let mut sources = base.scenario.clone();
+    sources.set_sources(vec![
+        Source::new("зсув", SourceModel::Constant, 60.0, 1.0),
+        Source::new("дрейф", SourceModel::Linear, 120.0, 0.5).unmodelled(),
+        Source::new("багатопроменевість", SourceModel::SinePhase, 20.0, 0.8),
+        Source::new("тропосфера", SourceModel::GaussMarkov, 300.0, 0.3),
+    ]);
+    let several = Settings { scenario: sources, ..base.clone() };
+    out.push(Settings { view: View::Budget, ..several.clone() });
+    let mut at_cursor = Settings { view: View::Budget, ..several.clone() };
+    at_cursor.budget.at_cursor = true;
+    at_cursor.budget.highlight = Some("дрейф".to_owned());
+    out.push(at_cursor.clone());
+    out.push(Settings { view: View::Errors, by_source: true, ..at_cursor });
+    let mut share = Settings { view: View::Sweep, ..several };
+    share.sweep.metric = Metric::SourceSharePos(1);
+    share.sweep.x.n = 6;
+    share.sweep.y.n = 5;
+    out.push(share);
+    out.push(Settings { view: View::Budget, ..base.clone() });
     // Bad input shown in the status bar and in the sweep view.
     let mut bad = Settings { view: View::Errors, ..base.clone() };
     bad.scenario.tn_s = -1.0;
@@ -131,6 +155,8 @@ const LATIN_ALLOWED: &[&str] = &[
     "rate_hz",
     "sigma_n",
     "t_max_s",
+    // The default name of the one source of before the lists (data, not a word).
+    "svme",
 ];
 
 /// Latin words of four letters or more in `text` that are not allowed.
