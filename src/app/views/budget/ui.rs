@@ -8,7 +8,7 @@ use super::chart::{Frame, chart_ui};
 use super::state::{BudgetState, cursor_time};
 use super::table::table_ui;
 use crate::app::i18n::{fill, scenario_error, t};
-use crate::app::layout;
+use crate::app::layout::{self, Mode};
 use crate::app::settings::{PlotKey, Settings, View};
 use crate::app::style;
 use crate::app::views::{Changes, ViewCtx, plot_selector};
@@ -39,7 +39,12 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &BudgetState, out: &mut Changes)
         let shown = plot_selector(ui, cx, out);
         let velocity = shown == PlotKey::BudgetVelocity;
         let avail = ui.available_size();
-        let h = if cx.embed() { avail.y - 30.0 } else { avail.y * 0.6 };
+        // A phone keeps room for the table under the chart; a projector and an embed show the chart.
+        let h = match cx.layout.mode {
+            Mode::Embed => avail.y - 30.0,
+            Mode::Presentation => avail.y - 50.0,
+            Mode::Normal => avail.y * 0.6,
+        };
         let frame = Frame { w: avail.x, h: h.max(160.0), fit };
         let chart = if velocity { &state.velocity } else { &state.position };
         clicked = chart_ui(ui, chart, velocity, highlight, &frame);

@@ -117,8 +117,11 @@ fn toggles_ui(ui: &mut Ui, st: &mut Settings) {
             .on_hover_text(t("Black: the paper's continuous fixed-sample formula (corrected), SVME part"));
         ui.checkbox(&mut st.normalised, t("Normalised (Fig. 3)"))
             .on_hover_text(t("Divide by σ_am, σ_am/Tn; time as t/Tn; the SVME part signed per unit ΔUmax"));
-        ui.checkbox(&mut st.by_source, t("By source"))
-            .on_hover_text(t("A curve per error source (with the noise and the total) instead of the SVME part"));
+        // One source is its SVME part: the switch appears with a second source (or when on).
+        if st.scenario.n_sources() > 1 || st.by_source {
+            ui.checkbox(&mut st.by_source, t("By source"))
+                .on_hover_text(t("A curve per error source (with the noise and the total) instead of the SVME part"));
+        }
     });
 }
 
