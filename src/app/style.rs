@@ -332,16 +332,17 @@ pub fn paint_marker(
 }
 
 /// The colour of error source `i` in the error view's "by source" mode: Paul Tol's muted
-/// palette (without its darkest, unreadable on a dark background), cycling after eight.
+/// palette (without its darkest, unreadable on a dark background), the hues furthest from
+/// the estimators' first, cycling after eight.
 pub fn source_colour(i: usize) -> Color32 {
     const PALETTE: [[u8; 3]; 8] = [
-        [0xcc, 0x66, 0x77],
-        [0x11, 0x77, 0x33],
-        [0xdd, 0xcc, 0x77],
-        [0x88, 0xcc, 0xee],
         [0x88, 0x22, 0x55],
         [0x44, 0xaa, 0x99],
+        [0xdd, 0xcc, 0x77],
         [0x99, 0x99, 0x33],
+        [0xcc, 0x66, 0x77],
+        [0x11, 0x77, 0x33],
+        [0x88, 0xcc, 0xee],
         [0xaa, 0x44, 0x99],
     ];
     let [r, g, b] = PALETTE[i % PALETTE.len()];

@@ -70,6 +70,7 @@ pub(super) fn chart_ui(
         .x_grid_spacer(style::nice_grid(62.0))
         .x_axis_formatter(|m, _| style::tick_label(m))
         .x_axis_label(x_label)
+        .show_grid([true, false])
         .y_grid_spacer(move |_| (0..n).map(|i| GridMark { value: i as f64, step_size: 1.0 }).collect())
         .y_axis_min_width((7.0 * longest as f32).clamp(40.0, 240.0))
         .y_axis_formatter(|mark, _| {
