@@ -260,3 +260,29 @@ fn the_sweep_offers_each_sources_share_by_name() {
     h.run_steps(2);
     assert_eq!(h.state().settings.sweep.metric, Metric::SourceShareVel(1));
 }
+
+#[test]
+fn a_click_on_a_bar_row_highlights_its_source() {
+    let mut h = harness(budget_settings(three_sources()));
+    let chart = &h.state().budget.position;
+    let n = chart.rows.len();
+    let rank = chart.rows.iter().position(|(name, _)| name == "thermal drift").expect("a row");
+    let mem = egui_plot::PlotMemory::load(&h.ctx, svme_lab::app::style::plot_id_of("budget-position"))
+        .expect("the chart was drawn");
+    let pos = mem.transform().position_from_point(&egui_plot::PlotPoint::new(50.0, (n - 1 - rank) as f64));
+    h.hover_at(pos);
+    h.run_steps(1);
+    h.drag_at(pos);
+    h.run_steps(1);
+    h.drop_at(pos);
+    h.run_steps(3);
+    assert_eq!(h.state().settings.budget.highlight.as_deref(), Some("thermal drift"));
+    // A second click on it clears the highlight.
+    h.hover_at(pos);
+    h.run_steps(1);
+    h.drag_at(pos);
+    h.run_steps(1);
+    h.drop_at(pos);
+    h.run_steps(3);
+    assert_eq!(h.state().settings.budget.highlight, None);
+}

@@ -296,6 +296,7 @@ pub fn changed_fields(old: &Scenario, new: &Scenario) -> Vec<&'static str> {
         (a.q != b.q, "q"),
         (a.calibration != b.calibration, "calibration"),
         (old.seed != new.seed, "seed"),
+        (old.sources() != new.sources() && old.n_sources() + new.n_sources() > 2, "error sources"),
     ]
     .into_iter()
     .filter_map(|(differs, name)| differs.then_some(name))

@@ -33,6 +33,8 @@ pub static UK: &[(&str, &str)] = &[
     ("'noise' and 'total' are the budget's own rows", "'noise' і 'total' — власні рядки бюджету"),
     ("each source needs its own name", "кожне джерело має мати власну назву"),
     ("at most 16 error sources", "не більше 16 джерел похибок"),
+    // results.rs: what changed since a stale Monte Carlo
+    ("error sources", "джерела похибок"),
     // controls.rs: the error-budget presets
     ("Error budgets:", "Бюджети похибок:"),
     ("Typical radar range channel", "Типовий канал дальності РЛС"),
