@@ -286,3 +286,48 @@ fn a_click_on_a_bar_row_highlights_its_source() {
     h.run_steps(3);
     assert_eq!(h.state().settings.budget.highlight, None);
 }
+
+/// Types `text` into the `nth` field labelled `label` and presses Enter.
+fn type_into_nth(h: &mut Harness<'static, SvmeApp>, label: &str, nth: usize, text: &str) {
+    h.get_all_by_role_and_label(Role::TextInput, label).nth(nth).expect("the field").focus();
+    h.run_steps(1);
+    h.get_all_by_role_and_label(Role::TextInput, label).nth(nth).expect("the field").set_text_value_accesskit(text);
+    h.run_steps(1);
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+}
+
+#[test]
+fn a_source_is_renamed_and_a_name_taken_is_refused_by_the_sources_name() {
+    let mut h = harness(budget_settings(three_sources()));
+    let before = h.state().settings.scenario.clone();
+    type_into_nth(&mut h, "Name", 1, "alignment");
+    assert_eq!(h.state().settings.scenario, before, "a name taken changes nothing");
+    let refusal = h
+        .query_by_label_contains("each source needs its own name")
+        .and_then(|n| n.accesskit_node().label().or(n.accesskit_node().value()))
+        .expect("the refusal");
+    assert!(refusal.contains("thermal drift"), "the source is named: {refusal}");
+    type_into_nth(&mut h, "Name", 1, "drift");
+    let names: Vec<String> = h.state().settings.scenario.sources().into_iter().map(|s| s.name).collect();
+    assert_eq!(names, ["alignment", "drift", "multipath"]);
+    assert!(h.query_by_label_contains("each source needs its own name").is_none(), "the refusal went");
+    let rows: Vec<String> = h.state().budget.rows_of(EstimatorKind::Recursive).map(|r| r.name.clone()).collect();
+    assert_eq!(rows, ["alignment", "drift", "multipath", "noise", "total"], "the budget follows the name");
+}
+
+#[test]
+fn one_source_stays_the_scenario_of_before_the_lists() {
+    let mut h = harness(budget_settings(Settings::default().scenario));
+    let before = h.state().settings.scenario.clone();
+    assert!(before.is_plain_single());
+    h.get_by_label("+ Add error source").click();
+    h.run_steps(3);
+    assert_eq!(h.state().settings.scenario.n_sources(), 2);
+    h.get_all_by_label("Remove").nth(1).expect("the added source").click();
+    h.run_steps(3);
+    assert_eq!(h.state().settings.scenario, before, "added and removed: the one source as it was");
+    // Saved in the flat form of before the lists.
+    let json = h.state().settings.to_json();
+    assert!(json.contains("\"svme\":\"sine\"") && !json.contains("\"sources\":"), "{json}");
+}
