@@ -1,5 +1,5 @@
 //! Draws the budget view: its choices, the two sorted bar charts (position, velocity) and
-//! the table of each estimator. A click on a source (a bar's row or the table) highlights
+//! the table of each estimator (scrolling both ways: a wide table is never cut off). A click on a source (a bar's row or the table) highlights
 //! it here and in the error view's "by source" mode.
 
 use egui::Ui;
@@ -49,7 +49,7 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &BudgetState, out: &mut Changes)
         let chart = if velocity { &state.velocity } else { &state.position };
         clicked = chart_ui(ui, chart, velocity, highlight, &frame);
         if !cx.embed() {
-            egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
+            egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| {
                 tables_ui(ui, state, cx.settings, &mut clicked);
             });
         }
@@ -61,7 +61,7 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &BudgetState, out: &mut Changes)
         let h = (rows * (12.0 * bars + 14.0) + 70.0).clamp(180.0, (avail.y * 0.55).max(180.0));
         let w = if two { avail.x / 2.0 - 8.0 } else { avail.x - 4.0 };
         let frame = Frame { w, h, fit };
-        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
+        egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| {
             let mut charts = |ui: &mut Ui| {
                 for (velocity, chart) in [(false, &state.position), (true, &state.velocity)] {
                     ui.vertical(|ui| {
