@@ -334,7 +334,8 @@ fn wait_for_sweep(h: &mut Harness<'static, SvmeApp>) {
 
 #[test]
 fn a_cancelled_sweep_keeps_the_last_map_and_says_so() {
-    let mut st = Settings { view: View::Sweep, ..Settings::default() };
+    // No Monte Carlo: a background one has its own "Cancel" in the status bar.
+    let mut st = Settings { view: View::Sweep, mc_runs: 0, ..Settings::default() };
     st.sweep.x.n = 8;
     st.sweep.y.n = 6;
     let mut h = harness(st);
