@@ -16,8 +16,13 @@ use svme_lab::app::{SvmeApp, style};
 use svme_lab::estimate::EstimatorKind;
 
 fn harness(settings: Settings) -> Harness<'static, SvmeApp> {
+    harness_of([1600.0, 1000.0], settings)
+}
+
+/// A window of `size` points: tall ones show the whole side panel, Files included.
+fn harness_of(size: [f32; 2], settings: Settings) -> Harness<'static, SvmeApp> {
     let mut h = Harness::builder()
-        .with_size(egui::vec2(1600.0, 1000.0))
+        .with_size(egui::vec2(size[0], size[1]))
         .with_context_setup(svme_lab::app::fonts::install)
         .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
     h.run_steps(3);
@@ -47,6 +52,7 @@ fn sources(app: &SvmeApp) -> Sources<'_> {
         sweep: &app.sweep,
         plan: &app.plan,
         paper: &app.paper,
+        budget: &app.budget,
     }
 }
 
@@ -87,7 +93,7 @@ fn open_figure_controls(h: &mut Harness<'static, SvmeApp>) {
 
 #[test]
 fn every_plot_of_every_view_makes_an_svg_with_its_titles_and_a_png_of_its_size() {
-    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper] {
+    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper, View::Budget] {
         let mut h = harness(Settings { view, mc_runs: 50, ..Settings::default() });
         settle(&mut h);
         let app = h.state();
@@ -96,7 +102,13 @@ fn every_plot_of_every_view_makes_an_svg_with_its_titles_and_a_png_of_its_size()
                 .unwrap_or_else(|e| panic!("{plot:?}: {e:?}"));
             assert!(!fig.title.is_empty() && !fig.x_label.is_empty() && !fig.y_label.is_empty(), "{plot:?}");
             // A unit in parentheses, or a ratio without one (t / Tn, per unit ΔUmax, NEES).
-            let unit = |s: &str| s.contains('(') || s.contains("per unit") || s.contains("NEES") || s.contains("/ Tn");
+            let unit = |s: &str| {
+                s.contains('(')
+                    || s.contains("per unit")
+                    || s.contains("NEES")
+                    || s.contains("/ Tn")
+                    || s == "error source"
+            };
             assert!(
                 unit(&fig.x_label) && unit(&fig.y_label),
                 "{plot:?}: units on both axes: {} | {}",
@@ -207,7 +219,7 @@ fn the_sweep_figure_has_a_cell_per_grid_point_in_the_maps_colours() {
 
 #[test]
 fn every_figure_text_is_translated() {
-    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper] {
+    for view in [View::Tracks, View::Errors, View::Sweep, View::Plan, View::Paper, View::Budget] {
         let mut h = harness(Settings { view, lang: Lang::Uk, mc_runs: 50, ..Settings::default() });
         settle(&mut h);
         let _ = i18n::take_missing();
@@ -222,7 +234,7 @@ fn every_figure_text_is_translated() {
 
 #[test]
 fn a_figure_size_outside_its_range_is_refused_by_name_and_changes_nothing() {
-    let mut h = harness(Settings::default());
+    let mut h = harness_of([1600.0, 2400.0], Settings::default());
     open_figure_controls(&mut h);
     h.get_by_role_and_label(Role::TextInput, "Figure width (px)").focus();
     h.run_steps(1);
@@ -257,7 +269,7 @@ fn save_figure_writes_the_file_into_the_export_folder() {
     let dir = std::env::temp_dir().join(format!("svme-figure-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let s = Settings { export_dir: dir.display().to_string(), ..Settings::default() };
-    let mut h = harness(s);
+    let mut h = harness_of([1600.0, 2400.0], s);
     open_figure_controls(&mut h);
     h.get_by_label("Save figure").click();
     h.run_steps(3);

@@ -94,6 +94,7 @@ impl SvmeApp {
             sweep: &self.sweep,
             plan: &self.plan,
             paper: &self.paper,
+            budget: &self.budget,
         };
         let fig = figures::figure_of(plot, &src, bounds)?;
         figures::encode(&fig, self.settings.figure)

@@ -170,7 +170,11 @@ impl Layout {
         // The y ticks (their labels' width sets the left margin), then the x ticks, thinned
         // until their labels fit.
         let y_target = (((bottom - top) / (font * 3.5)).floor() as usize).clamp(3, 10);
-        let y_ticks = axis_ticks(yr, figure.y_log, y_target);
+        let y_ticks = match &figure.y_ticks {
+            // Given ticks inside the range (in data units, as the range is on a linear axis).
+            Some(given) => given.iter().filter(|t| in_range(t.value, yr, figure.y_log)).cloned().collect(),
+            None => axis_ticks(yr, figure.y_log, y_target),
+        };
         let mut left = pad + widest(&y_ticks, font) + gap + tick_len;
         if !figure.y_label.is_empty() {
             left += label_font * LINE_EM + gap;
@@ -291,4 +295,10 @@ mod tests {
         let legend = l.legend_px.expect("a legend");
         assert!(legend[3] <= l.plot_px[1], "{legend:?} {:?}", l.plot_px);
     }
+}
+
+/// Whether `v` (data units) lies in the axis range `r` (log₁₀ units on a log axis).
+fn in_range(v: f64, r: [f64; 2], log: bool) -> bool {
+    let c = if log { v.log10() } else { v };
+    c.is_finite() && c >= r[0].min(r[1]) && c <= r[0].max(r[1])
 }

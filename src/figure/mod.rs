@@ -74,6 +74,8 @@ pub struct Figure {
     /// One data unit is as long on both axes (a map, a plan): the shorter range grows
     /// about its middle to the data area's shape (linear axes only).
     pub equal_aspect: bool,
+    /// The y axis's ticks as given (a bar chart's categories); `None`: chosen for the range.
+    pub y_ticks: Option<Vec<Tick>>,
 }
 
 /// One named series of a plot.
@@ -255,6 +257,7 @@ impl Figure {
             series: Vec::new(),
             bounds: None,
             equal_aspect: false,
+            y_ticks: None,
         }
     }
 

@@ -3,6 +3,7 @@
 //! language, on a white page (so in the light theme's colours), over the data range the
 //! plot shows now (the user's zoom included). No egui drawing here.
 
+mod budget;
 mod errors;
 mod paper;
 mod plan;
@@ -36,6 +37,8 @@ pub struct Sources<'a> {
     pub plan: &'a views::plan::PlanState,
     /// The Paper view.
     pub paper: &'a views::paper::PaperState,
+    /// The budget view.
+    pub budget: &'a views::budget::BudgetState,
 }
 
 /// Why a figure was not made (worded in the current language when shown).
@@ -64,6 +67,8 @@ pub fn figure_of(plot: PlotKey, src: &Sources<'_>, bounds: Option<[f64; 4]>) -> 
         PlotKey::Plan => plan::overview(src),
         PlotKey::PlanZoom => plan::zoom(src),
         PlotKey::Fig3 => paper::fig3(src),
+        PlotKey::BudgetPosition => budget::chart(src, false),
+        PlotKey::BudgetVelocity => budget::chart(src, true),
     }
     .ok_or(FigureProblem::NoData)?;
     // The sweep's and the NEES plot's own axes are logarithms: the figure's are log axes of the values.

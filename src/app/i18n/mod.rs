@@ -8,6 +8,7 @@
 //! The Ukrainian terms follow the paper: ПВПЗ (повільно змінні похибки вимірювань),
 //! фіксована вибірка, рекурентне згладжування, інтервал кореляції, темп зондування.
 
+mod uk_budget;
 mod uk_figures;
 mod uk_layout;
 mod uk_main;
@@ -82,10 +83,19 @@ fn uk_table() -> &'static HashMap<&'static str, &'static str> {
 
 /// Every (English, Ukrainian) pair of the tables, duplicates included (for the tests).
 pub fn uk_entries() -> impl Iterator<Item = (&'static str, &'static str)> {
-    [uk_main::UK, uk_views::UK, uk_plan_sweep::UK, uk_paper::UK, uk_state::UK, uk_layout::UK, uk_figures::UK]
-        .into_iter()
-        .flatten()
-        .copied()
+    [
+        uk_main::UK,
+        uk_views::UK,
+        uk_plan_sweep::UK,
+        uk_paper::UK,
+        uk_state::UK,
+        uk_layout::UK,
+        uk_figures::UK,
+        uk_budget::UK,
+    ]
+    .into_iter()
+    .flatten()
+    .copied()
 }
 
 /// The text in the current language; `en` is the English text and the key.

@@ -53,4 +53,7 @@ pub static UK: &[(&str, &str)] = &[
         "Fig. 3: sine SVME, fixed sample, per unit ΔUmax (Tn = {tn} s, {rate} Hz)",
         "Рис. 3: синусоїдна ПВПЗ, фіксована вибірка, у частках ΔUmax (Tn = {tn} с, {rate} Гц)",
     ),
+    ("Error budget: position", "Бюджет похибок: положення"),
+    ("Error budget: velocity", "Бюджет похибок: швидкість"),
+    ("error source", "джерело похибки"),
 ];

@@ -15,7 +15,13 @@ use crate::estimate::EstimatorKind;
 /// The legend of every plot of the view, above them: each estimator (a click hides or
 /// shows it; coinciding ones are named together), then (`with_key`) what each line
 /// pattern means.
-pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<EstimatorKind>, with_key: bool) {
+pub(super) fn legend_ui(
+    ui: &mut Ui,
+    series: &ErrorSeries,
+    by_source: bool,
+    hidden: &mut Vec<EstimatorKind>,
+    with_key: bool,
+) {
     let entries: Vec<Entry> = series
         .estimators
         .iter()
@@ -33,16 +39,21 @@ pub(super) fn legend_ui(ui: &mut Ui, series: &ErrorSeries, hidden: &mut Vec<Esti
         .collect();
     legend::strip(ui, &entries, hidden);
     if with_key {
-        key_ui(ui, hidden);
+        key_ui(ui, by_source, hidden);
     }
 }
 
 /// What each line pattern and mark means (on a phone, in the "Curves" menu).
-pub(super) fn key_ui(ui: &mut Ui, hidden: &mut Vec<EstimatorKind>) {
+pub(super) fn key_ui(ui: &mut Ui, by_source: bool, hidden: &mut Vec<EstimatorKind>) {
     let ink = ui.visuals().text_color();
+    let svme = if by_source {
+        Entry::key("each source alone (its colour)", style::source_colour(0), Sample::Line(LineStyle::Solid, None))
+    } else {
+        Entry::key("SVME part", ink, Sample::Line(LineStyle::dashed_loose(), None))
+    };
     let key = [
         Entry::key("total", ink, Sample::Line(LineStyle::Solid, None)),
-        Entry::key("SVME part", ink, Sample::Line(LineStyle::dashed_loose(), None)),
+        svme,
         Entry::key("noise part", ink, Sample::Line(LineStyle::dotted_dense(), None)),
         Entry::key("Monte Carlo RMS with its 95 % band", ink, Sample::Marker(egui_plot::MarkerShape::Diamond)),
         Entry::key(

@@ -7,6 +7,7 @@ use crate::app::i18n::{fill, scenario_error, t};
 use crate::app::settings::SweepSettings;
 use crate::app::style;
 use crate::estimate::EstimatorKind;
+use crate::model::Scenario;
 
 /// One axis: its parameter, range, scale and points.
 /// One axis: its parameter, range, scale and points.
@@ -65,18 +66,24 @@ fn default_axis(param: SweepParam) -> SweepAxis {
 }
 
 /// The axes, the metric, the estimator, the contour levels and the colour scale.
-pub(super) fn controls_ui(ui: &mut Ui, settings: &mut SweepSettings) {
+pub(super) fn controls_ui(ui: &mut Ui, settings: &mut SweepSettings, scenario: &Scenario) {
+    let names: Vec<String> = scenario.sources().into_iter().map(|s| s.name).collect();
     let sw = &mut settings.study;
     axis_ui(ui, "x", &mut sw.x);
     axis_ui(ui, "y", &mut sw.y);
     ui.horizontal_wrapped(|ui| {
         let label = ui.label(t("Metric"));
         ComboBox::from_id_salt("sweep-metric")
-            .selected_text(t(sw.metric.label()))
+            .selected_text(metric_text(sw.metric, &names))
             .width(300.0)
             .show_ui(ui, |ui| {
                 for m in Metric::ALL {
                     ui.selectable_value(&mut sw.metric, m, t(m.label()));
+                }
+                for i in 0..names.len().min(usize::from(u16::MAX)) {
+                    for m in [Metric::SourceSharePos(i as u16), Metric::SourceShareVel(i as u16)] {
+                        ui.selectable_value(&mut sw.metric, m, metric_text(m, &names));
+                    }
                 }
             })
             .response
@@ -146,6 +153,17 @@ fn levels_ui(ui: &mut Ui, label: egui::Id, levels: &mut Vec<f64>) {
         edit.bad = bad;
     }
     ui.data_mut(|d| d.insert_temp(id, edit));
+}
+
+/// A metric's name in the current language; a share names its source.
+fn metric_text(m: Metric, names: &[String]) -> String {
+    let Some(i) = m.source_index() else { return t(m.label()).to_owned() };
+    let name = names.get(i).cloned().unwrap_or_else(|| format!("#{}", i + 1));
+    let template = match m {
+        Metric::SourceShareVel(_) => "share of source “{name}” in the velocity error variance (fraction)",
+        _ => "share of source “{name}” in the position error variance (fraction)",
+    };
+    fill(template, &[("name", &name)])
 }
 
 /// The metric's unit in the current language, or "no unit".
