@@ -257,6 +257,12 @@ impl Layout {
     }
 }
 
+/// Whether `v` (data units) lies in the axis range `r` (log₁₀ units on a log axis).
+fn in_range(v: f64, r: [f64; 2], log: bool) -> bool {
+    let c = if log { v.log10() } else { v };
+    c.is_finite() && c >= r[0].min(r[1]) && c <= r[0].max(r[1])
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::{Pattern, Series};
@@ -295,10 +301,4 @@ mod tests {
         let legend = l.legend_px.expect("a legend");
         assert!(legend[3] <= l.plot_px[1], "{legend:?} {:?}", l.plot_px);
     }
-}
-
-/// Whether `v` (data units) lies in the axis range `r` (log₁₀ units on a log axis).
-fn in_range(v: f64, r: [f64; 2], log: bool) -> bool {
-    let c = if log { v.log10() } else { v };
-    c.is_finite() && c >= r[0].min(r[1]) && c <= r[0].max(r[1])
 }
