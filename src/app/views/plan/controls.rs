@@ -1,5 +1,7 @@
 //! The plan view's own controls, above its plots: the target, the two channels, the
-//! ellipses' estimator and time, the Monte Carlo runs.
+//! ellipses' estimator and time, the Monte Carlo runs. The fields take any number (no
+//! silent clamping): a value outside its valid range is named by the view, which keeps
+//! its last plan.
 
 use egui::{ComboBox, DragValue, Slider, Ui};
 
@@ -27,11 +29,11 @@ fn channel_ui(ui: &mut Ui, name: &str, unit: &str, c: &mut Channel) {
             .response
             .labelled_by(m.id);
         let tn = ui.label(t("Tn (s)"));
-        ui.add(DragValue::new(&mut c.tn_s).range(1.0..=36_000.0).speed(1.0)).labelled_by(tn.id);
+        ui.add(DragValue::new(&mut c.tn_s).speed(1.0)).labelled_by(tn.id);
         let am = ui.label(fill("σ_am ({unit})", &[("unit", &unit)]));
-        ui.add(DragValue::new(&mut c.sigma_am).range(0.0..=1e5).speed(0.1)).labelled_by(am.id);
+        ui.add(DragValue::new(&mut c.sigma_am).speed(0.1)).labelled_by(am.id);
         let n = ui.label(fill("σ_n ({unit})", &[("unit", &unit)]));
-        ui.add(DragValue::new(&mut c.sigma_n).range(0.0..=1e5).speed(0.1)).labelled_by(n.id);
+        ui.add(DragValue::new(&mut c.sigma_n).speed(0.1)).labelled_by(n.id);
     });
 }
 
@@ -42,21 +44,21 @@ pub(super) fn controls_ui(ui: &mut Ui, r: &mut PlanSettings) {
         ui.strong(t("Target"));
         let mut km = [s.x0_m / 1e3, s.y0_m / 1e3];
         let x = ui.label(t("start east (km)"));
-        if ui.add(DragValue::new(&mut km[0]).range(-1e4..=1e4).speed(0.1)).labelled_by(x.id).changed() {
+        if ui.add(DragValue::new(&mut km[0]).speed(0.1)).labelled_by(x.id).changed() {
             s.x0_m = km[0] * 1e3;
         }
         let y = ui.label(t("north (km)"));
-        if ui.add(DragValue::new(&mut km[1]).range(-1e4..=1e4).speed(0.1)).labelled_by(y.id).changed() {
+        if ui.add(DragValue::new(&mut km[1]).speed(0.1)).labelled_by(y.id).changed() {
             s.y0_m = km[1] * 1e3;
         }
         let h = ui.label(t("heading (° from north)"));
-        ui.add(DragValue::new(&mut s.heading_deg).range(-360.0..=360.0).speed(1.0)).labelled_by(h.id);
+        ui.add(DragValue::new(&mut s.heading_deg).speed(1.0)).labelled_by(h.id);
         let v = ui.label(t("speed (m/s)"));
-        ui.add(DragValue::new(&mut s.speed_mps).range(0.0..=1e4).speed(1.0)).labelled_by(v.id);
+        ui.add(DragValue::new(&mut s.speed_mps).speed(1.0)).labelled_by(v.id);
         let rate = ui.label(t("revisit rate (Hz)"));
-        ui.add(DragValue::new(&mut s.rate_hz).range(0.01..=100.0).speed(0.01)).labelled_by(rate.id);
+        ui.add(DragValue::new(&mut s.rate_hz).speed(0.01)).labelled_by(rate.id);
         let t = ui.label(t("tracking time (s)"));
-        ui.add(DragValue::new(&mut s.t_max_s).range(1.0..=3600.0).speed(1.0)).labelled_by(t.id);
+        ui.add(DragValue::new(&mut s.t_max_s).speed(1.0)).labelled_by(t.id);
     });
     channel_ui(ui, "Range", "m", &mut s.range);
     channel_ui(ui, "Azimuth", "mrad", &mut s.azimuth);
@@ -83,6 +85,6 @@ pub(super) fn controls_ui(ui: &mut Ui, r: &mut PlanSettings) {
             r.cursor_s = Some(cursor_s);
         }
         let runs = ui.label(t("Monte Carlo runs"));
-        ui.add(DragValue::new(&mut r.runs).range(0..=5000)).labelled_by(runs.id);
+        ui.add(DragValue::new(&mut r.runs)).labelled_by(runs.id);
     });
 }
