@@ -56,4 +56,5 @@ pub static UK: &[(&str, &str)] = &[
     ("Error budget: position", "Бюджет похибок: положення"),
     ("Error budget: velocity", "Бюджет похибок: швидкість"),
     ("error source", "джерело похибки"),
+    ("Rounding: below 1e-7 of the total RMS", "Округлення: менше 1e-7 від сумарного СКВ"),
 ];

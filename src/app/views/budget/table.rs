@@ -22,9 +22,20 @@ const HEADINGS: [&str; 7] = [
     "Total without it: velocity (u/s)",
 ];
 
-/// A value in short form, or a dash where it does not exist.
-fn value_text(v: f64) -> String {
-    if v.is_finite() { style::format_value(v) } else { "—".to_owned() }
+/// Below this fraction of the total RMS a part is rounding, not a number to read: its
+/// variance is under 1e-14 of the total's, where the covariances' sums cancel.
+const ROUNDING_RMS: f64 = 1e-7;
+
+/// A value in short form, "≈ 0" where it is rounding beside `total`, or a dash where it
+/// does not exist.
+fn value_text(v: f64, total: f64) -> String {
+    if !v.is_finite() {
+        "—".to_owned()
+    } else if v != 0.0 && v.abs() < ROUNDING_RMS * total.abs() {
+        "≈ 0".to_owned()
+    } else {
+        style::format_value(v)
+    }
 }
 
 /// A share in %, or a dash where it does not exist (a zero total).
@@ -40,6 +51,8 @@ pub(super) fn table_ui(
     highlight: Option<&str>,
 ) -> Option<String> {
     let mut clicked = None;
+    let total = state.rows_of(kind).find(|r| r.kind == RowKind::Total);
+    let (pos_total, vel_total) = total.map_or((0.0, 0.0), |r| (r.pos_rms, r.vel_rms));
     egui::Grid::new(("budget-table", kind.name())).striped(true).num_columns(HEADINGS.len()).show(ui, |ui| {
         for h in HEADINGS {
             ui.strong(t(h));
@@ -64,14 +77,18 @@ pub(super) fn table_ui(
                 }
             }
             for text in [
-                value_text(row.pos_rms),
+                value_text(row.pos_rms, pos_total),
                 share_text(row.pos_share),
-                value_text(row.vel_rms),
+                value_text(row.vel_rms, vel_total),
                 share_text(row.vel_share),
-                value_text(row.pos_rms_without),
-                value_text(row.vel_rms_without),
+                value_text(row.pos_rms_without, pos_total),
+                value_text(row.vel_rms_without, vel_total),
             ] {
-                ui.label(text);
+                if text == "≈ 0" {
+                    ui.label(text).on_hover_text(t("Rounding: below 1e-7 of the total RMS"));
+                } else {
+                    ui.label(text);
+                }
             }
             ui.end_row();
         }
