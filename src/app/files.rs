@@ -1,10 +1,15 @@
 //! The side panel's Files section (desktop): exports, the window's picture, the scenario
 //! file; and the file work itself, done when the app applies the actions.
 
-use super::SvmeApp;
-use super::i18n::{self, t};
-use super::messages::{Arg, Message};
-use super::views::{Action, Changes};
+use super::i18n::t;
+use super::views::Changes;
+// Only the desktop's file work (not in the browser build).
+#[cfg(not(target_arch = "wasm32"))]
+use super::{
+    SvmeApp, i18n,
+    messages::{Arg, Message},
+    views::Action,
+};
 
 /// The Files section: its buttons ask for actions; the folder and file fields edit the
 /// settings.
