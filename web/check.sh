@@ -6,7 +6,8 @@
 #   no panic in the console, #bench,
 #   the wasm32 build computes the same bits as the native one (#selftest against
 #   `svme-lab digest`), the service worker serves the app with the server stopped,
-#   and (web/phone.mjs) a phone with touch, a 1280×720 desktop and an iframe embed.
+#   (web/phone.mjs) a phone with touch, a 1280×720 desktop and an iframe embed, and
+#   (web/figure.mjs) the side panel's "Download figure" on a 1280×720 desktop.
 # Screenshots and logs go to $SVME_CHECK_OUT (default /tmp/svme-lab-check).
 # SVME_CHECK_DIST=DIR tests an already built folder instead of building.
 # Tools: web/setup.sh.
@@ -220,11 +221,27 @@ if ((node_ok)); then
     fi
     echo "check: phone, desktop and embed checks took $(($(date +%s) - t1)) s"
 
+    # (p) "Download figure" on a 1280×720 desktop: the side panel's "Figure of one plot"
+    # header opened, the button clicked, the download an SVG named svme-velocity.svg with
+    # the plot's axis title (web/figure.mjs; figure-panel.png and the file in $out).
+    t1=$(date +%s)
+    n_before=$((passed + failed))
+    while IFS= read -r line; do
+        case $line in
+        "PASS "*) pass "${line#PASS }" ;;
+        "FAIL "*) fail "${line#FAIL }" ;;
+        esac
+    done < <(timeout 180 node web/figure.mjs "$dist" "$out" 2>"$out/figure-console.log" || echo "FAIL (p) web/figure.mjs stopped ($out/figure-console.log)")
+    if ((passed + failed == n_before)); then
+        fail "(p) web/figure.mjs reported no check ($out/figure-console.log)"
+    fi
+    echo "check: figure download check took $(($(date +%s) - t1)) s"
+
     # (d) again, for the real-time loads above (many more frames than virtual time).
-    if grep -E 'panicked|SVME Lab stopped|pageerror' "$out/bench-console.log" "$out/offline-console.log" "$out/phone-console.log"; then
+    if grep -E 'panicked|SVME Lab stopped|pageerror' "$out/bench-console.log" "$out/offline-console.log" "$out/phone-console.log" "$out/figure-console.log"; then
         fail "(d) real-time console shows a panic or a page error"
     else
-        pass "(d) real-time console (bench, offline, phone, desktop, embed loads): no panic"
+        pass "(d) real-time console (bench, offline, phone, desktop, embed, figure loads): no panic"
     fi
 fi
 
