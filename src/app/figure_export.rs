@@ -37,7 +37,14 @@ fn figure_controls(ui: &mut Ui, out: &mut Changes) {
         let f = &mut out.settings.figure.format;
         ui.radio_value(f, FigureFormat::Svg, "SVG")
             .on_hover_text(t("Vector: sharp at any size, for slides and papers"));
-        ui.radio_value(f, FigureFormat::Png, "PNG").on_hover_text(t("Pixels, at the size below"));
+        let png_here = !cfg!(target_arch = "wasm32");
+        ui.add_enabled_ui(png_here, |ui| {
+            ui.radio_value(f, FigureFormat::Png, "PNG")
+                .on_hover_text(t("Pixels, at the size below"))
+                .on_disabled_hover_text(t(
+                    "The browser saves SVG; PNG figures come from the desktop app or svme-lab figure",
+                ));
+        });
     });
     let fig = &mut out.settings.figure;
     for (range, label, value) in [
@@ -78,6 +85,10 @@ impl SvmeApp {
             Err(FigureProblem::TooLarge) => Message::error(
                 "No figure: a PNG is at most {n} megapixels in the app (use SVG, or the command line's figure)",
                 vec![("n", Arg::Plain((figures::MAX_PNG_PIXELS / 1_000_000).to_string()))],
+            ),
+            Err(FigureProblem::NoPngHere) => Message::error(
+                "The browser saves SVG; PNG figures come from the desktop app or svme-lab figure",
+                vec![],
             ),
             Err(FigureProblem::Failed(e)) => Message::error("Figure failed: {e}", vec![("e", Arg::Plain(e))]),
         };

@@ -33,12 +33,13 @@
 //! # }
 //! ```
 //!
-//! PNG needs the feature `png-figures` (tiny-skia), which `gui` turns on.
+//! PNG needs the feature `png-figures` (tiny-skia), which `gui` turns on, and a native
+//! target (the browser build saves SVG only).
 
 mod clip;
 pub mod errors;
 mod layout;
-#[cfg(feature = "png-figures")]
+#[cfg(all(feature = "png-figures", not(target_arch = "wasm32")))]
 mod png;
 mod scene;
 mod svg;
@@ -311,7 +312,7 @@ impl Figure {
 
     /// A PNG (8-bit RGBA) of the same drawing as [`Figure::to_svg`] (feature `png-figures`,
     /// on with `gui`).
-    #[cfg(feature = "png-figures")]
+    #[cfg(all(feature = "png-figures", not(target_arch = "wasm32")))]
     pub fn to_png(&self, width_px: u32, height_px: u32) -> Result<Vec<u8>, FigureError> {
         if !(1..=MAX_SIZE_PX).contains(&width_px) || !(1..=MAX_SIZE_PX).contains(&height_px) {
             return Err(FigureError::Size { width_px, height_px });

@@ -48,6 +48,8 @@ pub enum FigureProblem {
     NoData,
     /// A PNG larger than [`MAX_PNG_PIXELS`].
     TooLarge,
+    /// PNG in the browser build (it saves SVG only).
+    NoPngHere,
     /// The encoder failed.
     Failed(String),
 }
@@ -89,8 +91,19 @@ pub fn encode(fig: &Figure, how: FigureSettings) -> Result<Vec<u8>, FigureProble
     match how.format {
         FigureFormat::Svg => Ok(fig.to_svg(w, h).into_bytes()),
         FigureFormat::Png if u64::from(w) * u64::from(h) > MAX_PNG_PIXELS => Err(FigureProblem::TooLarge),
-        FigureFormat::Png => fig.to_png(w, h).map_err(|e| FigureProblem::Failed(e.to_string())),
+        FigureFormat::Png => png(fig, w, h),
     }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn png(fig: &Figure, w: u32, h: u32) -> Result<Vec<u8>, FigureProblem> {
+    fig.to_png(w, h).map_err(|e| FigureProblem::Failed(e.to_string()))
+}
+
+/// The browser build has no rasteriser (its size budget): SVG only.
+#[cfg(target_arch = "wasm32")]
+fn png(_fig: &Figure, _w: u32, _h: u32) -> Result<Vec<u8>, FigureProblem> {
+    Err(FigureProblem::NoPngHere)
 }
 
 /// The file name of a plot's figure: `svme-velocity.svg`.

@@ -57,4 +57,8 @@ pub static UK: &[(&str, &str)] = &[
     ("Error budget: velocity", "Бюджет похибок: швидкість"),
     ("error source", "джерело похибки"),
     ("Rounding: below 1e-7 of the total RMS", "Округлення: менше 1e-7 від сумарного СКВ"),
+    (
+        "The browser saves SVG; PNG figures come from the desktop app or svme-lab figure",
+        "Браузер зберігає SVG; рисунки PNG — у настільній версії або через svme-lab figure",
+    ),
 ];
