@@ -331,3 +331,33 @@ fn one_source_stays_the_scenario_of_before_the_lists() {
     let json = h.state().settings.to_json();
     assert!(json.contains("\"svme\":\"sine\"") && !json.contains("\"sources\":"), "{json}");
 }
+
+#[test]
+fn a_part_that_is_rounding_reads_about_zero_not_its_digits() {
+    // The augmented filter estimates a constant offset it models: the offset's part of the
+    // velocity error is rounding (about 1e-16 u/s beside a total of about 0.03 u/s).
+    let mut s = Settings::default().scenario;
+    s.sigma_n = 0.3;
+    s.set_sources(vec![
+        Source::new("alignment", SourceModel::Constant, 60.0, 0.5),
+        Source::new("thermal drift", SourceModel::Linear, 60.0, 1.0),
+    ]);
+    let kind = EstimatorKind::Augmented;
+    let b = budget(&s, &[kind], None).expect("a budget");
+    let total = b.rows.iter().find(|r| r.estimator == kind && r.kind == RowKind::Total).expect("total").vel_rms;
+    let tiny: Vec<f64> = b
+        .rows
+        .iter()
+        .filter(|r| r.estimator == kind && r.vel_rms.is_finite() && r.vel_rms > 0.0 && r.vel_rms < 1e-7 * total)
+        .map(|r| r.vel_rms)
+        .collect();
+    assert!(!tiny.is_empty(), "the scenario has a part that is rounding: {:?}", b.rows);
+    let mut st = budget_settings(s);
+    st.budget.estimators = svme_lab::estimate::EstimatorSet::of(&[kind]);
+    let h = harness(st);
+    assert!(h.query_all_by_label("≈ 0").next().is_some(), "shown as ≈ 0");
+    for v in tiny {
+        let digits = svme_lab::app::style::format_value(v);
+        assert!(h.query_all_by_label(&digits).next().is_none(), "{digits} is not shown");
+    }
+}

@@ -75,7 +75,9 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &ErrorsState, out: &mut Changes)
             PlotKey::Velocity => quantity_plot(ui, &lay, Quantity::Vel),
             PlotKey::Position0 => quantity_plot(ui, &lay, Quantity::Pos0),
             PlotKey::Cross => quantity_plot(ui, &lay, Quantity::Cross),
-            PlotKey::Nees => nees_plot(ui, &lay),
+            // No Monte Carlo, no NEES: the note below says how to get one, no empty axes.
+            PlotKey::Nees if !state.series.mc.is_empty() => nees_plot(ui, &lay),
+            PlotKey::Nees => {}
             _ => quantity_plot(ui, &lay, Quantity::PosN),
         }
     } else {
@@ -116,7 +118,9 @@ fn all_plots(ui: &mut Ui, lay: &Layout<'_>, two: bool) {
             quantity_plot(ui, lay, q);
         }
     }
-    nees_plot(ui, lay);
+    if !lay.state.series.mc.is_empty() {
+        nees_plot(ui, lay);
+    }
 }
 
 /// Which components are drawn, and the normalised units.
