@@ -87,7 +87,11 @@ fn owned_number_ui(
     let id = ui.scope_id().with(("param", range.field));
     // A phone's drawer puts the name above its slider: every slider then starts at the
     // same x, whatever the name's length in either language.
-    let above = stacked(ui.ctx()).then(|| ui.label(label));
+    let above = stacked(ui.ctx()).then(|| {
+        // Room above the name: it belongs to the slider under it, not to the row above.
+        ui.add_space(12.0);
+        ui.label(label)
+    });
     ui.horizontal(|ui| {
         let field_w = 78.0;
         // One label names both the slider and the typed field (for AccessKit too).
