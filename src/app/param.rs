@@ -89,7 +89,7 @@ fn owned_number_ui(
     // same x, whatever the name's length in either language.
     let above = stacked(ui.ctx()).then(|| {
         // Room above the name: it belongs to the slider under it, not to the row above.
-        ui.add_space(12.0);
+        ui.add_space(6.0);
         ui.label(label)
     });
     ui.horizontal(|ui| {
