@@ -240,6 +240,36 @@ try {
         fail(`(k) a second tap did not close the drawer (${(100 * back).toFixed(0)} % changed; phone-closed.png)`);
       }
       await writeFile(join(out, "phone-closed.png"), shot3);
+
+      // (q) One finger pans the plot, (r) two fingers spread zoom it. The phone layout
+      // gives the plot most of the screen: (220, 520) CSS px is inside it. Compared after
+      // the fingers are lifted (no readout then), within the plot's part of the screen.
+      const cdp2 = await ctx.newCDPSession(page);
+      const inPlot = (a, b) => changedShare(a, b, 40 * scale, 300 * scale, img.w - 10 * scale, 730 * scale);
+      const touches = async (from, to) => {
+        const pts = (f) => from.map((p, i) => ({ x: p[0] + (to[i][0] - p[0]) * f, y: p[1] + (to[i][1] - p[1]) * f, id: i + 1 }));
+        await cdp2.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: pts(0) });
+        for (let i = 1; i <= 6; i++) {
+          await page.waitForTimeout(60);
+          await cdp2.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: pts(i / 6) });
+        }
+        await page.waitForTimeout(60);
+        await cdp2.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+      };
+      step = "(q) pan";
+      let t1 = Date.now();
+      const p0 = decode(shot3);
+      await touches([[220, 520]], [[140, 560]]);
+      const p1 = decode(await settle(page));
+      const panned = inPlot(p0, p1);
+      (panned > 0.02 ? pass : fail)(`(q) a one-finger drag on the plot pans it: ${(100 * panned).toFixed(1)} % of the plot changed (want > 2 %; ${secs(t1)})`);
+      step = "(r) pinch";
+      t1 = Date.now();
+      await touches([[190, 520], [250, 520]], [[90, 520], [350, 520]]);
+      const shot4 = await settle(page);
+      await writeFile(join(out, "phone-pinched.png"), shot4);
+      const zoomed = inPlot(p1, decode(shot4));
+      (zoomed > 0.02 ? pass : fail)(`(r) a two-finger spread on the plot zooms it: ${(100 * zoomed).toFixed(1)} % of the plot changed (want > 2 %; phone-pinched.png; ${secs(t1)})`);
     } catch (e) {
       fail(`${step}: ${e.message.split("\n")[0]}`);
     }
