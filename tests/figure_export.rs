@@ -279,3 +279,25 @@ fn save_figure_writes_the_file_into_the_export_folder() {
     assert!(h.query_by_label_contains("svme-velocity.svg").is_some(), "the status bar says where");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_sweep_of_tn_over_several_sources_says_which_source_it_moves() {
+    use svme_lab::model::source::{Source, SourceModel};
+    let mut st = Settings { view: View::Sweep, mc_runs: 0, ..Settings::default() };
+    st.scenario.set_sources(vec![
+        Source::new("alignment", SourceModel::Sine, 60.0, 1.0),
+        Source::new("drift", SourceModel::Linear, 60.0, 0.5),
+    ]);
+    st.sweep.study.x.n = 6;
+    st.sweep.study.y.n = 5;
+    let mut h = harness(st);
+    settle(&mut h);
+    let fig = figures::figure_of(PlotKey::Sweep, &sources(h.state()), None).expect("a figure");
+    assert!(fig.x_label.contains("of source 1 “alignment”"), "{}", fig.x_label);
+    assert!(!fig.y_label.contains("source"), "the rate is the scenario's: {}", fig.y_label);
+    // What the axis moves: the first source's Tn, the second's stays.
+    let r = h.state().sweep.result().expect("a sweep");
+    let s = r.spec.scenario_at(r.xs[2], r.ys[0]);
+    assert_eq!(s.sources()[0].tn_s, r.xs[2]);
+    assert_eq!(s.sources()[1].tn_s, 60.0);
+}

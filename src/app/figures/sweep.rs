@@ -31,7 +31,7 @@ pub(super) fn map(src: &Sources<'_>) -> Option<Figure> {
         "{metric} of the {estimator} estimator at the end of tracking",
         &[("metric", &t(metric.label())), ("estimator", &t(style::short(r.spec.estimator)))],
     );
-    let mut fig = Figure::new(title, axis_title(&xa), axis_title(&ya))
+    let mut fig = Figure::new(title, axis_title(&xa, &r.spec.base), axis_title(&ya, &r.spec.base))
         .with_log_axes(xa.scale == AxisScale::Log, ya.scale == AxisScale::Log);
     let edges = |c: &[f64], step: f64, axis: &crate::analysis::sweep::SweepAxis| -> Vec<f64> {
         let first = c.first().copied().unwrap_or(0.0) - step / 2.0;

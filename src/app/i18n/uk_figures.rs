@@ -61,4 +61,5 @@ pub static UK: &[(&str, &str)] = &[
         "The browser saves SVG; PNG figures come from the desktop app or svme-lab figure",
         "Браузер зберігає SVG; рисунки PNG — у настільній версії або через svme-lab figure",
     ),
+    ("{label} of source 1 “{name}”", "{label} джерела 1 «{name}»"),
 ];

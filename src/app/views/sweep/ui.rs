@@ -7,7 +7,7 @@ use egui_plot::{Heatmap, Line, MarkerShape, Plot, PlotPoint, PlotPoints, Points}
 use super::colour::{CONTOUR_STYLES, colour_bar, contour_legend_ui, contour_name, viridis};
 use super::controls::{controls_ui, sweep_error_text, unit_of};
 use super::state::{Grid, SweepState};
-use crate::analysis::sweep::{AxisScale, SweepAxis, SweepResult};
+use crate::analysis::sweep::{AxisScale, SweepAxis, SweepParam, SweepResult};
 use crate::app::i18n::{fill, t};
 use crate::app::messages::{Arg, Message};
 use crate::app::settings::PlotKey;
@@ -98,13 +98,17 @@ fn status_ui(ui: &mut Ui, state: &SweepState, out: &mut Changes) {
     });
 }
 
-/// An axis title, saying when it is logarithmic.
-pub(crate) fn axis_title(a: &SweepAxis) -> String {
-    if a.scale == AxisScale::Log {
-        fill("{label} — log scale", &[("label", &t(a.param.label()))])
-    } else {
-        t(a.param.label()).to_owned()
-    }
+/// An axis title, saying when it is logarithmic, and which source a `Tn` or `σ_am` axis
+/// moves when the scenario has several (the first: the scenario's own fields).
+pub(crate) fn axis_title(a: &SweepAxis, s: &crate::model::Scenario) -> String {
+    let label = t(a.param.label()).to_owned();
+    let label = match a.param {
+        SweepParam::Tn | SweepParam::SigmaAm if s.n_sources() > 1 => {
+            fill("{label} of source 1 “{name}”", &[("label", &label), ("name", &s.first_source().name)])
+        }
+        _ => label,
+    };
+    if a.scale == AxisScale::Log { fill("{label} — log scale", &[("label", &label)]) } else { label }
 }
 
 /// The map: heatmap, contour lines, the current scenario's ring; returns the grid point
@@ -138,8 +142,8 @@ fn map_plot(
     let plot = Plot::new("sweep-map")
         .width(size[0])
         .height(size[1])
-        .x_axis_label(axis_title(&x_axis))
-        .y_axis_label(axis_title(&y_axis))
+        .x_axis_label(axis_title(&x_axis, &r.spec.base))
+        .y_axis_label(axis_title(&y_axis, &r.spec.base))
         .x_axis_formatter(axis_format(x_axis))
         .y_axis_formatter(axis_format(y_axis))
         .label_formatter(hover)
