@@ -194,8 +194,10 @@ fn an_embed_shows_only_its_plot() {
         .with_context_setup(svme_lab::app::fonts::install)
         .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), app);
     h.run_steps(3);
-    assert!(drawn_frame(&mut h, PlotKey::Velocity).is_some(), "the plot of the link");
+    let frame = drawn_frame(&mut h, PlotKey::Velocity).expect("the plot of the link");
     assert!(drawn_frame(&mut h, PlotKey::Position).is_none(), "and no other");
+    // The legend's rows stay compact (no finger-sized rows): the plot keeps most of the frame.
+    assert!(frame.height() >= 0.45 * 400.0, "the plot {frame:?} has most of the 640×400 embed");
     for absent in ["Tn (s)", "⟲ Reset view", "Guided tour", "Position now", "Normalised (Fig. 3)"] {
         assert!(h.query_by_label(absent).is_none(), "no {absent} in an embed");
     }

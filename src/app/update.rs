@@ -16,7 +16,9 @@ impl SvmeApp {
         self.apply_theme(ctx);
         self.keys(ctx);
         self.layout = Layout::of(ctx.content_rect().size(), self.mode);
-        touch_targets(ctx, self.layout.drawer && self.mode != Mode::Presentation);
+        // Finger-sized widgets where a phone shows the controls; an embed (a plot and its
+        // legend) keeps its rows compact: its room is the plot's.
+        touch_targets(ctx, self.layout.drawer && self.mode == Mode::Normal);
         self.poll_monte_carlo(ctx);
         self.drain_inbox();
         let now_s = ctx.input(|i| i.time);
