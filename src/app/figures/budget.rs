@@ -36,7 +36,7 @@ pub(super) fn chart(src: &Sources<'_>, velocity: bool) -> Option<Figure> {
                 vec![top - height, top],
                 vec![rgb(style::colour(*kind))],
             );
-            fig.series.push(Series { in_legend: true, ..bar });
+            fig.series.push(bar.shown_in_legend());
         }
     }
     fig.y_ticks = Some(

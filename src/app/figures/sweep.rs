@@ -70,7 +70,7 @@ pub(super) fn map(src: &Sources<'_>) -> Option<Figure> {
         let value = if grid.log { 10f64.powf(c) } else { c };
         let name = format!("{} {unit}", style::format_value(value)).trim_end().to_owned();
         let swatch = Series::cells(name, Vec::new(), Vec::new(), vec![rgb(viridis(f))]);
-        fig.series.push(Series { in_legend: true, ..swatch });
+        fig.series.push(swatch.shown_in_legend());
     }
     Some(fig)
 }
