@@ -483,7 +483,8 @@ pub fn budget(args: &BudgetArgs, out: &mut dyn Write) -> Result<(), UsageError> 
 /// Runs the Monte Carlo and writes its CSV.
 pub fn mc(args: &McArgs, out: &mut dyn Write) -> Result<(), UsageError> {
     let study = args.scenario.study()?;
-    let s = args.scenario.flags().resolve(study.as_ref()).map_err(UsageError)?.scenario;
+    // The Monte Carlo streams its tracks: no sample cap (its outputs and run × samples are capped).
+    let s = args.scenario.flags().resolve_with(study.as_ref(), SizeCheck::Streamed).map_err(UsageError)?.scenario;
     let mut job = run::mc_job(&s, &args.estimator, args.runs, args.every, study.as_ref()).map_err(UsageError)?;
     let mut bar = Progress::new(job.runs(), "runs");
     job.run_all(!args.serial, |done| bar.show(done));

@@ -92,7 +92,11 @@ fn bad_arguments_give_one_line_exit_2_and_no_stdout() {
         (&["curves", "--method", "magic"], "--method"),
         (&["curves", "--points", "0"], "--points"),
         (&["curves", "--shape", "gauss-markov"], "--method"),
-        (&["mc", "--rate", "1000", "--tn", "36000"], "--t-max"),
+        (&["mc", "--rate", "1000", "--tn", "36000"], "--every"),
+        (
+            &["sweep", "--x", "noise:0.1..1:lin:2", "--y", "sigma-am:0.5..1:lin:2", "--rate", "1000", "--tn", "36000"],
+            "--t-max",
+        ),
         (&["mc", "--estimator", "oracle"], "--estimator"),
         (&["mc", "--runs", "0"], "--runs"),
         (&["mc", "--runs", "1000000", "--rate", "1000", "--tn", "600"], "--runs"),

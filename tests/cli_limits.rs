@@ -119,8 +119,22 @@ fn curves_stream_past_the_old_two_million_sample_cap() {
     let t = column(&out, "t");
     assert_eq!(t.len(), 6, "{out}");
     assert_eq!(t.last().map(String::as_str), Some("2100"));
+    // The Monte Carlo streams its tracks too: only its output rows are capped.
+    let (code, out, err) =
+        run(&["mc", "--rate", "1000", "--tn", "2100", "--every", "500000", "--runs", "3", "--noise", "1"]);
+    assert_eq!(code, 0, "{err}");
+    let t = column(&out, "t");
+    assert_eq!(t.len(), 6, "{out}");
+    assert_eq!(t.last().map(String::as_str), Some("2100"));
+    let (code, _, err) = run(&["mc", "--rate", "1000", "--tn", "3600", "--runs", "2"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("--every = 1") && err.contains("2,000,000") && err.contains("--every 2 or more fits"),
+        "{err}"
+    );
     // A command that holds the track in memory says what would fit.
-    let (code, _, err) = run(&["mc", "--rate", "1000", "--tn", "3600"]);
+    let (code, _, err) =
+        run(&["sweep", "--x", "noise:0.1..1:lin:2", "--y", "sigma-am:0.5..1:lin:2", "--rate", "1000", "--tn", "3600"]);
     assert_eq!(code, 2);
     assert!(err.contains("--t-max") && err.contains("≤ 2000 s") && err.contains("curves"), "{err}");
     let (code, _, err) = run(&["mc", "--runs", "1000000", "--rate", "1000", "--tn", "600"]);

@@ -245,3 +245,94 @@ fn work_too_large_is_refused_with_the_field_named() {
     let err = McJob::new(&s, EstimatorKind::Recursive, 0, 1).expect_err("zero runs");
     assert_eq!(err.field, "runs");
 }
+
+/// Scenarios of every path through the Monte Carlo, each longer than one block of a
+/// streamed design (4096 events): the plain-filter kernel, a Gauss–Markov SVME with
+/// calibrations, several sources (one unmodelled), a random-phase sine.
+fn long_scenarios() -> Vec<Scenario> {
+    use svme_lab::model::{Source, SourceModel};
+    let sine = Scenario { rate_hz: 80.0, sigma_n: 0.3, seed: 3, ..Scenario::default() };
+    let mut gm = Scenario { svme: SvmeModel::GaussMarkov, rate_hz: 80.0, sigma_n: 0.5, seed: 4, ..Scenario::default() };
+    gm.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.2 });
+    gm.estimators.q = 1e-3;
+    let source =
+        |name: &str, model, tn_s, sigma_am, modelled| Source { name: name.into(), model, tn_s, sigma_am, modelled };
+    let mut multi = sine.clone();
+    multi.extra_sources = vec![
+        source("drift", SourceModel::GaussMarkov, 20.0, 0.5, true),
+        source("tilt", SourceModel::Linear, 60.0, 2.0, false),
+    ];
+    multi.estimators.calibration = Some(Calibration { rate_hz: 1.0, sigma: 0.2 });
+    let mut phase = sine.clone();
+    phase.extra_sources = vec![source("phase", SourceModel::SinePhase, 30.0, 1.0, true)];
+    vec![sine, gm, multi, phase]
+}
+
+#[test]
+fn a_streamed_design_gives_the_same_bits_as_a_held_one() {
+    // A long track's gains are computed again block by block for every chunk of runs
+    // (bounded memory); a short one's are held. Every output must add the same runs in
+    // the same order either way: the same bits, on every path, across chunks and lanes.
+    for s in long_scenarios() {
+        assert!(s.n_samples() > 4096);
+        for kind in EstimatorKind::ALL {
+            let runs = if kind == EstimatorKind::Kalman { 70 } else { 9 };
+            let mut held = McJob::with_hold(&s, kind, runs, 7, usize::MAX).expect("valid");
+            held.run_all(false, |_| true);
+            let mut streamed = McJob::with_hold(&s, kind, runs, 7, 0).expect("valid");
+            streamed.run_all(true, |_| true);
+            assert_eq!(held.result().points, streamed.result().points, "{kind:?}, {} sources", s.sources().len());
+        }
+    }
+}
+
+#[test]
+fn the_monte_carlo_equals_a_direct_loop_over_simulated_tracks() {
+    // Independently of the kernels: simulate each track whole, run the estimator on it
+    // (`FilterDesign::run`, `fixed_sample::run`) and take the statistics by plain sums.
+    use svme_lab::estimate::filter::FilterDesign;
+    use svme_lab::estimate::fixed_sample;
+    use svme_lab::model::track::simulate;
+    let runs = 12;
+    for s in long_scenarios() {
+        for kind in EstimatorKind::ALL {
+            let mut job = McJob::with_hold(&s, kind, runs, 500, 0).expect("valid");
+            job.run_all(false, |_| true);
+            let mc = job.result();
+            let design = FilterDesign::new(&s, kind);
+            let mut sums = vec![[0.0f64; 4]; mc.points.len()];
+            for r in 0..runs as u64 {
+                let tr = simulate(&s, r);
+                let est = match &design {
+                    Some(d) => d.run(&tr.z, &tr.z_cal),
+                    None => fixed_sample::run(&tr.t_s, &tr.z),
+                };
+                for (slot, p) in mc.points.iter().enumerate() {
+                    let k = (p.t_s * s.rate_hz).round() as usize;
+                    let [u, v] = est[k - 1];
+                    let (eu, ev) = (u - tr.truth[k], v - s.u_dot);
+                    sums[slot][0] += eu;
+                    sums[slot][1] += eu * eu;
+                    sums[slot][2] += ev;
+                    sums[slot][3] += ev * ev;
+                }
+            }
+            let m = runs as f64;
+            for (p, sm) in mc.points.iter().zip(&sums) {
+                // The plain kernel filters the errors, the direct loop the estimates (U0 =
+                // 10⁴ u): their rounding differs by ~1e-16 of 10⁴ per step.
+                let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-9 * scale.max(1e-300);
+                assert!(
+                    close(p.mean_pos, sm[0] / m, p.rms_pos),
+                    "{kind:?} t = {}: {} vs {}",
+                    p.t_s,
+                    p.mean_pos,
+                    sm[0] / m
+                );
+                assert!(close(p.rms_pos, (sm[1] / m).sqrt(), p.rms_pos), "{kind:?} t = {}", p.t_s);
+                assert!(close(p.mean_vel, sm[2] / m, p.rms_vel), "{kind:?} t = {}", p.t_s);
+                assert!(close(p.rms_vel, (sm[3] / m).sqrt(), p.rms_vel), "{kind:?} t = {}", p.t_s);
+            }
+        }
+    }
+}

@@ -13,6 +13,7 @@ use pyo3::types::{PyDict, PyList};
 use svme_lab::analysis::sweep::SweepJob;
 use svme_lab::analysis::table::Table;
 use svme_lab::model::SvmeModel;
+use svme_lab::model::scenario::SizeCheck;
 use svme_lab::study::Study;
 use svme_lab::study::flags::{PlanFlags, ScenarioFlags, parse_source};
 use svme_lab::study::run::{self, SweepFlags};
@@ -169,7 +170,8 @@ fn mc<'py>(
     let runs = whole::<usize>(&opts, "runs", "--runs", COUNT)?;
     let every = whole::<usize>(&opts, "every", "--every", COUNT)?.unwrap_or(1);
     let st = study(study_path, study_json)?;
-    let s = scenario_flags(&flags)?.resolve(st.as_ref()).map_err(value_error)?.scenario;
+    // The Monte Carlo streams its tracks: no sample cap (as `svme-lab mc`).
+    let s = scenario_flags(&flags)?.resolve_with(st.as_ref(), SizeCheck::Streamed).map_err(value_error)?.scenario;
     let mut job = run::mc_job(&s, &estimator, runs, every, st.as_ref()).map_err(value_error)?;
     while !job.is_done() {
         // One parallel batch per slice, then a chance for Ctrl+C.

@@ -11,11 +11,12 @@ use std::sync::Arc;
 use super::exact::{CurvePoint, CurveStream};
 use super::stats::chi2_quantile;
 use crate::estimate::EstimatorKind;
-use crate::estimate::filter::{FilterDesign, Sym2};
-use crate::estimate::fixed_sample;
+use crate::estimate::filter::{CovarianceForm, DesignSteps, Event, FilterDesign, Sym2};
+use crate::estimate::fixed_sample::Gram;
+use crate::estimate::multi::{MultiDesign, MultiSteps};
 use crate::model::random::{NormalStream, fill_normals};
-use crate::model::scenario::MAX_RUN_SAMPLES;
-use crate::model::track::simulate;
+use crate::model::scenario::{MAX_RUN_SAMPLES, SizeCheck};
+use crate::model::track::{Measurement, TrackStream};
 use crate::model::{Scenario, ScenarioError, SvmeModel};
 
 /// Runs per chunk: the unit of work between threads and between UI frames.
@@ -92,23 +93,70 @@ impl Sums {
     }
 }
 
+/// Largest number of output times (their sums are held until the last run).
+pub const MAX_OUTPUTS: usize = 2_000_000;
+
+/// Number of output times of a track of `n` samples reporting every `every`-th (from
+/// sample 1) and the last.
+pub fn output_count(n: usize, every: usize) -> usize {
+    if n < 2 || every == 0 {
+        return 0;
+    }
+    (n - 2) / every + 1 + usize::from((n - 2) % every != 0)
+}
+
 /// What every run of one Monte Carlo shares: the scenario, gains, output times, exact curves.
 #[derive(Debug)]
 struct Prepared {
     s: Scenario,
     kind: EstimatorKind,
-    design: Option<FilterDesign>,
+    /// Number of main samples.
+    n: usize,
+    /// Every `every`-th sample is reported (and the last).
+    every: usize,
     /// Sample indices (≥ 1) reported.
     out_samples: Vec<usize>,
-    /// Output slot of each sample (`u32::MAX` where not reported).
-    slot: Vec<u32>,
     /// `P⁻¹` of the estimator's reported covariance at each output, as (i11, i12, i22).
     p_inv: Vec<[f64; 3]>,
     /// The exact curves at the output samples only (streamed: a long track with a sparse
     /// output holds only what is written).
     exact: Vec<CurvePoint>,
-    /// The plain-filter kernel's per-sample table, when that kernel applies.
-    plain: Option<Vec<PlainStep>>,
+    /// True when the plain-filter kernel applies.
+    plain_kernel: bool,
+    /// Size of a recursive filter's state `[U, U̇, β…]`.
+    state_dim: usize,
+    /// The gains, held when the track is short enough ([`HOLD_EVENTS`]); a longer track's
+    /// design is streamed again for every chunk of runs, block by block.
+    held: Held,
+}
+
+/// Events of a design held in memory at most (~31 MB of [`crate::estimate::filter::Event`]s);
+/// a longer track's gains are computed again for every chunk of [`CHUNK_RUNS`] runs, in
+/// blocks of [`BLOCK_EVENTS`], so that memory is bounded by the output, not the track.
+/// Both give the same bits (tested): each output's sums add the same runs in the same order.
+pub const HOLD_EVENTS: usize = 1 << 18;
+
+/// Events per block of a streamed design (a multiple of the kernel's noise block).
+const BLOCK_EVENTS: usize = 4096;
+
+/// A design held for every chunk of runs.
+#[derive(Debug)]
+enum Held {
+    /// Not held: the fixed sample (no gains), or a track longer than [`HOLD_EVENTS`].
+    Nothing,
+    /// The plain-filter kernel's per-sample table.
+    Plain(Vec<PlainStep>),
+    /// A single-source design.
+    Single(Vec<Event>),
+    /// A multi-source design.
+    Multi(Arc<MultiDesign>),
+}
+
+/// One block of a design's events.
+enum Block<'a> {
+    Plain(&'a [PlainStep]),
+    Single(&'a [Event]),
+    Multi(&'a MultiDesign),
 }
 
 /// What the plain-filter kernel needs per sample, packed (the full [`crate::estimate::filter::Event`]
@@ -150,7 +198,21 @@ impl McJob {
     /// Prepares a Monte Carlo of `runs` runs of `kind`, reporting every `every`-th sample
     /// (and the last). Checks the scenario and the size of the work.
     pub fn new(s: &Scenario, kind: EstimatorKind, runs: usize, every: usize) -> Result<Self, ScenarioError> {
-        s.validate()?;
+        Self::with_hold(s, kind, runs, every, HOLD_EVENTS)
+    }
+
+    /// [`McJob::new`] holding the design only when the track has at most `hold_events`
+    /// events (the tests stream short tracks too, to check both give the same bits).
+    #[doc(hidden)]
+    pub fn with_hold(
+        s: &Scenario,
+        kind: EstimatorKind,
+        runs: usize,
+        every: usize,
+        hold_events: usize,
+    ) -> Result<Self, ScenarioError> {
+        // Tracks are streamed: no sample cap, only the outputs' sums are held.
+        s.validate_with(SizeCheck::Streamed)?;
         if runs == 0 || runs > MAX_RUNS {
             return Err(ScenarioError {
                 field: "runs",
@@ -162,7 +224,14 @@ impl McJob {
             return Err(ScenarioError { field: "every", value: "0".into(), range: "must be a whole number ≥ 1" });
         }
         let n = s.n_samples();
-        let events = n + s.calibration_times().len();
+        if output_count(n, every) > MAX_OUTPUTS {
+            return Err(ScenarioError {
+                field: "every",
+                value: every.to_string(),
+                range: "the rows written (samples ÷ every) must stay at most 2,000,000",
+            });
+        }
+        let events = n + s.calibration_count();
         if runs as f64 * events as f64 > MAX_RUN_SAMPLES {
             return Err(ScenarioError {
                 field: "runs",
@@ -170,36 +239,43 @@ impl McJob {
                 range: "runs × samples must stay below 2e10 (reduce the runs, the rate or the tracking time)",
             });
         }
-        let design = FilterDesign::new(s, kind);
-        let mut slot = vec![u32::MAX; n];
-        let mut out_samples = Vec::new();
-        for (k, slot_k) in slot.iter_mut().enumerate().skip(1) {
-            if (k - 1) % every == 0 || k == n - 1 {
-                *slot_k = out_samples.len() as u32;
-                out_samples.push(k);
-            }
-        }
+        let out_samples: Vec<usize> = (1..n).filter(|&k| (k - 1) % every == 0 || k == n - 1).collect();
         // Point j of the stream is sample j + 1.
         let exact: Vec<CurvePoint> = CurveStream::new(s, kind)
             .enumerate()
-            .filter(|(j, _)| slot.get(j + 1).is_some_and(|&sl| sl != u32::MAX))
+            .filter(|(j, _)| {
+                let k = j + 1;
+                (k - 1) % every == 0 || k == n - 1
+            })
             .map(|(_, p)| p.point)
             .collect();
         let p_inv = exact.iter().map(|p| inverse(&p.reported_psin, &p.total_psin())).collect();
-        let kernel = s.is_single_source()
+        let plain_kernel = s.is_single_source()
             && s.svme != SvmeModel::GaussMarkov
             && s.estimators.calibration.is_none()
             && matches!(kind, EstimatorKind::Recursive | EstimatorKind::MemoryLimited | EstimatorKind::Kalman);
-        let plain = design.as_ref().filter(|_| kernel).map(|d| {
-            d.events
-                .iter()
-                .filter_map(|ev| {
-                    let k = ev.sample?;
-                    Some(PlainStep { shape: ev.h[2], k1: ev.gain[0], k2: ev.gain[1], slot: slot[k] })
-                })
-                .collect()
-        });
-        let prep = Prepared { s: s.clone(), kind, design, out_samples, slot, p_inv, exact, plain };
+        let state_dim =
+            if s.is_single_source() { 3 } else { MultiSteps::new(s, kind, 1.0).map_or(2, |m| m.start.m + 2) };
+        let mut prep = Prepared {
+            s: s.clone(),
+            kind,
+            n,
+            every,
+            out_samples,
+            p_inv,
+            exact,
+            plain_kernel,
+            state_dim,
+            held: Held::Nothing,
+        };
+        if events <= hold_events {
+            prep.held = match FilterDesign::new(s, kind) {
+                None => Held::Nothing,
+                Some(FilterDesign { multi: Some(m), .. }) => Held::Multi(m),
+                Some(d) if plain_kernel => Held::Plain(d.events.iter().filter_map(|ev| prep.plain_step(ev)).collect()),
+                Some(d) => Held::Single(d.events),
+            };
+        }
         let n_out = prep.out_samples.len();
         Ok(Self { prep: Arc::new(prep), runs, next_chunk: 0, total: Sums::new(n_out) })
     }
@@ -335,27 +411,103 @@ pub fn monte_carlo(s: &Scenario, kind: EstimatorKind, runs: usize, every: usize)
     Ok(job.result())
 }
 
+impl Prepared {
+    /// Output slot of main sample `k`, `u32::MAX` where it is not reported.
+    fn slot_of(&self, k: usize) -> u32 {
+        if k == 0 || k >= self.n {
+            u32::MAX
+        } else if (k - 1) % self.every == 0 {
+            ((k - 1) / self.every) as u32
+        } else if k == self.n - 1 {
+            (self.out_samples.len() - 1) as u32
+        } else {
+            u32::MAX
+        }
+    }
+
+    /// The plain kernel's entry of a main-sample event.
+    fn plain_step(&self, ev: &Event) -> Option<PlainStep> {
+        let k = ev.sample?;
+        Some(PlainStep { shape: ev.h[2], k1: ev.gain[0], k2: ev.gain[1], slot: self.slot_of(k) })
+    }
+
+    /// Calls `f` with the design's events block by block, in time order: once with the
+    /// whole design when it is held, else computed afresh in blocks of [`BLOCK_EVENTS`].
+    /// Nothing is called for the fixed sample (it has no gains).
+    fn for_each_block(&self, mut f: impl FnMut(Block<'_>)) {
+        match &self.held {
+            Held::Plain(steps) => return f(Block::Plain(steps)),
+            Held::Single(events) => return f(Block::Single(events)),
+            Held::Multi(m) => return f(Block::Multi(m)),
+            Held::Nothing => {}
+        }
+        let s = &self.s;
+        if !s.is_single_source() {
+            let Some(mut steps) = MultiSteps::new(s, self.kind, 1.0) else { return };
+            loop {
+                let block = MultiDesign::take(&mut steps, BLOCK_EVENTS);
+                if block.is_empty() {
+                    return;
+                }
+                f(Block::Multi(&block));
+            }
+        }
+        let Some(mut steps) = DesignSteps::new(s, self.kind, CovarianceForm::SquareRoot, 1.0) else { return };
+        let mut events: Vec<Event> = Vec::with_capacity(BLOCK_EVENTS);
+        let mut plain: Vec<PlainStep> = Vec::new();
+        loop {
+            events.clear();
+            events.extend(steps.by_ref().take(BLOCK_EVENTS));
+            if events.is_empty() {
+                return;
+            }
+            if self.plain_kernel {
+                plain.clear();
+                plain.extend(events.iter().filter_map(|ev| self.plain_step(ev)));
+                f(Block::Plain(&plain));
+            } else {
+                f(Block::Single(&events));
+            }
+        }
+    }
+}
+
 fn run_chunk(prep: &Prepared, chunk: usize, runs: usize) -> Sums {
     let first = chunk * CHUNK_RUNS;
     let last = (first + CHUNK_RUNS).min(runs);
     let mut sums = Sums::new(prep.out_samples.len());
-    match (&prep.design, &prep.plain) {
-        (Some(design), Some(steps)) => {
-            let mut r = first;
-            while r + LANES <= last {
-                plain_filter_block::<LANES>(prep, design.dt_s, steps, r as u64, &mut sums);
-                r += LANES;
-            }
-            for run in r..last {
-                plain_filter_block::<1>(prep, design.dt_s, steps, run as u64, &mut sums);
-            }
+    if prep.kind == EstimatorKind::FixedSample {
+        for r in first..last {
+            fixed_sample_run(prep, r as u64, &mut sums);
         }
-        _ => {
-            for r in first..last {
-                generic_run(prep, r as u64, &mut sums);
-            }
-        }
+        return sums;
     }
+    if prep.plain_kernel {
+        // Groups of LANES runs side by side, then the rest one by one, each group's state
+        // kept from block to block.
+        let dt = prep.s.dt_s();
+        let wide = (last - first) / LANES;
+        let mut groups: Vec<PlainLanes<LANES>> =
+            (0..wide).map(|g| PlainLanes::start(prep, (first + g * LANES) as u64, &mut sums)).collect();
+        let mut singles: Vec<PlainLanes<1>> =
+            (first + wide * LANES..last).map(|r| PlainLanes::start(prep, r as u64, &mut sums)).collect();
+        prep.for_each_block(|block| {
+            let Block::Plain(steps) = block else { return };
+            for g in &mut groups {
+                g.advance(prep, dt, steps, &mut sums);
+            }
+            for g in &mut singles {
+                g.advance(prep, dt, steps, &mut sums);
+            }
+        });
+        return sums;
+    }
+    let mut states: Vec<FilterRun<'_>> = (first..last).map(|r| FilterRun::start(prep, r as u64, &mut sums)).collect();
+    prep.for_each_block(|block| {
+        for st in &mut states {
+            st.advance(prep, &block, &mut sums);
+        }
+    });
     sums
 }
 
@@ -368,18 +520,117 @@ fn accumulate(sums: &mut [f64; 5], eu: f64, ev: f64) {
     sums[4] += eu * ev;
 }
 
-/// Any estimator: simulate the track, run the estimator on it.
-fn generic_run(prep: &Prepared, run: u64, sums: &mut Sums) {
-    let s = &prep.s;
-    let tr = simulate(s, run);
-    let est = match &prep.design {
-        Some(d) => d.run(&tr.z, &tr.z_cal),
-        None => fixed_sample::run(&tr.t_s, &tr.z),
-    };
-    for (slot, &k) in prep.out_samples.iter().enumerate() {
-        let Some(&[u, v]) = est.get(k - 1) else { continue };
-        let Some(acc) = sums.data.get_mut(slot) else { continue };
-        accumulate(acc, u - tr.truth[k], v - s.u_dot);
+/// Adds one run's errors at main sample `k` to its output's sums (when `k` is reported).
+fn record_one(prep: &Prepared, sums: &mut Sums, k: usize, u: f64, v: f64, truth: f64) {
+    if let Some(acc) = sums.data.get_mut(prep.slot_of(k) as usize) {
+        accumulate(acc, u - truth, v - prep.s.u_dot);
+    }
+}
+
+/// The fixed sample on one run, by running sums (the same arithmetic as
+/// [`crate::estimate::fixed_sample::run`]), the track streamed.
+fn fixed_sample_run(prep: &Prepared, run: u64, sums: &mut Sums) {
+    let mut gram = Gram::default();
+    let mut rhs = [0.0; 2];
+    for m in TrackStream::new(&prep.s, run) {
+        let Measurement::Sample { k, t_s: t, truth, z: zi, .. } = m else { continue };
+        gram.add(t);
+        rhs[0] += zi;
+        rhs[1] += t * zi;
+        if k >= 1 {
+            let Some([a, b]) = gram.inverse_rows() else { continue };
+            let theta = [a[0] * rhs[0] + a[1] * rhs[1], b[0] * rhs[0] + b[1] * rhs[1]];
+            record_one(prep, sums, k, theta[0] + theta[1] * t, theta[1], truth);
+        }
+    }
+}
+
+/// One run of a recursive filter (any model, any sources) with its track streamed: the
+/// same arithmetic as [`FilterDesign::run`], carried from one block of events to the next.
+struct FilterRun<'a> {
+    track: TrackStream<'a>,
+    /// The state `[U, U̇, β…]`.
+    x: Vec<f64>,
+    /// False once the track is exhausted (never before the design's last event).
+    live: bool,
+}
+
+impl<'a> FilterRun<'a> {
+    /// The two-point start from the first two samples (reported at sample 1).
+    fn start(prep: &'a Prepared, run: u64, sums: &mut Sums) -> Self {
+        let mut track = TrackStream::new(&prep.s, run);
+        let mut z = [0.0; 2];
+        let mut truth1 = 0.0;
+        let mut got = 0;
+        while got < 2 {
+            match track.next() {
+                Some(Measurement::Sample { k, z: zk, truth, .. }) => {
+                    z[k.min(1)] = zk;
+                    truth1 = truth;
+                    got += 1;
+                }
+                Some(Measurement::Calibration { .. }) => {}
+                None => break,
+            }
+        }
+        let mut x = vec![0.0; prep.state_dim];
+        x[0] = z[1];
+        x[1] = (z[1] - z[0]) / prep.s.dt_s();
+        let live = got == 2;
+        if live {
+            record_one(prep, sums, 1, x[0], x[1], truth1);
+        }
+        Self { track, x, live }
+    }
+
+    /// The next measurement the filter uses: main sample `k` (calibrations on the way are
+    /// skipped: this filter has none), or the next calibration.
+    fn measurement(&mut self, sample: Option<usize>) -> Option<(f64, f64)> {
+        loop {
+            match (self.track.next()?, sample) {
+                (Measurement::Sample { k, z, truth, .. }, Some(want)) if k == want => return Some((z, truth)),
+                (Measurement::Calibration { z, .. }, None) => return Some((z, 0.0)),
+                (Measurement::Calibration { .. }, Some(_)) => {}
+                // The design and the track list the same events in the same order.
+                _ => return None,
+            }
+        }
+    }
+
+    fn advance(&mut self, prep: &Prepared, block: &Block<'_>, sums: &mut Sums) {
+        if !self.live {
+            return;
+        }
+        match block {
+            Block::Single(events) => {
+                let mut x = nalgebra::Vector3::new(self.x[0], self.x[1], self.x[2]);
+                for ev in *events {
+                    let Some((zk, truth)) = self.measurement(ev.sample) else {
+                        self.live = false;
+                        break;
+                    };
+                    x = ev.update(&x, zk);
+                    if let Some(k) = ev.sample {
+                        record_one(prep, sums, k, x[0], x[1], truth);
+                    }
+                }
+                self.x.copy_from_slice(x.as_slice());
+            }
+            Block::Multi(design) => {
+                for i in 0..design.len() {
+                    let Some(ev) = design.event(i) else { break };
+                    let Some((zk, truth)) = self.measurement(ev.sample) else {
+                        self.live = false;
+                        break;
+                    };
+                    ev.update(&mut self.x, zk);
+                    if let Some(k) = ev.sample {
+                        record_one(prep, sums, k, self.x[0], self.x[1], truth);
+                    }
+                }
+            }
+            Block::Plain(_) => {}
+        }
     }
 }
 
@@ -414,43 +665,65 @@ fn record<const L: usize>(sums: &mut Sums, slot: u32, eu: &[f64; L], ev: &[f64; 
 const LANES: usize = 8;
 
 /// The plain two-state filters on a shape SVME, `L` runs in lock step. Draws the same
-/// numbers in the same order as [`simulate`] (amplitude, then one noise per sample).
+/// numbers in the same order as [`crate::model::track::simulate`] (amplitude, then one
+/// noise per sample).
 ///
 /// The filter runs on the errors (estimate − truth) rather than on the estimates: the
 /// filters are linear and the truth is a straight line, so the error obeys the same
 /// recursion with the measurement error `ΔUmax·s(t) + noise` as its input. That saves
 /// the truth's additions and keeps the 10⁴ u offset of `U0` out of the rounding.
-fn plain_filter_block<const L: usize>(prep: &Prepared, dt: f64, steps: &[PlainStep], first_run: u64, sums: &mut Sums) {
-    let s = &prep.s;
-    let mut rng: [NormalStream; L] = std::array::from_fn(|l| NormalStream::new(s.seed, first_run + l as u64));
-    let mut amp = [0.0; L];
-    let mut a = [0.0; L];
-    let mut b = [0.0; L];
-    let shape = |k: usize| s.svme.shape(s.t_s(k), s.tn_s);
-    let (s0, s1) = (shape(0), shape(1));
-    for l in 0..L {
-        amp[l] = s.sigma_am * rng[l].normal();
-        let e0 = amp[l] * s0 + s.sigma_n * rng[l].normal();
-        let e1 = amp[l] * s1 + s.sigma_n * rng[l].normal();
-        a[l] = e1;
-        b[l] = (e1 - e0) / dt;
-    }
-    record(sums, prep.slot[1], &a, &b);
-    // Draw a block of noise first (vectorised across the lanes), then filter it: the
-    // filter loop has no calls in it and vectorises too.
-    const BLOCK: usize = 64;
-    let mut noise = [[0.0; L]; BLOCK];
-    for block in steps.chunks(BLOCK) {
-        fill_normals(&mut rng, s.sigma_n, &mut noise[..block.len()]);
-        for (st, row) in block.iter().zip(&noise) {
-            for l in 0..L {
-                let m = amp[l] * st.shape + row[l];
-                let up = a[l] + b[l] * dt;
-                let innov = m - up;
-                a[l] = up + st.k1 * innov;
-                b[l] += st.k2 * innov;
-            }
-            record(sums, st.slot, &a, &b);
+struct PlainLanes<const L: usize> {
+    rng: [NormalStream; L],
+    amp: [f64; L],
+    /// Position errors, u.
+    a: [f64; L],
+    /// Velocity errors, u/s.
+    b: [f64; L],
+}
+
+impl<const L: usize> PlainLanes<L> {
+    /// Runs `first_run …` through their first two samples (reported at sample 1).
+    fn start(prep: &Prepared, first_run: u64, sums: &mut Sums) -> Self {
+        let s = &prep.s;
+        let dt = s.dt_s();
+        let mut rng: [NormalStream; L] = std::array::from_fn(|l| NormalStream::new(s.seed, first_run + l as u64));
+        let mut amp = [0.0; L];
+        let mut a = [0.0; L];
+        let mut b = [0.0; L];
+        let shape = |k: usize| s.svme.shape(s.t_s(k), s.tn_s);
+        let (s0, s1) = (shape(0), shape(1));
+        for l in 0..L {
+            amp[l] = s.sigma_am * rng[l].normal();
+            let e0 = amp[l] * s0 + s.sigma_n * rng[l].normal();
+            let e1 = amp[l] * s1 + s.sigma_n * rng[l].normal();
+            a[l] = e1;
+            b[l] = (e1 - e0) / dt;
         }
+        record(sums, prep.slot_of(1), &a, &b);
+        Self { rng, amp, a, b }
+    }
+
+    /// The runs through the next steps of the design.
+    fn advance(&mut self, prep: &Prepared, dt: f64, steps: &[PlainStep], sums: &mut Sums) {
+        let sigma_n = prep.s.sigma_n;
+        let (amp, mut a, mut b) = (self.amp, self.a, self.b);
+        // Draw a block of noise first (vectorised across the lanes), then filter it: the
+        // filter loop has no calls in it and vectorises too.
+        const BLOCK: usize = 64;
+        let mut noise = [[0.0; L]; BLOCK];
+        for block in steps.chunks(BLOCK) {
+            fill_normals(&mut self.rng, sigma_n, &mut noise[..block.len()]);
+            for (st, row) in block.iter().zip(&noise) {
+                for l in 0..L {
+                    let m = amp[l] * st.shape + row[l];
+                    let up = a[l] + b[l] * dt;
+                    let innov = m - up;
+                    a[l] = up + st.k1 * innov;
+                    b[l] += st.k2 * innov;
+                }
+                record(sums, st.slot, &a, &b);
+            }
+        }
+        (self.a, self.b) = (a, b);
     }
 }

@@ -109,6 +109,17 @@ pub struct Event {
     pub p_filter: Sym2,
 }
 
+impl Event {
+    /// The filter's state `x = [U, U̇, β]` after this event's measurement `z_u`:
+    /// `x ← Φx + K(z − h·Φx)`, written out (see [`mul3`]); same bits as the matrix form.
+    #[inline(always)]
+    pub fn update(&self, x: &Vector3<f64>, z_u: f64) -> Vector3<f64> {
+        let xp = Vector3::new(x[0] + self.dt_s * x[1], x[1], self.phi_bias * x[2]);
+        let innov = z_u - (self.h[0] * xp[0] + self.h[1] * xp[1] + self.h[2] * xp[2]);
+        Vector3::new(xp[0] + self.gain[0] * innov, xp[1] + self.gain[1] * innov, xp[2] + self.gain[2] * innov)
+    }
+}
+
 /// A recursive filter's gain schedule for one scenario.
 #[derive(Clone, Debug)]
 pub struct FilterDesign {
@@ -578,10 +589,7 @@ impl FilterDesign {
                 None => cal.next(),
             };
             let Some(&zk) = meas else { break };
-            // x ← Φx + K(z − h·Φx), written out (see `mul3`); same bits as the matrix form.
-            let xp = Vector3::new(x[0] + ev.dt_s * x[1], x[1], ev.phi_bias * x[2]);
-            let innov = zk - (ev.h[0] * xp[0] + ev.h[1] * xp[1] + ev.h[2] * xp[2]);
-            x = Vector3::new(xp[0] + ev.gain[0] * innov, xp[1] + ev.gain[1] * innov, xp[2] + ev.gain[2] * innov);
+            x = ev.update(&x, zk);
             if ev.sample.is_some() {
                 out.push([x[0], x[1]]);
             }

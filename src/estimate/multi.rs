@@ -117,6 +117,23 @@ pub struct MultiEvent<'a> {
     pub p_filter: Sym2,
 }
 
+impl MultiEvent<'_> {
+    /// The filter's state `x = [U, U̇, β₁ … β_m]` after this event's measurement `z_u`:
+    /// `x ← Φx + K(z − h·Φx)`.
+    #[inline]
+    pub fn update(&self, x: &mut [f64], z_u: f64) {
+        x[0] += self.dt_s * x[1];
+        for (b, phi) in x[2..].iter_mut().zip(self.phi) {
+            *b *= phi;
+        }
+        let pred: f64 = self.h.iter().zip(x.iter()).map(|(h, x)| h * x).sum();
+        let innov = z_u - pred;
+        for (xi, k) in x.iter_mut().zip(self.gain) {
+            *xi += k * innov;
+        }
+    }
+}
+
 /// A multi-source filter design computed one event at a time (constant memory).
 #[derive(Clone, Debug)]
 pub struct MultiSteps {
@@ -368,15 +385,23 @@ impl MultiDesign {
     /// The whole design of `kind` for a valid scenario; `None` for the fixed sample.
     pub fn new(s: &Scenario, kind: EstimatorKind) -> Option<Self> {
         let mut steps = MultiSteps::new(s, kind, 1.0)?;
+        Some(Self::take(&mut steps, usize::MAX))
+    }
+
+    /// The next (at most) `max` events of a streamed design, held: one block of a long
+    /// track's design (the Monte Carlo streams it block by block in bounded memory).
+    pub fn take(steps: &mut MultiSteps, max: usize) -> Self {
         let start = steps.start.clone();
         let mut d = Self { start, meta: Vec::new(), h: Vec::new(), gain: Vec::new(), phi: Vec::new() };
-        while let Some(ev) = steps.next_event() {
+        while d.meta.len() < max
+            && let Some(ev) = steps.next_event()
+        {
             d.meta.push((ev.t_s, ev.dt_s, ev.sample, ev.r_true, ev.p_filter));
             d.h.extend_from_slice(ev.h);
             d.gain.extend_from_slice(ev.gain);
             d.phi.extend_from_slice(ev.phi);
         }
-        Some(d)
+        d
     }
 
     /// Number of events.
@@ -424,15 +449,7 @@ impl MultiDesign {
                 None => cal.next(),
             };
             let Some(&zk) = meas else { break };
-            x[0] += ev.dt_s * x[1];
-            for (b, phi) in x[2..].iter_mut().zip(ev.phi) {
-                *b *= phi;
-            }
-            let pred: f64 = ev.h.iter().zip(&x).map(|(h, x)| h * x).sum();
-            let innov = zk - pred;
-            for (xi, k) in x.iter_mut().zip(ev.gain) {
-                *xi += k * innov;
-            }
+            ev.update(&mut x, zk);
             if ev.sample.is_some() {
                 out.push([x[0], x[1]]);
             }

@@ -484,6 +484,17 @@ impl Scenario {
         if self.sigma_n > 0.0 { self.sigma_n * self.sigma_n } else { 1.0 }
     }
 
+    /// Number of [`Scenario::calibration_times`], without collecting them.
+    pub fn calibration_count(&self) -> usize {
+        let Some(cal) = self.estimators.calibration else {
+            return 0;
+        };
+        let t_start = self.t_s(1);
+        let t_end = self.t_s(self.n_samples() - 1);
+        let count = (t_end * cal.rate_hz + 1e-9).floor() as usize;
+        (1..=count).map(|j| j as f64 / cal.rate_hz).filter(|&t| t > t_start && t <= t_end).count()
+    }
+
     /// Calibration measurement times, s: `j / rate` for `j ≥ 1`, after the second
     /// main sample (the filters start from the first two samples) and up to `t_max_s`.
     pub fn calibration_times(&self) -> Vec<f64> {

@@ -14,6 +14,7 @@
 use super::random::{NormalStream, source_seed};
 use super::source::{Component, Source};
 use super::{Scenario, SourceModel, SvmeModel};
+use crate::estimate::filter::CalClock;
 
 /// One further source along a track: its stream, its amplitudes or process state.
 struct ExtraSource<'a> {
@@ -69,67 +70,152 @@ pub struct Track {
     pub amplitude: f64,
 }
 
+/// One measurement of a [`TrackStream`], in time order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Measurement {
+    /// A calibration measurement (SVME + calibration noise) at `t_s`.
+    Calibration {
+        /// Time, s.
+        t_s: f64,
+        /// The measurement, u.
+        z: f64,
+    },
+    /// Main sample `k`.
+    Sample {
+        /// Sample index.
+        k: usize,
+        /// Time, s.
+        t_s: f64,
+        /// True coordinate `U0 + U̇·t`, u.
+        truth: f64,
+        /// SVME, u.
+        svme: f64,
+        /// The measurement, u.
+        z: f64,
+    },
+}
+
+/// Run `run` of a scenario's seed generated one measurement at a time, in constant memory
+/// (the Monte Carlo of a long track): the same numbers as [`simulate`], which collects it.
+pub struct TrackStream<'a> {
+    s: &'a Scenario,
+    rng: NormalStream,
+    n: usize,
+    /// Next main sample.
+    i: usize,
+    cal: Option<CalClock>,
+    cal_sigma: f64,
+    gm: bool,
+    phase: bool,
+    first: f64,
+    cos_amp: f64,
+    extras: Vec<ExtraSource<'a>>,
+    b: f64,
+    t_prev: f64,
+}
+
+impl<'a> TrackStream<'a> {
+    /// Starts run `run` of a valid scenario (draws its amplitudes).
+    pub fn new(s: &'a Scenario, run: u64) -> Self {
+        let mut rng = NormalStream::new(s.seed, run);
+        let phase = s.first_model() == SourceModel::SinePhase;
+        let first = s.sigma_am * rng.normal();
+        // The random-phase sine: a·sin + b·cos, each amplitude of variance σ_am²/2.
+        let cos_amp = if phase { s.sigma_am * rng.normal() } else { 0.0 };
+        let extras =
+            s.extra_sources.iter().enumerate().map(|(j, src)| ExtraSource::new(src, s.seed, j + 1, run)).collect();
+        Self {
+            s,
+            rng,
+            n: s.n_samples(),
+            i: 0,
+            cal: CalClock::of(s),
+            cal_sigma: s.estimators.calibration.map_or(0.0, |c| c.sigma),
+            gm: s.svme == SvmeModel::GaussMarkov,
+            phase,
+            first,
+            cos_amp,
+            extras,
+            b: first,
+            t_prev: 0.0,
+        }
+    }
+
+    /// The run's SVME amplitude `ΔUmax` (shape models; 0 for Gauss–Markov), u.
+    pub fn amplitude(&self) -> f64 {
+        if self.gm { 0.0 } else { self.first }
+    }
+
+    /// The SVME at `t_s` (called in time order: it advances the processes).
+    fn svme_at(&mut self, t_s: f64, step: bool) -> f64 {
+        let s = self.s;
+        if self.gm && step && t_s > self.t_prev {
+            let phi = s.svme.transition(t_s - self.t_prev, s.tn_s);
+            self.b = phi * self.b + s.sigma_am * (1.0 - phi * phi).max(0.0).sqrt() * self.rng.normal();
+        }
+        self.t_prev = t_s;
+        let e = if self.gm {
+            self.b
+        } else if self.phase {
+            std::f64::consts::FRAC_1_SQRT_2
+                * (self.first * Component::Sin.shape(t_s, s.tn_s) + self.cos_amp * Component::Cos.shape(t_s, s.tn_s))
+        } else {
+            self.first * s.svme.shape(t_s, s.tn_s)
+        };
+        if self.extras.is_empty() { e } else { e + self.extras.iter_mut().map(|x| x.value(t_s)).sum::<f64>() }
+    }
+}
+
+impl Iterator for TrackStream<'_> {
+    type Item = Measurement;
+
+    fn next(&mut self) -> Option<Measurement> {
+        if self.i >= self.n {
+            return None;
+        }
+        let t = self.s.t_s(self.i);
+        // A calibration strictly before this sample comes first.
+        if let Some(clock) = self.cal.as_mut()
+            && let Some(tc) = clock.peek()
+            && tc < t
+        {
+            clock.next_j += 1;
+            let e = self.svme_at(tc, true);
+            return Some(Measurement::Calibration { t_s: tc, z: e + self.cal_sigma * self.rng.normal() });
+        }
+        let k = self.i;
+        self.i += 1;
+        let e = self.svme_at(t, k > 0);
+        let truth = self.s.u0 + self.s.u_dot * t;
+        Some(Measurement::Sample { k, t_s: t, truth, svme: e, z: truth + e + self.s.sigma_n * self.rng.normal() })
+    }
+}
+
 /// Simulates run `run` of the scenario's seed.
 pub fn simulate(s: &Scenario, run: u64) -> Track {
-    let mut rng = NormalStream::new(s.seed, run);
     let n = s.n_samples();
-    let cal_t_s = s.calibration_times();
-    let cal_sigma = s.estimators.calibration.map_or(0.0, |c| c.sigma);
-    let gm = s.svme == SvmeModel::GaussMarkov;
+    let mut stream = TrackStream::new(s, run);
     let mut tr = Track {
         t_s: Vec::with_capacity(n),
         truth: Vec::with_capacity(n),
         svme: Vec::with_capacity(n),
         z: Vec::with_capacity(n),
-        z_cal: Vec::with_capacity(cal_t_s.len()),
+        amplitude: stream.amplitude(),
         ..Track::default()
     };
-    let phase = s.first_model() == SourceModel::SinePhase;
-    let first = s.sigma_am * rng.normal();
-    // The random-phase sine: a·sin + b·cos, each amplitude of variance σ_am²/2.
-    let cos_amp = if phase { s.sigma_am * rng.normal() } else { 0.0 };
-    let first_at = |t: f64| {
-        if phase {
-            std::f64::consts::FRAC_1_SQRT_2
-                * (first * Component::Sin.shape(t, s.tn_s) + cos_amp * Component::Cos.shape(t, s.tn_s))
-        } else {
-            first * s.svme.shape(t, s.tn_s)
+    for m in stream.by_ref() {
+        match m {
+            Measurement::Calibration { t_s, z } => {
+                tr.cal_t_s.push(t_s);
+                tr.z_cal.push(z);
+            }
+            Measurement::Sample { t_s, truth, svme, z, .. } => {
+                tr.t_s.push(t_s);
+                tr.truth.push(truth);
+                tr.svme.push(svme);
+                tr.z.push(z);
+            }
         }
-    };
-    let mut extras: Vec<ExtraSource<'_>> =
-        s.extra_sources.iter().enumerate().map(|(j, src)| ExtraSource::new(src, s.seed, j + 1, run)).collect();
-    let mut extra_at = |t: f64| extras.iter_mut().map(|x| x.value(t)).sum::<f64>();
-    tr.amplitude = if gm { 0.0 } else { first };
-    let mut b = first;
-    let mut t_prev = 0.0;
-    let gm_step = |rng: &mut NormalStream, t: f64, t_prev: f64, b: &mut f64| {
-        if gm && t > t_prev {
-            let phi = s.svme.transition(t - t_prev, s.tn_s);
-            *b = phi * *b + s.sigma_am * (1.0 - phi * phi).max(0.0).sqrt() * rng.normal();
-        }
-    };
-    let mut cal = cal_t_s.iter().copied().peekable();
-    for i in 0..n {
-        let t = s.t_s(i);
-        while let Some(tc) = cal.next_if(|&tc| tc < t) {
-            gm_step(&mut rng, tc, t_prev, &mut b);
-            t_prev = tc;
-            let e = if gm { b } else { first_at(tc) };
-            let e = if s.extra_sources.is_empty() { e } else { e + extra_at(tc) };
-            tr.z_cal.push(e + cal_sigma * rng.normal());
-        }
-        if i > 0 {
-            gm_step(&mut rng, t, t_prev, &mut b);
-        }
-        t_prev = t;
-        let e = if gm { b } else { first_at(t) };
-        let e = if s.extra_sources.is_empty() { e } else { e + extra_at(t) };
-        let truth = s.u0 + s.u_dot * t;
-        tr.t_s.push(t);
-        tr.truth.push(truth);
-        tr.svme.push(e);
-        tr.z.push(truth + e + s.sigma_n * rng.normal());
     }
-    tr.cal_t_s = cal_t_s;
     tr
 }

@@ -137,13 +137,13 @@ fn origin<T>(flag: &Option<T>, file: bool) -> Origin {
 }
 
 /// [`message`]; a track too long to hold in memory also says what would fit and that
-/// `curves` streams any length.
+/// `curves` and `mc` stream any length.
 fn size_message(s: &Scenario, e: &ScenarioError, name: String) -> String {
     let base = message(e, name);
     if e.field == "t_max_s" && s.t_max_s * s.rate_hz + 1.0 > MAX_SAMPLES as f64 {
         let fits = (MAX_SAMPLES as f64 - 1.0) / s.rate_hz;
         return format!(
-            "{base} (this command holds the track in memory: at --rate {} that is --t-max ≤ {} s; `curves` streams any length)",
+            "{base} (this command holds the track in memory: at --rate {} that is --t-max ≤ {} s; `curves` and `mc` stream any length)",
             number_text(s.rate_hz),
             crate::analysis::conditioning::short_number(fits)
         );

@@ -4,7 +4,7 @@
 use super::Study;
 use super::flags::{Origin, Resolved, estimator_flag, flag_of, named};
 use crate::analysis::closed_form::{self, ClosedForm};
-use crate::analysis::monte_carlo::McJob;
+use crate::analysis::monte_carlo::{MAX_OUTPUTS, McJob, output_count};
 use crate::analysis::sweep::{Metric, SweepAxis, SweepError, SweepSpec};
 use crate::analysis::table::{self, Table};
 use crate::estimate::EstimatorKind;
@@ -85,7 +85,18 @@ pub fn mc_job(
     let runs = runs.unwrap_or_else(|| study.map_or(super::McSettings::default().runs, |st| st.mc.runs));
     McJob::new(s, kind, runs, every).map_err(|e| {
         let name = if e.field == "runs" { named("--runs", runs_origin) } else { flag_of(e.field).to_owned() };
-        format!("{name} = {}: {}", e.value, e.range)
+        let fits = if e.field == "every" {
+            // The smallest --every whose rows fit.
+            let n = s.n_samples();
+            let mut k = (n.saturating_sub(2) / MAX_OUTPUTS).max(1);
+            while output_count(n, k) > MAX_OUTPUTS {
+                k += 1;
+            }
+            format!(" (this track has {n} samples: --every {k} or more fits)")
+        } else {
+            String::new()
+        };
+        format!("{name} = {}: {}{fits}", e.value, e.range)
     })
 }
 
