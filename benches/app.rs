@@ -1,6 +1,7 @@
 //! App benchmarks: `cargo bench --bench app`.
 //!
-//! * a full recompute at the default settings (what every control change costs);
+//! * a full recompute at the default settings (what every control change costs), and at
+//!   1 kHz × 60 s (60,000 samples, all six estimators, σ_n = 0.3: the edge of the live range);
 //! * one whole egui frame of the app at 1440 × 900 (layout and plot building, no GPU).
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -8,10 +9,19 @@ use egui_kittest::Harness;
 use svme_lab::app::SvmeApp;
 use svme_lab::app::results::compute;
 use svme_lab::app::settings::{Settings, View};
+use svme_lab::estimate::EstimatorSet;
 
 fn recompute(c: &mut Criterion) {
     let settings = Settings::default();
     c.bench_function("app: full recompute at defaults", |b| b.iter(|| std::hint::black_box(compute(&settings))));
+    let mut fast = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
+    fast.scenario.rate_hz = 1000.0;
+    fast.scenario.sigma_n = 0.3;
+    assert_eq!(fast.scenario.n_samples(), 60_001);
+    let mut group = c.benchmark_group("app");
+    group.sample_size(10);
+    group.bench_function("full recompute at 1 kHz × 60 s", |b| b.iter(|| std::hint::black_box(compute(&fast))));
+    group.finish();
 }
 
 fn frame(c: &mut Criterion) {

@@ -362,3 +362,65 @@ fn the_paper_view_follows_tn_and_its_verdicts_change_at_48_s() {
     assert_eq!(h.query_all_by_label("✘ does not hold").count(), 1);
     assert_eq!(h.query_all_by_label("✔ holds").count(), 3);
 }
+
+#[test]
+fn a_sweep_previews_coarsely_while_a_slider_is_dragged_and_refines_when_the_drag_stops() {
+    use svme_lab::analysis::sweep::{AxisScale, SweepAxis, SweepParam};
+    use svme_lab::app::views::sweep::{PREVIEW_BUDGET_MS, SweepState, preview_spec, spec_of};
+    let ctx = egui::Context::default();
+    let mut settings = Settings::default();
+    let axis = |param, lo, hi| SweepAxis { param, lo, hi, scale: AxisScale::Linear, n: 12 };
+    settings.sweep.study.x = axis(SweepParam::Tn, 10.0, 60.0);
+    settings.sweep.study.y = axis(SweepParam::Rate, 1.0, 10.0);
+    let finish = |state: &mut SweepState, settings: &Settings, dragging: bool| {
+        for _ in 0..12_000 {
+            state.update_with(settings, &ctx, dragging);
+            if !state.is_running() {
+                return;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        panic!("the sweep did not finish in a minute");
+    };
+    let mut state = SweepState::default();
+    finish(&mut state, &settings, false);
+    assert_eq!(state.result().map(|r| (r.xs.len(), r.ys.len())), Some((12, 12)));
+    assert_eq!(state.preview_of(), None);
+
+    // A slow machine (every grid point over the budget): dragging σ_n gives the coarsest preview.
+    state.set_ms_per_cost(1.0);
+    settings.scenario.sigma_n = 0.7;
+    state.update_with(&settings, &ctx, true);
+    assert!(state.is_preview_running());
+    finish(&mut state, &settings, true);
+    assert_eq!(state.preview_of(), Some((12, 12)));
+    let r = state.result().expect("a preview");
+    assert_eq!((r.xs.len(), r.ys.len()), (4, 4));
+    // The preview's cells are the sweep's values at its own points (computed directly).
+    let spec = spec_of(&settings);
+    for (iy, &y) in r.ys.iter().enumerate() {
+        for (ix, &x) in r.xs.iter().enumerate() {
+            let direct = spec.value_at(x, y);
+            assert!(
+                (r.get(ix, iy) - direct).abs() <= 1e-12 * direct.abs(),
+                "({x}, {y}): {} vs {direct}",
+                r.get(ix, iy)
+            );
+        }
+    }
+    // The drag stops: the full grid follows, for the settings the drag ended at.
+    finish(&mut state, &settings, false);
+    assert_eq!(state.preview_of(), None);
+    let r = state.result().expect("the full sweep");
+    assert_eq!((r.xs.len(), r.ys.len()), (12, 12));
+    let (x, y) = (r.xs[5], r.ys[7]);
+    assert!((r.get(5, 7) - spec.value_at(x, y)).abs() <= 1e-12 * r.get(5, 7).abs());
+
+    // The preview's size follows the measured speed: its estimate stays within the budget.
+    let full = spec_of(&settings);
+    let ms_per_cost = 2.0 * PREVIEW_BUDGET_MS / full.cost();
+    let coarse = preview_spec(&full, ms_per_cost, PREVIEW_BUDGET_MS).expect("over the budget: a preview");
+    assert!(coarse.cost() * ms_per_cost <= PREVIEW_BUDGET_MS, "{} ms", coarse.cost() * ms_per_cost);
+    assert!(coarse.x.n >= 8 && coarse.y.n >= 8, "{} × {}", coarse.x.n, coarse.y.n);
+    assert_eq!(preview_spec(&full, 0.5 * PREVIEW_BUDGET_MS / full.cost(), PREVIEW_BUDGET_MS), None);
+}

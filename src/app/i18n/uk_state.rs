@@ -138,6 +138,10 @@ pub static UK: &[(&str, &str)] = &[
     ),
     ("updating…: the map shown is of the previous sweep", "оновлюється…: на карті — попередній розрахунок"),
     (
+        "Preview: {cx} × {cy} grid points while you drag; the full {nx} × {ny} follows when you let go",
+        "Попередній перегляд: {cx} × {cy} точок сітки під час перетягування; повна сітка {nx} × {ny} — коли відпустите",
+    ),
+    (
         "Sweep cancelled: the map shown is of the previous sweep settings",
         "Розрахунок скасовано: на карті — результат попередніх налаштувань",
     ),

@@ -10,6 +10,6 @@ mod ui;
 
 pub(crate) use self::colour::{CONTOUR_STYLES, contour_name, viridis};
 pub(crate) use self::controls::unit_of;
-pub use self::state::{Contour, Grid, SweepState, parse_levels, spec_of};
+pub use self::state::{Contour, Grid, PREVIEW_BUDGET_MS, SweepState, parse_levels, preview_spec, spec_of};
 pub(crate) use self::ui::axis_title;
 pub use self::ui::ui;

@@ -11,6 +11,18 @@ use crate::app::settings::Settings;
 /// Most contour levels drawn at once.
 const MAX_LEVELS: usize = 8;
 
+/// What a preview computed while a slider is dragged may take, ms: the map then refreshes
+/// more than 10 times a second (issue 17), coarse first, and the full grid follows when
+/// the drag stops.
+pub const PREVIEW_BUDGET_MS: f64 = 60.0;
+
+/// The coarsest preview axis.
+const PREVIEW_MIN_POINTS: usize = 4;
+
+/// Time per unit of [`SweepSpec::cost`] assumed before any sweep was timed, ms (a
+/// bias-augmented grid on a slow machine: previews start small and grow once measured).
+const DEFAULT_MS_PER_COST: f64 = 4e-4;
+
 /// The sweep's state between frames.
 #[derive(Default)]
 pub struct SweepState {
@@ -31,6 +43,32 @@ pub struct SweepState {
     started_at: Option<web_time::Instant>,
     /// The last sweep started was cancelled: the map is of the one before.
     pub cancelled: bool,
+    /// The running (or last started) sweep is a coarse preview of `started_for`.
+    started_preview: bool,
+    /// The result shown is a coarse preview: the full grid `(nx, ny)` follows.
+    preview_of: Option<(usize, usize)>,
+    /// Measured time per unit of [`SweepSpec::cost`], ms (`None` before a sweep finished).
+    ms_per_cost: Option<f64>,
+    /// Cost of the running sweep's grid.
+    started_cost: f64,
+}
+
+/// The spec on a coarser grid whose estimated time is within `budget_ms` at `ms_per_cost`
+/// (each axis shrunk by the same factor, at least [`PREVIEW_MIN_POINTS`] points; never
+/// finer than the spec itself). `None` when the full grid is already within the budget.
+pub fn preview_spec(spec: &SweepSpec, ms_per_cost: f64, budget_ms: f64) -> Option<SweepSpec> {
+    let full_ms = spec.cost() * ms_per_cost;
+    // Also `None` for a NaN estimate (nothing to size a preview by).
+    if full_ms.is_nan() || full_ms <= budget_ms {
+        return None;
+    }
+    // The cost grows with nx·ny: shrink both axes by √(budget / estimate).
+    let f = (budget_ms / full_ms).sqrt();
+    let shrink = |n: usize| ((n as f64 * f).floor() as usize).clamp(PREVIEW_MIN_POINTS.min(n), n);
+    let mut coarse = spec.clone();
+    coarse.x.n = shrink(spec.x.n);
+    coarse.y.n = shrink(spec.y.n);
+    (coarse.x.n < spec.x.n || coarse.y.n < spec.y.n).then_some(coarse)
 }
 
 /// The last result in plot and colour coordinates, rebuilt only for a new result or a
@@ -115,30 +153,60 @@ impl SweepState {
     }
 
     /// Starts a sweep when its description changed, collects finished results, and
-    /// rebuilds the grid and the contours they need.
+    /// rebuilds the grid and the contours they need. While a widget is dragged (a
+    /// side-panel slider), the sweep is a coarse preview sized to refresh the map at least
+    /// 10 times a second; the full grid follows when the drag stops.
     pub fn update(&mut self, settings: &Settings, ctx: &egui::Context) {
+        self.update_with(settings, ctx, ctx.dragged_id().is_some());
+    }
+
+    /// [`Self::update`] with the drag state given (the tests drive it).
+    pub fn update_with(&mut self, settings: &Settings, ctx: &egui::Context, dragging: bool) {
         let key = key_of(&spec_of(settings));
-        if self.started_for.as_ref() != Some(&key) {
-            self.start(key);
+        let changed = self.started_for.as_ref() != Some(&key);
+        let preview_running = self.started_preview && self.runner.is_running();
+        if changed && dragging {
+            // A running preview finishes first (restarting it every frame of a drag would
+            // never show anything); the next one takes the latest settings.
+            if !preview_running {
+                self.start(key, true);
+            }
+        } else if changed || (!dragging && self.started_preview) {
+            self.start(key, false);
         }
         if let Some((generation, result)) = self.runner.poll(8.0) {
             if generation == self.generation {
                 self.compute_ms = self.started_at.map_or(0.0, |t| t.elapsed().as_secs_f64() * 1e3);
+                if self.started_cost > 0.0 && self.compute_ms > 0.0 {
+                    self.ms_per_cost = Some(self.compute_ms / self.started_cost);
+                }
+                let full = self.started_for.as_ref().map(|k| (k.x.n, k.y.n));
+                let grid = (result.xs.len(), result.ys.len());
+                self.preview_of = full.filter(|&f| self.started_preview && f != grid);
                 self.result = Some(result);
                 self.result_generation += 1;
             }
         }
-        if self.runner.is_running() {
+        if self.runner.is_running() || (self.started_preview && !dragging) {
             ctx.request_repaint();
         }
         self.refresh_grid(settings.sweep.log_colour);
         self.refresh_contours(&settings.sweep.study.levels);
     }
 
-    fn start(&mut self, key: SweepSpec) {
+    /// Starts the sweep of `key`, or while dragging a coarse preview of it.
+    fn start(&mut self, key: SweepSpec, preview: bool) {
         self.started_for = Some(key.clone());
         self.runner.cancel();
-        match SweepJob::new(key.clone()) {
+        let coarse = if preview {
+            preview_spec(&key, self.ms_per_cost.unwrap_or(DEFAULT_MS_PER_COST), PREVIEW_BUDGET_MS)
+        } else {
+            None
+        };
+        self.started_preview = preview;
+        let spec = coarse.unwrap_or_else(|| key.clone());
+        self.started_cost = spec.cost();
+        match SweepJob::new(spec) {
             Ok(job) => {
                 self.error = None;
                 // Grid points outside the scenario's ranges stay blank; say why.
@@ -150,6 +218,23 @@ impl SweepState {
             }
             Err(e) => self.error = Some(e),
         }
+    }
+
+    /// The map shown is a coarse preview (computed while dragging) of a full grid of
+    /// `(nx, ny)` points, which follows when the drag stops.
+    pub fn preview_of(&self) -> Option<(usize, usize)> {
+        self.preview_of
+    }
+
+    /// Sets the measured time per unit of sweep cost, ms (the tests size previews with it).
+    #[doc(hidden)]
+    pub fn set_ms_per_cost(&mut self, ms: f64) {
+        self.ms_per_cost = Some(ms);
+    }
+
+    /// The running sweep is a preview.
+    pub fn is_preview_running(&self) -> bool {
+        self.started_preview && self.runner.is_running()
     }
 
     /// Stops the running sweep; the last complete map stays, marked as of earlier settings.

@@ -64,7 +64,19 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &SweepState, out: &mut Changes) 
 /// Progress and Cancel while computing; what the map shown is of; why cells are blank.
 fn status_ui(ui: &mut Ui, state: &SweepState, out: &mut Changes) {
     ui.horizontal_wrapped(|ui| {
-        if state.is_running() {
+        if let Some((nx, ny)) = state.preview_of() {
+            let r = state.result().map_or((0, 0), |r| (r.xs.len(), r.ys.len()));
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                fill(
+                    "Preview: {cx} × {cy} grid points while you drag; the full {nx} × {ny} follows when you let go",
+                    &[("cx", &r.0), ("cy", &r.1), ("nx", &nx), ("ny", &ny)],
+                ),
+            );
+        }
+        if state.is_preview_running() {
+            // A preview takes a fraction of a second: no progress bar flickering.
+        } else if state.is_running() {
             let (done, total) = state.progress();
             ui.label(t("Computing:"));
             ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).desired_width(200.0).show_percentage());
