@@ -57,6 +57,10 @@ pub enum Command {
     /// Prints the equation section of `docs/errata.md` (Markdown), generated from the
     /// paper's equations as printed and as corrected (`src/paper/errata.rs`).
     Errata,
+    /// Times the app's full recompute as the browser's `#bench` does (same cases, same
+    /// warm-up, the median), to compare native and browser in one session.
+    #[cfg(feature = "gui")]
+    Bench,
 }
 
 /// Scenario options shared by the subcommands. Without `--scenario` the defaults are the
@@ -661,6 +665,8 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Opt
         Command::Figure(a) => figure(a, &mut lock),
         Command::Digest => write_all(&mut lock, &format!("{}\n", crate::analysis::digest::reference_digest())),
         Command::Errata => write_all(&mut lock, &format!("{}\n", crate::paper::errata::markdown())),
+        #[cfg(feature = "gui")]
+        Command::Bench => write_all(&mut lock, &format!("{}\n", crate::app::bench::run().0)),
     };
     Some(match result {
         Ok(()) => 0,

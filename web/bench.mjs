@@ -1,6 +1,7 @@
 // Loads BASE#bench in Debian's Chromium in real time (under --virtual-time-budget
 // performance.now() is virtual and the bench reads 0 ms) and prints the title the
-// app writes: "SVME Lab bench: full recompute at defaults, median X ms (31 runs)".
+// app writes: "SVME Lab bench: full recompute at defaults, median X ms (31 runs); at
+// 1 kHz × 60 s, median Y ms (7 runs)" (`svme-lab bench` prints the same natively).
 // Usage: node web/bench.mjs http://127.0.0.1:PORT/
 import { launch, newPage, waitForApp } from "./browser.mjs";
 

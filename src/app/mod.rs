@@ -8,6 +8,7 @@
 //! place ([`views::Changes`]); the app applies them at the end of the frame.
 
 mod background;
+pub mod bench;
 pub mod controls;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod export;

@@ -1,7 +1,6 @@
 //! Browser glue: the URL fragment and the page title follow the settings; `#bench` times
-//! the default full recompute.
+//! the full recompute (`super::bench`).
 
-use super::results::compute;
 use super::settings::Settings;
 use super::{SvmeApp, link};
 
@@ -63,30 +62,15 @@ pub fn publish(settings: &Settings, embed: bool) {
     }
 }
 
-/// Times the default full recompute: the median of 31 runs, to the title and the console.
+/// Times the recomputes of [`super::bench::cases`], to the title and the console; returns
+/// the median at the defaults, ms.
 pub fn bench() -> f64 {
-    let settings = Settings::default();
-    // Warm up first: the browser runs new wasm in a baseline tier and optimises hot code
-    // after a while; the figure to compare with native is the optimised one.
-    let warm = web_time::Instant::now();
-    while warm.elapsed().as_secs_f64() < 1.0 {
-        std::hint::black_box(compute(&settings));
-    }
-    let mut times: Vec<f64> = (0..31)
-        .map(|_| {
-            let start = web_time::Instant::now();
-            std::hint::black_box(compute(&settings));
-            start.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    let median = times[times.len() / 2];
-    let msg = format!("SVME Lab bench: full recompute at defaults, median {median:.3} ms (31 runs)");
+    let (msg, medians) = super::bench::run();
     web_sys::console::log_1(&msg.clone().into());
     if let Some(doc) = window().and_then(|w| w.document()) {
         doc.set_title(&msg);
     }
-    median
+    medians.first().copied().unwrap_or(f64::NAN)
 }
 
 impl SvmeApp {

@@ -1,0 +1,61 @@
+//! The recompute benchmark of the browser's `#bench` and of `svme-lab bench`: the same
+//! cases, the same warm-up and the same median, so that the two can be compared in one
+//! session (issue 17: the browser within 1.5× of native).
+
+use super::results::compute;
+use super::settings::Settings;
+use crate::estimate::EstimatorSet;
+
+/// One benchmark case: a full recompute of these settings.
+pub struct BenchCase {
+    /// What it is, as printed.
+    pub name: &'static str,
+    /// The settings recomputed.
+    pub settings: Settings,
+    /// Timed runs (the median is reported).
+    pub runs: usize,
+}
+
+/// The cases: the defaults (what every control change costs), and the edge of the live
+/// range, 1 kHz × 60 s (60,001 samples, all six estimators, σ_n = 0.3).
+pub fn cases() -> Vec<BenchCase> {
+    let mut fast = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
+    fast.scenario.rate_hz = 1000.0;
+    fast.scenario.sigma_n = 0.3;
+    vec![
+        BenchCase { name: "full recompute at defaults", settings: Settings::default(), runs: 31 },
+        BenchCase { name: "at 1 kHz × 60 s", settings: fast, runs: 7 },
+    ]
+}
+
+/// Median time of `case.runs` recomputes, ms, after `warm_s` seconds of warm-up (the
+/// browser first runs new wasm in a baseline tier and optimises hot code after a while).
+pub fn median_ms(case: &BenchCase, warm_s: f64) -> f64 {
+    let warm = web_time::Instant::now();
+    while warm.elapsed().as_secs_f64() < warm_s {
+        std::hint::black_box(compute(&case.settings));
+    }
+    let mut times: Vec<f64> = (0..case.runs.max(1))
+        .map(|_| {
+            let start = web_time::Instant::now();
+            std::hint::black_box(compute(&case.settings));
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// Runs every case and returns the one-line report ("SVME Lab bench: full recompute at
+/// defaults, median 1.234 ms (31 runs); at 1 kHz × 60 s, median 123.4 ms (7 runs)") and
+/// the medians, ms.
+pub fn run() -> (String, Vec<f64>) {
+    let mut parts = Vec::new();
+    let mut medians = Vec::new();
+    for (i, case) in cases().iter().enumerate() {
+        let m = median_ms(case, if i == 0 { 1.0 } else { 0.0 });
+        parts.push(format!("{}, median {m:.3} ms ({} runs)", case.name, case.runs));
+        medians.push(m);
+    }
+    (format!("SVME Lab bench: {}", parts.join("; ")), medians)
+}
