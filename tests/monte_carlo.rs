@@ -336,3 +336,20 @@ fn the_monte_carlo_equals_a_direct_loop_over_simulated_tracks() {
         }
     }
 }
+
+#[test]
+fn one_pass_over_the_gains_gives_every_track_the_bits_of_its_own_run() {
+    use svme_lab::estimate::filter::FilterDesign;
+    use svme_lab::model::track::simulate;
+    for s in long_scenarios() {
+        let tracks: Vec<_> = (0..5).map(|r| simulate(&s, r)).collect();
+        let streams: Vec<(&[f64], &[f64])> = tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect();
+        for kind in EstimatorKind::ALL {
+            let Some(d) = FilterDesign::new(&s, kind) else { continue };
+            let many = d.run_many(&streams);
+            for (t, m) in tracks.iter().zip(&many) {
+                assert_eq!(&d.run(&t.z, &t.z_cal), m, "{kind:?}");
+            }
+        }
+    }
+}

@@ -165,6 +165,17 @@ pub fn estimate_track(kind: EstimatorKind, design: Option<&FilterDesign>, tr: &T
     TrackEstimates { kind, values }
 }
 
+/// [`estimate_track`] on several tracks, a recursive filter's gains read once for all.
+pub fn estimate_tracks(kind: EstimatorKind, design: Option<&FilterDesign>, tracks: &[&Track]) -> Vec<TrackEstimates> {
+    match design {
+        Some(d) => {
+            let streams: Vec<(&[f64], &[f64])> = tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect();
+            d.run_many(&streams).into_iter().map(|values| TrackEstimates { kind, values }).collect()
+        }
+        None => tracks.iter().map(|t| estimate_track(kind, None, t)).collect(),
+    }
+}
+
 /// The paper's continuous fixed-sample curve for this SVME model, if it has one.
 pub fn closed_form_of(svme: SvmeModel) -> Option<fn(f64, f64) -> ClosedForm> {
     match svme {
@@ -203,13 +214,14 @@ pub fn compute(settings: &Settings) -> Results {
     let curves = designs.iter().map(|(k, d)| exact_curves_with(&s, *k, d.as_ref())).collect();
     let conditioning = kinds.iter().map(|&k| conditioning(&s, k)).collect();
     let track = simulate(&s, settings.highlighted_run);
-    let estimates = designs.iter().map(|(k, d)| estimate_track(*k, d.as_ref(), &track)).collect();
-    let faded = (1..=FADED_TRACKS as u64)
-        .map(|r| {
-            let tr = simulate(&s, settings.highlighted_run.wrapping_add(r));
-            designs.iter().map(|(k, d)| estimate_track(*k, d.as_ref(), &tr)).collect()
-        })
-        .collect();
+    let faded_tracks: Vec<Track> =
+        (1..=FADED_TRACKS as u64).map(|r| simulate(&s, settings.highlighted_run.wrapping_add(r))).collect();
+    // Every track through one estimator in one pass over its gains.
+    let all: Vec<&Track> = std::iter::once(&track).chain(&faded_tracks).collect();
+    let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> =
+        designs.iter().map(|(k, d)| estimate_tracks(*k, d.as_ref(), &all).into_iter()).collect();
+    let estimates = per_kind.iter_mut().filter_map(Iterator::next).collect();
+    let faded = faded_tracks.iter().map(|_| per_kind.iter_mut().filter_map(Iterator::next).collect()).collect();
     let steps = mc_steps(&s, settings);
     if steps > APP_MAX_MC_STEPS {
         notices.push(Notice::McCapped {

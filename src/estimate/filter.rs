@@ -567,6 +567,51 @@ impl FilterDesign {
         })
     }
 
+    /// [`FilterDesign::run`] on several measurement streams `(z, z_cal)` in one pass over
+    /// the gains (a long track's schedule is read from memory once, not once per track);
+    /// each result has the same bits as `run` on its stream.
+    pub fn run_many(&self, streams: &[(&[f64], &[f64])]) -> Vec<Vec<[f64; 2]>> {
+        if self.multi.is_some() || streams.iter().any(|(z, _)| z.len() < 2) {
+            return streams.iter().map(|(z, z_cal)| self.run(z, z_cal)).collect();
+        }
+        let mut out: Vec<Vec<[f64; 2]>> =
+            streams.iter().map(|_| Vec::with_capacity(self.n_samples.saturating_sub(1))).collect();
+        let mut x: Vec<Vector3<f64>> = streams
+            .iter()
+            .zip(&mut out)
+            .map(|((z, _), o)| {
+                let x = Vector3::new(z[1], (z[1] - z[0]) / self.dt_s, 0.0);
+                o.push([x[0], x[1]]);
+                x
+            })
+            .collect();
+        let mut cal_next = vec![0usize; streams.len()];
+        let mut live = vec![true; streams.len()];
+        for ev in &self.events {
+            for (j, (z, z_cal)) in streams.iter().enumerate() {
+                if !live[j] {
+                    continue;
+                }
+                let meas = match ev.sample {
+                    Some(k) => z.get(k),
+                    None => {
+                        cal_next[j] += 1;
+                        z_cal.get(cal_next[j] - 1)
+                    }
+                };
+                let Some(&zk) = meas else {
+                    live[j] = false;
+                    continue;
+                };
+                x[j] = ev.update(&x[j], zk);
+                if ev.sample.is_some() {
+                    out[j].push([x[j][0], x[j][1]]);
+                }
+            }
+        }
+        out
+    }
+
     /// Runs the filter on one measurement stream: `z[i]` at the main samples, `z_cal`
     /// at the calibration times (in [`Scenario::calibration_times`] order).
     ///
