@@ -9,18 +9,17 @@ use egui_kittest::Harness;
 use svme_lab::app::SvmeApp;
 use svme_lab::app::results::compute;
 use svme_lab::app::settings::{Settings, View};
-use svme_lab::estimate::EstimatorSet;
 
 fn recompute(c: &mut Criterion) {
     let settings = Settings::default();
     c.bench_function("app: full recompute at defaults", |b| b.iter(|| std::hint::black_box(compute(&settings))));
-    let mut fast = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
-    fast.scenario.rate_hz = 1000.0;
-    fast.scenario.sigma_n = 0.3;
+    // The same case as `svme-lab bench` and the browser's `#bench`.
+    let cases = svme_lab::app::bench::cases();
+    let fast = &cases[1].settings;
     assert_eq!(fast.scenario.n_samples(), 60_001);
     let mut group = c.benchmark_group("app");
     group.sample_size(10);
-    group.bench_function("full recompute at 1 kHz × 60 s", |b| b.iter(|| std::hint::black_box(compute(&fast))));
+    group.bench_function("full recompute at 1 kHz × 60 s", |b| b.iter(|| std::hint::black_box(compute(fast))));
     group.finish();
 }
 

@@ -12,7 +12,7 @@ use super::exact::{CurvePoint, CurveStream};
 use super::stats::chi2_quantile;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{CovarianceForm, DesignSteps, Event, FilterDesign, Sym2};
-use crate::estimate::fixed_sample::Gram;
+use crate::estimate::fixed_sample;
 use crate::estimate::multi::{MultiDesign, MultiSteps};
 use crate::model::random::{NormalStream, fill_normals};
 use crate::model::scenario::{MAX_RUN_SAMPLES, SizeCheck};
@@ -527,20 +527,13 @@ fn record_one(prep: &Prepared, sums: &mut Sums, k: usize, u: f64, v: f64, truth:
     }
 }
 
-/// The fixed sample on one run, by running sums (the same arithmetic as
-/// [`crate::estimate::fixed_sample::run`]), the track streamed.
+/// The fixed sample on one run, by [`fixed_sample::Running`], the track streamed.
 fn fixed_sample_run(prep: &Prepared, run: u64, sums: &mut Sums) {
-    let mut gram = Gram::default();
-    let mut rhs = [0.0; 2];
+    let mut fit = fixed_sample::Running::default();
     for m in TrackStream::new(&prep.s, run) {
-        let Measurement::Sample { k, t_s: t, truth, z: zi, .. } = m else { continue };
-        gram.add(t);
-        rhs[0] += zi;
-        rhs[1] += t * zi;
-        if k >= 1 {
-            let Some([a, b]) = gram.inverse_rows() else { continue };
-            let theta = [a[0] * rhs[0] + a[1] * rhs[1], b[0] * rhs[0] + b[1] * rhs[1]];
-            record_one(prep, sums, k, theta[0] + theta[1] * t, theta[1], truth);
+        let Measurement::Sample { k, t_s, truth, z, .. } = m else { continue };
+        if let Some([u, v]) = fit.add(t_s, z) {
+            record_one(prep, sums, k, u, v, truth);
         }
     }
 }

@@ -571,22 +571,27 @@ impl FilterDesign {
     /// the gains (a long track's schedule is read from memory once, not once per track);
     /// each result has the same bits as `run` on its stream.
     pub fn run_many(&self, streams: &[(&[f64], &[f64])]) -> Vec<Vec<[f64; 2]>> {
-        if self.multi.is_some() || streams.iter().any(|(z, _)| z.len() < 2) {
-            return streams.iter().map(|(z, z_cal)| self.run(z, z_cal)).collect();
+        if let Some(m) = &self.multi {
+            return streams.iter().map(|(z, z_cal)| m.run(z, z_cal)).collect();
         }
         let mut out: Vec<Vec<[f64; 2]>> =
             streams.iter().map(|_| Vec::with_capacity(self.n_samples.saturating_sub(1))).collect();
+        // A stream of fewer than two samples gives no estimate at all.
+        let mut live: Vec<bool> = streams.iter().map(|(z, _)| z.len() >= 2).collect();
         let mut x: Vec<Vector3<f64>> = streams
             .iter()
             .zip(&mut out)
-            .map(|((z, _), o)| {
+            .zip(&live)
+            .map(|(((z, _), o), &ok)| {
+                if !ok {
+                    return Vector3::zeros();
+                }
                 let x = Vector3::new(z[1], (z[1] - z[0]) / self.dt_s, 0.0);
                 o.push([x[0], x[1]]);
                 x
             })
             .collect();
         let mut cal_next = vec![0usize; streams.len()];
-        let mut live = vec![true; streams.len()];
         for ev in &self.events {
             for (j, (z, z_cal)) in streams.iter().enumerate() {
                 if !live[j] {
@@ -618,27 +623,6 @@ impl FilterDesign {
     /// Returns the estimated `[U, U̇]` at every main sample from the second on (index 0
     /// of the result is sample 1).
     pub fn run(&self, z: &[f64], z_cal: &[f64]) -> Vec<[f64; 2]> {
-        if let Some(m) = &self.multi {
-            return m.run(z, z_cal);
-        }
-        let mut out = Vec::with_capacity(self.n_samples.saturating_sub(1));
-        let (Some(&z0), Some(&z1)) = (z.first(), z.get(1)) else {
-            return out;
-        };
-        let mut x = Vector3::new(z1, (z1 - z0) / self.dt_s, 0.0);
-        out.push([x[0], x[1]]);
-        let mut cal = z_cal.iter();
-        for ev in &self.events {
-            let meas = match ev.sample {
-                Some(k) => z.get(k),
-                None => cal.next(),
-            };
-            let Some(&zk) = meas else { break };
-            x = ev.update(&x, zk);
-            if ev.sample.is_some() {
-                out.push([x[0], x[1]]);
-            }
-        }
-        out
+        self.run_many(&[(z, z_cal)]).pop().unwrap_or_default()
     }
 }

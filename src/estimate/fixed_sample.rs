@@ -60,23 +60,36 @@ pub fn fit_line(t_s: &[f64], z: &[f64]) -> Option<(f64, f64)> {
     Some((theta[0], theta[1]))
 }
 
+/// The fixed sample's running sums, fed one sample at a time (a track held whole by
+/// [`run`], or streamed by the Monte Carlo).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Running {
+    gram: Gram,
+    rhs: [f64; 2],
+    samples: usize,
+}
+
+impl Running {
+    /// Adds the sample `(t_s, z)`; from the second sample on returns the estimate
+    /// `[value at t_s, slope]` (`None` before, or while the normal equations are singular).
+    #[inline(always)]
+    pub fn add(&mut self, t_s: f64, z: f64) -> Option<[f64; 2]> {
+        self.gram.add(t_s);
+        self.rhs[0] += z;
+        self.rhs[1] += t_s * z;
+        self.samples += 1;
+        if self.samples < 2 {
+            return None;
+        }
+        let [a, b] = self.gram.inverse_rows()?;
+        let theta = [a[0] * self.rhs[0] + a[1] * self.rhs[1], b[0] * self.rhs[0] + b[1] * self.rhs[1]];
+        Some([theta[0] + theta[1] * t_s, theta[1]])
+    }
+}
+
 /// The fixed-sample estimates after every sample from the second on, by running sums:
 /// `[value at the last sample, slope]`, index 0 is sample 1.
 pub fn run(t_s: &[f64], z: &[f64]) -> Vec<[f64; 2]> {
-    let mut gram = Gram::default();
-    let mut rhs = [0.0; 2];
-    let mut out = Vec::with_capacity(t_s.len().saturating_sub(1));
-    for (i, (&t, &zi)) in t_s.iter().zip(z).enumerate() {
-        gram.add(t);
-        rhs[0] += zi;
-        rhs[1] += t * zi;
-        if i >= 1 {
-            let Some([a, b]) = gram.inverse_rows() else {
-                continue;
-            };
-            let theta = [a[0] * rhs[0] + a[1] * rhs[1], b[0] * rhs[0] + b[1] * rhs[1]];
-            out.push([theta[0] + theta[1] * t, theta[1]]);
-        }
-    }
-    out
+    let mut sums = Running::default();
+    t_s.iter().zip(z).filter_map(|(&t, &zi)| sums.add(t, zi)).collect()
 }

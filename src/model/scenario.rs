@@ -486,25 +486,22 @@ impl Scenario {
 
     /// Number of [`Scenario::calibration_times`], without collecting them.
     pub fn calibration_count(&self) -> usize {
-        let Some(cal) = self.estimators.calibration else {
-            return 0;
-        };
-        let t_start = self.t_s(1);
-        let t_end = self.t_s(self.n_samples() - 1);
-        let count = (t_end * cal.rate_hz + 1e-9).floor() as usize;
-        (1..=count).map(|j| j as f64 / cal.rate_hz).filter(|&t| t > t_start && t <= t_end).count()
+        self.calibration_iter().count()
+    }
+
+    fn calibration_iter(&self) -> impl Iterator<Item = f64> {
+        let (t_start, t_end) = (self.t_s(1), self.t_s(self.n_samples().saturating_sub(1)));
+        let (rate_hz, count) = self
+            .estimators
+            .calibration
+            .map_or((1.0, 0), |cal| (cal.rate_hz, (t_end * cal.rate_hz + 1e-9).floor() as usize));
+        (1..=count).map(move |j| j as f64 / rate_hz).filter(move |&t| t > t_start && t <= t_end)
     }
 
     /// Calibration measurement times, s: `j / rate` for `j ≥ 1`, after the second
     /// main sample (the filters start from the first two samples) and up to `t_max_s`.
     pub fn calibration_times(&self) -> Vec<f64> {
-        let Some(cal) = self.estimators.calibration else {
-            return Vec::new();
-        };
-        let t_start = self.t_s(1);
-        let t_end = self.t_s(self.n_samples() - 1);
-        let count = (t_end * cal.rate_hz + 1e-9).floor() as usize;
-        (1..=count).map(|j| j as f64 / cal.rate_hz).filter(|&t| t > t_start && t <= t_end).collect()
+        self.calibration_iter().collect()
     }
 }
 
