@@ -210,6 +210,22 @@ pub struct Conditioning {
 }
 
 impl Conditioning {
+    /// An empty monitor of `kind` in `s`, with room for `points` points.
+    pub fn with_capacity(s: &Scenario, kind: EstimatorKind, points: usize) -> Self {
+        Self {
+            t_s: Vec::with_capacity(points),
+            sensitivity: Vec::with_capacity(points),
+            summary: ConditioningSummary::new(s, kind),
+        }
+    }
+
+    /// Adds the next point.
+    pub fn add(&mut self, t_s: f64, sensitivity: f64) {
+        self.summary.add(t_s, sensitivity);
+        self.t_s.push(t_s);
+        self.sensitivity.push(sensitivity);
+    }
+
     /// The unreliable stretches as `(from, to)` times, s (for shading a plot).
     pub fn unreliable_spans(&self) -> Vec<(f64, f64)> {
         let mut spans: Vec<(f64, f64)> = Vec::new();
@@ -237,15 +253,9 @@ impl Conditioning {
 /// from the result: two designs stepped side by side).
 pub fn conditioning(s: &Scenario, kind: EstimatorKind) -> Conditioning {
     let stream = CurveStream::monitored(s, kind);
-    let mut out = Conditioning {
-        t_s: Vec::with_capacity(stream.len_points()),
-        sensitivity: Vec::with_capacity(stream.len_points()),
-        summary: ConditioningSummary::new(s, kind),
-    };
+    let mut out = Conditioning::with_capacity(s, kind, stream.len_points());
     for p in stream {
-        out.summary.add(p.point.t_s, p.sensitivity);
-        out.t_s.push(p.point.t_s);
-        out.sensitivity.push(p.sensitivity);
+        out.add(p.point.t_s, p.sensitivity);
     }
     out
 }

@@ -86,7 +86,7 @@ pub fn exact_curves_with(s: &Scenario, kind: EstimatorKind, design: Option<&Filt
         return ErrorCurves { kind, points: points.iter().map(|p| p.to_curve_point(s.sigma_am)).collect() };
     }
     let points = match design {
-        Some(d) => recursive_curves(s, d, false),
+        Some(d) => recursive_curves(s, &d.start(), d.events.iter().copied(), false),
         None => fixed_sample_curves(s, false),
     };
     ErrorCurves { kind, points }
@@ -104,8 +104,12 @@ fn points_of(s: &Scenario, kind: EstimatorKind, last_only: bool) -> Vec<CurvePoi
         let stream = SourcesStream::general(s, kind).map(|p| p.to_curve_point(s.sigma_am));
         return if last_only { stream.last().into_iter().collect() } else { stream.collect() };
     }
-    match FilterDesign::new(s, kind) {
-        Some(design) => recursive_curves(s, &design, last_only),
+    // The gains as they are computed: nothing of the design is held.
+    match DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0) {
+        Some(steps) => {
+            let start = steps.start;
+            recursive_curves(s, &start, steps, last_only)
+        }
         None => fixed_sample_curves(s, last_only),
     }
 }
@@ -156,6 +160,9 @@ struct RecursiveState {
     /// Multiplier of every input (1; `1 + δ` in the monitor's second computation, so that
     /// rounding in this propagation shows there too).
     factor: f64,
+    /// A plain filter (its gain has no β part): the noise covariance's β row and column
+    /// stay exact zeros, so only its `[U, U̇]` block is propagated.
+    plain: bool,
 }
 
 impl RecursiveState {
@@ -190,7 +197,8 @@ impl RecursiveState {
         if factor != 1.0 {
             (e, c, noise) = (e * factor, c * factor, noise * factor);
         }
-        let st = Self { gm, e, c, noise, factor };
+        let plain = crate::estimate::filter::model_of(d.kind, s).is_some_and(|m| !m.models_bias);
+        let st = Self { gm, e, c, noise, factor, plain };
         let pt = st.point(s, s.t_s(1), d.p1_filter);
         (st, pt)
     }
@@ -207,6 +215,31 @@ impl RecursiveState {
         let f = Matrix3::new(1.0, ev.dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, ev.phi_bias);
         let a = Matrix3::identity() - ev.gain * ev.h.transpose();
         let af = mul3(&a, &f);
+        let r = ev.r_true * self.factor;
+        if self.plain && r > 0.0 {
+            // The noise's β row and column are zero and the gain's β entry is 0: the
+            // generic sandwich below adds only exact zeros to the `[U, U̇]` block (the sums
+            // are nonzero when r > 0), so the block alone gives the same bits.
+            let (a00, a01, a10, a11) = (af[(0, 0)], af[(0, 1)], af[(1, 0)], af[(1, 1)]);
+            let n = &self.noise;
+            let (n00, n01, n10, n11) = (n[(0, 0)], n[(0, 1)], n[(1, 0)], n[(1, 1)]);
+            // M = A·N, then A·N·Aᵀ + K·Kᵀ·r, each sum over k in order as in `mul3`.
+            let (m00, m01) = (a00 * n00 + a01 * n10, a00 * n01 + a01 * n11);
+            let (m10, m11) = (a10 * n00 + a11 * n10, a10 * n01 + a11 * n11);
+            let (g0, g1) = (ev.gain[0], ev.gain[1]);
+            self.noise[(0, 0)] = (m00 * a00 + m01 * a01) + g0 * g0 * r;
+            self.noise[(0, 1)] = (m00 * a10 + m01 * a11) + g0 * g1 * r;
+            self.noise[(1, 0)] = (m10 * a00 + m11 * a01) + g1 * g0 * r;
+            self.noise[(1, 1)] = (m10 * a10 + m11 * a11) + g1 * g1 * r;
+            if self.gm {
+                let mut pred = sandwich3(&f, &self.c);
+                pred[(2, 2)] += (1.0 - ev.phi_bias * ev.phi_bias) * self.factor;
+                self.c = sandwich3(&a, &pred);
+            } else {
+                self.e = af * self.e;
+            }
+            return;
+        }
         let kkt = ev.gain * ev.gain.transpose();
         if self.gm {
             let mut pred = sandwich3(&f, &self.c);
@@ -215,27 +248,26 @@ impl RecursiveState {
         } else {
             self.e = af * self.e;
         }
-        self.noise = sandwich3(&af, &self.noise) + kkt * (ev.r_true * self.factor);
+        self.noise = sandwich3(&af, &self.noise) + kkt * r;
     }
 }
 
-fn recursive_curves(s: &Scenario, d: &FilterDesign, last_only: bool) -> Vec<CurvePoint> {
-    let start = DesignStart {
-        kind: d.kind,
-        n_samples: d.n_samples,
-        dt_s: d.dt_s,
-        h01: d.h01,
-        rho01: d.rho01,
-        p1_filter: d.p1_filter,
-    };
-    let (mut st, first) = RecursiveState::start(s, &start, 1.0);
-    let last = d.n_samples.saturating_sub(1);
+/// The curve of a recursive filter from its start and its events in time order (held in
+/// a [`FilterDesign`] or computed as they are used, [`DesignSteps`]).
+fn recursive_curves(
+    s: &Scenario,
+    start: &DesignStart,
+    events: impl Iterator<Item = Event>,
+    last_only: bool,
+) -> Vec<CurvePoint> {
+    let (mut st, first) = RecursiveState::start(s, start, 1.0);
+    let last = start.n_samples.saturating_sub(1);
     let mut out = Vec::with_capacity(if last_only { 1 } else { last });
     if !last_only || last == 1 {
         out.push(first);
     }
-    for ev in &d.events {
-        st.advance(ev);
+    for ev in events {
+        st.advance(&ev);
         if ev.sample.is_some_and(|k| !last_only || k == last) {
             out.push(st.point(s, ev.t_s, ev.p_filter));
         }
@@ -413,10 +445,18 @@ impl CurveStream {
     }
 }
 
-impl Iterator for CurveStream {
-    type Item = StreamPoint;
+impl CurveStream {
+    /// Whether the stream computes a single-source filter's events ([`CurveStream::next_with`]
+    /// shows each of them); false for the fixed sample and several sources.
+    pub fn shows_events(&self) -> bool {
+        matches!(self.inner, StreamKind::Recursive { .. })
+    }
 
-    fn next(&mut self) -> Option<StreamPoint> {
+    /// The next point, showing `on_event` every event of the filter (designed at `r`, not
+    /// the monitor's second design) that led to it, in time order (see
+    /// [`CurveStream::shows_events`]): measurements can be run through the same gains
+    /// in the same pass.
+    pub fn next_with(&mut self, on_event: &mut impl FnMut(&Event)) -> Option<StreamPoint> {
         let s = &self.s;
         match &mut self.inner {
             StreamKind::Multi { stream, shadow } => {
@@ -442,6 +482,7 @@ impl Iterator for CurveStream {
                 }
                 loop {
                     let ev = steps.next()?;
+                    on_event(&ev);
                     state.advance(&ev);
                     let shadow_point = shadow.as_mut().and_then(|(sh, st, _, m)| {
                         let e2 = sh.next()?;
@@ -456,5 +497,13 @@ impl Iterator for CurveStream {
                 }
             }
         }
+    }
+}
+
+impl Iterator for CurveStream {
+    type Item = StreamPoint;
+
+    fn next(&mut self) -> Option<StreamPoint> {
+        self.next_with(&mut |_| {})
     }
 }

@@ -7,9 +7,9 @@ use super::i18n::fill;
 use super::settings::Settings;
 use crate::analysis::closed_form::{self, ClosedForm};
 use crate::analysis::conditioning::{Conditioning, conditioning};
-use crate::analysis::exact::{ErrorCurves, exact_curves_with};
+use crate::analysis::exact::{CurveStream, ErrorCurves, exact_curves_with};
 use crate::analysis::monte_carlo::McResult;
-use crate::estimate::filter::FilterDesign;
+use crate::estimate::filter::{FilterDesign, TrackRunner};
 use crate::estimate::{EstimatorKind, fixed_sample};
 use crate::model::track::{Track, simulate};
 use crate::model::{Scenario, SvmeModel};
@@ -208,18 +208,19 @@ pub fn compute(settings: &Settings) -> Results {
                 .collect()
         })
         .unwrap_or_default();
-    let designs: Vec<(EstimatorKind, Option<FilterDesign>)> =
-        kinds.iter().map(|&k| (k, FilterDesign::new(&s, k))).collect();
-    // One gain schedule per estimator, for the exact curves and every track.
-    let curves = designs.iter().map(|(k, d)| exact_curves_with(&s, *k, d.as_ref())).collect();
-    let conditioning = kinds.iter().map(|&k| conditioning(&s, k)).collect();
     let track = simulate(&s, settings.highlighted_run);
     let faded_tracks: Vec<Track> =
         (1..=FADED_TRACKS as u64).map(|r| simulate(&s, settings.highlighted_run.wrapping_add(r))).collect();
-    // Every track through one estimator in one pass over its gains.
     let all: Vec<&Track> = std::iter::once(&track).chain(&faded_tracks).collect();
-    let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> =
-        designs.iter().map(|(k, d)| estimate_tracks(*k, d.as_ref(), &all).into_iter()).collect();
+    let mut curves = Vec::with_capacity(kinds.len());
+    let mut conditioning = Vec::with_capacity(kinds.len());
+    let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
+    for &k in &kinds {
+        let (c, m, e) = kind_results(&s, k, &all);
+        curves.push(c);
+        conditioning.push(m);
+        per_kind.push(e.into_iter());
+    }
     let estimates = per_kind.iter_mut().filter_map(Iterator::next).collect();
     let faded = faded_tracks.iter().map(|_| per_kind.iter_mut().filter_map(Iterator::next).collect()).collect();
     let steps = mc_steps(&s, settings);
@@ -243,6 +244,36 @@ pub fn compute(settings: &Settings) -> Results {
         compute_ms: start.elapsed().as_secs_f64() * 1e3,
         notices,
     }
+}
+
+/// One estimator's exact curves, their conditioning and its estimates along `tracks`.
+///
+/// A single-source recursive filter does all three in one pass over its gains as they are
+/// computed (the monitor's stream is the curve itself, and each event runs every track):
+/// nothing of the design is held. The same bits as [`exact_curves_with`], [`conditioning`]
+/// and [`estimate_tracks`] separately (`tests` below).
+pub fn kind_results(
+    s: &Scenario,
+    kind: EstimatorKind,
+    tracks: &[&Track],
+) -> (ErrorCurves, Conditioning, Vec<TrackEstimates>) {
+    let mut stream = CurveStream::monitored(s, kind);
+    if !stream.shows_events() {
+        let design = FilterDesign::new(s, kind);
+        let curves = exact_curves_with(s, kind, design.as_ref());
+        return (curves, conditioning(s, kind), estimate_tracks(kind, design.as_ref(), tracks));
+    }
+    let n = stream.len_points();
+    let streams: Vec<(&[f64], &[f64])> = tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect();
+    let mut runner = TrackRunner::new(s.dt_s(), s.n_samples(), &streams);
+    let mut points = Vec::with_capacity(n);
+    let mut cond = Conditioning::with_capacity(s, kind, n);
+    while let Some(p) = stream.next_with(&mut |ev| runner.apply(ev)) {
+        cond.add(p.point.t_s, p.sensitivity);
+        points.push(p.point);
+    }
+    let estimates = runner.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect();
+    (ErrorCurves { kind, points }, cond, estimates)
 }
 
 /// The Monte Carlo of the enabled estimators when it is small enough for the frame
@@ -320,4 +351,44 @@ pub fn capped_runs(s: &Scenario, settings: &Settings) -> usize {
     let per_run = s.n_samples() as f64 * settings.enabled_kinds().len().max(1) as f64;
     let cap = (APP_MAX_MC_STEPS / per_run).floor().max(1.0) as usize;
     settings.mc_runs.min(cap)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Calibration;
+
+    /// The one-pass results against the three computations they replace, bit for bit.
+    #[test]
+    fn one_pass_equals_the_separate_computations() {
+        let mut cases = Vec::new();
+        for svme in [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov] {
+            let mut s = Scenario { svme, sigma_n: 0.3, rate_hz: 20.0, ..Scenario::default() };
+            s.estimators.q = 0.01;
+            s.estimators.n_max = 30;
+            cases.push(s.clone());
+            s.estimators.calibration = Some(Calibration { rate_hz: 0.7, sigma: 0.1 });
+            s.sigma_n = 0.0;
+            cases.push(s);
+        }
+        for s in &cases {
+            let tracks: Vec<Track> = (0..3).map(|r| simulate(s, r)).collect();
+            let all: Vec<&Track> = tracks.iter().collect();
+            for kind in EstimatorKind::ALL {
+                let (c, m, e) = kind_results(s, kind, &all);
+                let design = FilterDesign::new(s, kind);
+                let c2 = exact_curves_with(s, kind, design.as_ref());
+                let m2 = conditioning(s, kind);
+                let e2 = estimate_tracks(kind, design.as_ref(), &all);
+                assert_eq!(c.points, c2.points, "{kind:?} {s:?}");
+                assert_eq!(m.t_s, m2.t_s);
+                assert_eq!(m.sensitivity, m2.sensitivity);
+                assert_eq!(m.summary, m2.summary);
+                assert_eq!(e.len(), e2.len());
+                for (a, b) in e.iter().zip(&e2) {
+                    assert_eq!(a.values, b.values, "{kind:?}");
+                }
+            }
+        }
+    }
 }

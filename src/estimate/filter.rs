@@ -417,6 +417,23 @@ impl DesignSteps {
         };
         let q_hat = self.q_hat;
         match &mut self.cov {
+            Cov::Ud(ud) if !m.models_bias => {
+                // The plain filters: no SVME state in the factor (its entries stay exact
+                // zeros), measurement of U alone. The generic steps below without those
+                // zero terms: the same bits (tested in `ud`), half the work.
+                ud.u[2] += dt_s;
+                if q_hat > 0.0 {
+                    ud.rank_one_uv(q_hat * dt_s * dt_s * dt_s / 12.0, 1.0, 0.0);
+                    ud.rank_one_uv(q_hat * dt_s, 0.5 * dt_s, 1.0);
+                }
+                let ([k0, k1], innov_var) = ud.update_u(r_hat);
+                let gain = fixed_gain.unwrap_or(Vector3::new(k0, k1, 0.0));
+                let (dk0, dk1) = (gain[0] - k0, gain[1] - k1);
+                if dk0 != 0.0 || dk1 != 0.0 {
+                    ud.rank_one_uv(innov_var, dk0, dk1);
+                }
+                gain
+            }
             Cov::Ud(ud) => {
                 ud.predict(dt_s, phi_bias);
                 if q_hat > 0.0 {
@@ -567,6 +584,18 @@ impl FilterDesign {
         })
     }
 
+    /// The design's start (after the second sample).
+    pub fn start(&self) -> DesignStart {
+        DesignStart {
+            kind: self.kind,
+            n_samples: self.n_samples,
+            dt_s: self.dt_s,
+            h01: self.h01,
+            rho01: self.rho01,
+            p1_filter: self.p1_filter,
+        }
+    }
+
     /// [`FilterDesign::run`] on several measurement streams `(z, z_cal)` in one pass over
     /// the gains (a long track's schedule is read from memory once, not once per track);
     /// each result has the same bits as `run` on its stream.
@@ -574,47 +603,11 @@ impl FilterDesign {
         if let Some(m) = &self.multi {
             return streams.iter().map(|(z, z_cal)| m.run(z, z_cal)).collect();
         }
-        let mut out: Vec<Vec<[f64; 2]>> =
-            streams.iter().map(|_| Vec::with_capacity(self.n_samples.saturating_sub(1))).collect();
-        // A stream of fewer than two samples gives no estimate at all.
-        let mut live: Vec<bool> = streams.iter().map(|(z, _)| z.len() >= 2).collect();
-        let mut x: Vec<Vector3<f64>> = streams
-            .iter()
-            .zip(&mut out)
-            .zip(&live)
-            .map(|(((z, _), o), &ok)| {
-                if !ok {
-                    return Vector3::zeros();
-                }
-                let x = Vector3::new(z[1], (z[1] - z[0]) / self.dt_s, 0.0);
-                o.push([x[0], x[1]]);
-                x
-            })
-            .collect();
-        let mut cal_next = vec![0usize; streams.len()];
+        let mut runner = TrackRunner::new(self.dt_s, self.n_samples, streams);
         for ev in &self.events {
-            for (j, (z, z_cal)) in streams.iter().enumerate() {
-                if !live[j] {
-                    continue;
-                }
-                let meas = match ev.sample {
-                    Some(k) => z.get(k),
-                    None => {
-                        cal_next[j] += 1;
-                        z_cal.get(cal_next[j] - 1)
-                    }
-                };
-                let Some(&zk) = meas else {
-                    live[j] = false;
-                    continue;
-                };
-                x[j] = ev.update(&x[j], zk);
-                if ev.sample.is_some() {
-                    out[j].push([x[j][0], x[j][1]]);
-                }
-            }
+            runner.apply(ev);
         }
-        out
+        runner.finish()
     }
 
     /// Runs the filter on one measurement stream: `z[i]` at the main samples, `z_cal`
@@ -624,5 +617,71 @@ impl FilterDesign {
     /// of the result is sample 1).
     pub fn run(&self, z: &[f64], z_cal: &[f64]) -> Vec<[f64; 2]> {
         self.run_many(&[(z, z_cal)]).pop().unwrap_or_default()
+    }
+}
+
+/// Measurement streams `(z, z_cal)` run through a single-source filter's events one at a
+/// time, as the events are computed ([`DesignSteps`]) or read ([`FilterDesign::events`]):
+/// the estimates of [`FilterDesign::run`], with the same bits.
+#[derive(Clone, Debug)]
+pub struct TrackRunner<'a> {
+    streams: Vec<(&'a [f64], &'a [f64])>,
+    /// A stream of fewer than two samples gives no estimate at all; one that ends early stops.
+    live: Vec<bool>,
+    x: Vec<Vector3<f64>>,
+    cal_next: Vec<usize>,
+    out: Vec<Vec<[f64; 2]>>,
+}
+
+impl<'a> TrackRunner<'a> {
+    /// The two-point start of every stream (sample interval `dt_s`, `n_samples` main samples).
+    pub fn new(dt_s: f64, n_samples: usize, streams: &[(&'a [f64], &'a [f64])]) -> Self {
+        let mut out: Vec<Vec<[f64; 2]>> =
+            streams.iter().map(|_| Vec::with_capacity(n_samples.saturating_sub(1))).collect();
+        let live: Vec<bool> = streams.iter().map(|(z, _)| z.len() >= 2).collect();
+        let x = streams
+            .iter()
+            .zip(&mut out)
+            .zip(&live)
+            .map(|(((z, _), o), &ok)| {
+                if !ok {
+                    return Vector3::zeros();
+                }
+                let x = Vector3::new(z[1], (z[1] - z[0]) / dt_s, 0.0);
+                o.push([x[0], x[1]]);
+                x
+            })
+            .collect();
+        Self { streams: streams.to_vec(), live, x, cal_next: vec![0; streams.len()], out }
+    }
+
+    /// Applies the next event to every stream.
+    #[inline]
+    pub fn apply(&mut self, ev: &Event) {
+        for (j, (z, z_cal)) in self.streams.iter().enumerate() {
+            if !self.live[j] {
+                continue;
+            }
+            let meas = match ev.sample {
+                Some(k) => z.get(k),
+                None => {
+                    self.cal_next[j] += 1;
+                    z_cal.get(self.cal_next[j] - 1)
+                }
+            };
+            let Some(&zk) = meas else {
+                self.live[j] = false;
+                continue;
+            };
+            self.x[j] = ev.update(&self.x[j], zk);
+            if ev.sample.is_some() {
+                self.out[j].push([self.x[j][0], self.x[j][1]]);
+            }
+        }
+    }
+
+    /// The estimated `[U, U̇]` of every stream at every main sample from the second on.
+    pub fn finish(self) -> Vec<Vec<[f64; 2]>> {
+        self.out
     }
 }

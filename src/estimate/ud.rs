@@ -125,6 +125,42 @@ impl Ud3 {
     }
 }
 
+impl Ud3 {
+    /// [`Ud3::rank_one`] for a factor whose SVME state is absent (`U₀₁ = U₀₂ = D₀ = 0`, the
+    /// plain filters) and `a = [0, a₁, a₂]`: the same operations without the terms of the
+    /// absent state, which are exact zeros there, so the same bits.
+    #[inline(always)]
+    pub fn rank_one_uv(&mut self, c: f64, a1: f64, a2: f64) {
+        // j = 2.
+        let (s, dj) = (a2, self.d[2]);
+        let d_new = dj + c * s * s;
+        let (b, c) = if d_new > 0.0 { (c / d_new, c * dj / d_new) } else { (0.0, c) };
+        let u12 = self.u[2];
+        let a1 = a1 - s * u12;
+        self.u[2] = u12 + s * b * a1;
+        self.d[2] = d_new;
+        // j = 1: only D₁ changes (what is left of c goes to the absent state's D₀ · 0²).
+        self.d[1] += c * a1 * a1;
+    }
+
+    /// [`Ud3::update`] of a measurement of `U` alone (`h = [0, 1, 0]`) for a factor whose
+    /// SVME state is absent (as [`Ud3::rank_one_uv`]): the same bits. Returns the gain's
+    /// `[U, U̇]` entries (its β entry is 0) and the innovation variance.
+    #[inline(always)]
+    pub fn update_u(&mut self, r: f64) -> ([f64; 2], f64) {
+        let (u12, d1, d2) = (self.u[2], self.d[1], self.d[2]);
+        let v2 = d2 * u12;
+        let alpha1 = r + d1;
+        self.d[1] = d1 * (r / alpha1);
+        let alpha2 = alpha1 + v2 * u12;
+        self.d[2] = d2 * (alpha1 / alpha2);
+        let lambda = -u12 / alpha1;
+        self.u[2] = u12 + d1 * lambda;
+        let b1 = d1 + u12 * v2;
+        ([b1 / alpha2, v2 / alpha2], alpha2)
+    }
+}
+
 /// `P = U·D·Uᵀ` of an `n × n` covariance (`n ≥ 2`), for the filters with several error
 /// sources: state order `[β₁ … β_m, U, U̇]` (the sources' states first, as in [`Ud3`]).
 ///
@@ -381,6 +417,39 @@ mod tests {
                 }
                 assert!(close(q[i][j], acc, 10.0), "{i}{j}");
             }
+        }
+    }
+
+    /// A factor without the SVME state, from a simple deterministic generator.
+    fn plain_factors() -> Vec<(Ud3, [f64; 4])> {
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = move || {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            // A value spread over several decades, either sign.
+            let m = (x >> 11) as f64 / (1u64 << 53) as f64;
+            let e = ((x >> 3) % 13) as i32 - 6;
+            (m - 0.5) * 10f64.powi(e)
+        };
+        (0..500)
+            .map(|_| {
+                let ud = Ud3 { u: [0.0, 0.0, next()], d: [0.0, next().abs(), next().abs()] };
+                (ud, [next().abs(), next(), next(), next().abs() + 1e-9])
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_plain_factor_steps_give_the_generic_steps_bits() {
+        for (ud, [c, a1, a2, r]) in plain_factors() {
+            let (mut fast, mut generic) = (ud, ud);
+            fast.rank_one_uv(c, a1, a2);
+            generic.rank_one(c, [0.0, a1, a2]);
+            assert_eq!(fast, generic, "rank one of {ud:?}");
+            let (k, s) = fast.update_u(r);
+            let (kg, sg) = generic.update([0.0, 1.0, 0.0], r);
+            assert_eq!(fast, generic, "update of {ud:?}");
+            assert_eq!((k[0].to_bits(), k[1].to_bits(), s.to_bits()), (kg[1].to_bits(), kg[2].to_bits(), sg.to_bits()));
+            assert_eq!(kg[0], 0.0);
         }
     }
 
