@@ -1,6 +1,12 @@
 //! `svme-lab`: with no arguments the app, otherwise a headless subcommand; in the
 //! browser, the app in the page's canvas.
 
+/// mimalloc keeps freed memory for the next recompute (see Cargo.toml); the browser's
+/// allocator never returns memory anyway.
+#[cfg(not(target_arch = "wasm32"))]
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
     match svme_lab::cli::main_with_args(std::env::args_os()) {

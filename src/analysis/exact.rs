@@ -20,7 +20,7 @@ use crate::estimate::filter::{
     CovarianceForm, DesignStart, DesignSteps, Event, FilterDesign, Sym2, mul3, sandwich3, two_point_gain,
 };
 use crate::estimate::fixed_sample::Gram;
-use crate::model::{Scenario, SvmeModel};
+use crate::model::{SampleShapes, Scenario, SvmeModel};
 
 /// The error components after one sample. Sign convention: error = estimate − truth.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -288,6 +288,7 @@ struct FixedState {
     big_s: Matrix2<f64>,
     w: Vector2<f64>,
     h_prev: Vector2<f64>,
+    shapes: SampleShapes,
 }
 
 impl FixedState {
@@ -302,6 +303,7 @@ impl FixedState {
             big_s: Matrix2::zeros(),
             w: Vector2::zeros(),
             h_prev: Vector2::zeros(),
+            shapes: SampleShapes::default(),
         }
     }
 
@@ -322,7 +324,7 @@ impl FixedState {
             self.big_s += h * h.transpose() + self.w * h.transpose() + h * self.w.transpose();
             self.h_prev = h;
         } else {
-            self.rhs += h * s.svme.shape(t, s.tn_s);
+            self.rhs += h * self.shapes.at(s, i, t);
         }
         self.i += 1;
         Some((i, t))
@@ -437,6 +439,22 @@ impl CurveStream {
             }
         };
         Self { s: s.clone(), inner }
+    }
+
+    /// The same stream reading the SVME shape at the main samples from `shapes` (of the
+    /// same scenario) instead of evaluating it: the same points.
+    pub fn with_shapes(mut self, shapes: &SampleShapes) -> Self {
+        match &mut self.inner {
+            StreamKind::Fixed(st) => st.shapes = shapes.clone(),
+            StreamKind::Recursive { steps, shadow, .. } => {
+                *steps = steps.clone().with_shapes(shapes.clone());
+                if let Some((sh, ..)) = shadow {
+                    *sh = sh.clone().with_shapes(shapes.clone());
+                }
+            }
+            StreamKind::Multi { .. } => {}
+        }
+        self
     }
 
     /// Number of points the stream yields (one per sample from the second on).

@@ -11,8 +11,8 @@ use crate::analysis::exact::{CurveStream, ErrorCurves, exact_curves_with};
 use crate::analysis::monte_carlo::McResult;
 use crate::estimate::filter::{FilterDesign, TrackRunner};
 use crate::estimate::{EstimatorKind, fixed_sample};
-use crate::model::track::{Track, simulate};
-use crate::model::{Scenario, SvmeModel};
+use crate::model::track::{Track, simulate_with};
+use crate::model::{SampleShapes, Scenario, SvmeModel};
 
 /// Most samples the live views compute; beyond it the rate is reduced, with a notice.
 pub const LIVE_MAX_SAMPLES: usize = 100_000;
@@ -208,15 +208,18 @@ pub fn compute(settings: &Settings) -> Results {
                 .collect()
         })
         .unwrap_or_default();
-    let track = simulate(&s, settings.highlighted_run);
-    let faded_tracks: Vec<Track> =
-        (1..=FADED_TRACKS as u64).map(|r| simulate(&s, settings.highlighted_run.wrapping_add(r))).collect();
+    // The shape at every sample, for every design and track below.
+    let shapes = SampleShapes::of(&s);
+    let track = simulate_with(&s, settings.highlighted_run, shapes.clone());
+    let faded_tracks: Vec<Track> = (1..=FADED_TRACKS as u64)
+        .map(|r| simulate_with(&s, settings.highlighted_run.wrapping_add(r), shapes.clone()))
+        .collect();
     let all: Vec<&Track> = std::iter::once(&track).chain(&faded_tracks).collect();
     let mut curves = Vec::with_capacity(kinds.len());
     let mut conditioning = Vec::with_capacity(kinds.len());
     let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
     for &k in &kinds {
-        let (c, m, e) = kind_results(&s, k, &all);
+        let (c, m, e) = kind_results(&s, k, &all, &shapes);
         curves.push(c);
         conditioning.push(m);
         per_kind.push(e.into_iter());
@@ -246,33 +249,43 @@ pub fn compute(settings: &Settings) -> Results {
     }
 }
 
-/// One estimator's exact curves, their conditioning and its estimates along `tracks`.
+/// One estimator's exact curves, their conditioning and its estimates along `tracks`
+/// (`shapes`: the scenario's [`SampleShapes`]).
 ///
-/// A single-source recursive filter does all three in one pass over its gains as they are
-/// computed (the monitor's stream is the curve itself, and each event runs every track):
-/// nothing of the design is held. The same bits as [`exact_curves_with`], [`conditioning`]
-/// and [`estimate_tracks`] separately (`tests` below).
+/// With a single error source this is one pass: the monitor's stream is the curve itself,
+/// and a recursive filter's events run every track as they are computed (nothing of the
+/// design is held). The same bits as [`exact_curves_with`], [`conditioning`] and
+/// [`estimate_tracks`] separately (`tests` below).
 pub fn kind_results(
     s: &Scenario,
     kind: EstimatorKind,
     tracks: &[&Track],
+    shapes: &SampleShapes,
 ) -> (ErrorCurves, Conditioning, Vec<TrackEstimates>) {
-    let mut stream = CurveStream::monitored(s, kind);
-    if !stream.shows_events() {
+    if !s.is_single_source() {
         let design = FilterDesign::new(s, kind);
         let curves = exact_curves_with(s, kind, design.as_ref());
         return (curves, conditioning(s, kind), estimate_tracks(kind, design.as_ref(), tracks));
     }
+    let mut stream = CurveStream::monitored(s, kind).with_shapes(shapes);
     let n = stream.len_points();
-    let streams: Vec<(&[f64], &[f64])> = tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect();
-    let mut runner = TrackRunner::new(s.dt_s(), s.n_samples(), &streams);
     let mut points = Vec::with_capacity(n);
     let mut cond = Conditioning::with_capacity(s, kind, n);
-    while let Some(p) = stream.next_with(&mut |ev| runner.apply(ev)) {
-        cond.add(p.point.t_s, p.sensitivity);
-        points.push(p.point);
-    }
-    let estimates = runner.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect();
+    let estimates = if stream.shows_events() {
+        let streams: Vec<(&[f64], &[f64])> = tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect();
+        let mut runner = TrackRunner::new(s.dt_s(), s.n_samples(), &streams);
+        while let Some(p) = stream.next_with(&mut |ev| runner.apply(ev)) {
+            cond.add(p.point.t_s, p.sensitivity);
+            points.push(p.point);
+        }
+        runner.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect()
+    } else {
+        for p in stream {
+            cond.add(p.point.t_s, p.sensitivity);
+            points.push(p.point);
+        }
+        estimate_tracks(kind, None, tracks)
+    };
     (ErrorCurves { kind, points }, cond, estimates)
 }
 
@@ -357,6 +370,7 @@ pub fn capped_runs(s: &Scenario, settings: &Settings) -> usize {
 mod tests {
     use super::*;
     use crate::model::Calibration;
+    use crate::model::track::simulate;
 
     /// The one-pass results against the three computations they replace, bit for bit.
     #[test]
@@ -372,10 +386,15 @@ mod tests {
             cases.push(s);
         }
         for s in &cases {
+            let shapes = SampleShapes::of(s);
             let tracks: Vec<Track> = (0..3).map(|r| simulate(s, r)).collect();
+            for (r, t) in tracks.iter().enumerate() {
+                let t2 = simulate_with(s, r as u64, shapes.clone());
+                assert_eq!((&t.z, &t.z_cal, &t.svme), (&t2.z, &t2.z_cal, &t2.svme));
+            }
             let all: Vec<&Track> = tracks.iter().collect();
             for kind in EstimatorKind::ALL {
-                let (c, m, e) = kind_results(s, kind, &all);
+                let (c, m, e) = kind_results(s, kind, &all, &shapes);
                 let design = FilterDesign::new(s, kind);
                 let c2 = exact_curves_with(s, kind, design.as_ref());
                 let m2 = conditioning(s, kind);

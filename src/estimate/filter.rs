@@ -23,7 +23,7 @@ use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 use super::EstimatorKind;
 use super::ud::Ud3;
-use crate::model::{Scenario, SvmeModel};
+use crate::model::{SampleShapes, Scenario, SvmeModel};
 
 /// Symmetric 2 × 2 matrix `[[p11, p12], [p12, p22]]` (index 1 position, 2 velocity).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -292,6 +292,7 @@ pub struct DesignSteps {
     cal_r_hat: f64,
     cal: Option<CalClock>,
     frozen_gain: Option<Vector3<f64>>,
+    shapes: SampleShapes,
     /// The design's start (after the second sample).
     pub start: DesignStart,
 }
@@ -386,10 +387,18 @@ impl DesignSteps {
             cal_r_hat,
             cal,
             frozen_gain: None,
+            shapes: SampleShapes::default(),
             start: DesignStart { kind, n_samples: n, dt_s: dt, h01: [h0, h1], rho01, p1_filter: Sym2::default() },
         };
         steps.start.p1_filter = steps.p_filter();
         Some(steps)
+    }
+
+    /// The same design reading the SVME shape at the main samples from `shapes` (of the
+    /// same scenario) instead of evaluating it: the same events.
+    pub fn with_shapes(mut self, shapes: SampleShapes) -> Self {
+        self.shapes = shapes;
+        self
     }
 
     /// The filter's current `[U, U̇]` covariance, `u²`.
@@ -519,7 +528,7 @@ impl Iterator for DesignSteps {
             });
         }
         let s = &self.s;
-        let shape = s.svme.shape(t_k, s.tn_s);
+        let shape = self.shapes.at(s, k, t_k);
         let h = Vector3::new(1.0, 0.0, if self.m.models_bias { shape } else { 0.0 });
         let dt = s.dt_s();
         let fixed = match self.m.freeze_at {

@@ -10,4 +10,4 @@ pub mod track;
 
 pub use scenario::{Calibration, EstimatorSettings, LoadError, Scenario, ScenarioError};
 pub use source::{Source, SourceModel};
-pub use svme::SvmeModel;
+pub use svme::{SampleShapes, SvmeModel};

@@ -79,3 +79,31 @@ impl SvmeModel {
         self.transition(dt_s.abs(), tn_s)
     }
 }
+
+/// The first source's shape at every main sample of one scenario (`shape(k / rate, Tn)`,
+/// `k = 0 … n − 1`), computed once and shared by everything one recompute runs over the
+/// same samples (the filters' designs, the monitor's second design, the tracks): a sine
+/// costs ~13 ns a sample, which is a fifth of a plain filter's exact curve. The same
+/// values as [`SvmeModel::shape`]; for the other models (cheap to evaluate) nothing is held.
+#[derive(Clone, Debug, Default)]
+pub struct SampleShapes(Option<std::sync::Arc<[f64]>>);
+
+impl SampleShapes {
+    /// The shapes of a valid scenario's main samples.
+    pub fn of(s: &crate::model::Scenario) -> Self {
+        if s.svme != SvmeModel::Sine {
+            return Self(None);
+        }
+        Self(Some((0..s.n_samples()).map(|k| s.svme.shape(s.t_s(k), s.tn_s)).collect()))
+    }
+
+    /// `s.svme.shape(t_s, s.tn_s)` at main sample `k` (`t_s = s.t_s(k)`) of the scenario
+    /// these shapes are of.
+    #[inline(always)]
+    pub fn at(&self, s: &crate::model::Scenario, k: usize, t_s: f64) -> f64 {
+        match self.0.as_deref().and_then(|v| v.get(k)) {
+            Some(&v) => v,
+            None => s.svme.shape(t_s, s.tn_s),
+        }
+    }
+}

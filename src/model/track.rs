@@ -13,7 +13,7 @@
 
 use super::random::{NormalStream, source_seed};
 use super::source::{Component, Source};
-use super::{Scenario, SourceModel, SvmeModel};
+use super::{SampleShapes, Scenario, SourceModel, SvmeModel};
 use crate::estimate::filter::CalClock;
 
 /// One further source along a track: its stream, its amplitudes or process state.
@@ -112,6 +112,7 @@ pub struct TrackStream<'a> {
     extras: Vec<ExtraSource<'a>>,
     b: f64,
     t_prev: f64,
+    shapes: SampleShapes,
 }
 
 impl<'a> TrackStream<'a> {
@@ -138,7 +139,15 @@ impl<'a> TrackStream<'a> {
             extras,
             b: first,
             t_prev: 0.0,
+            shapes: SampleShapes::default(),
         }
+    }
+
+    /// The same run reading the first source's shape at the main samples from `shapes`
+    /// (of the same scenario) instead of evaluating it: the same measurements.
+    pub fn with_shapes(mut self, shapes: SampleShapes) -> Self {
+        self.shapes = shapes;
+        self
     }
 
     /// The run's SVME amplitude `ΔUmax` (shape models; 0 for Gauss–Markov), u.
@@ -146,8 +155,9 @@ impl<'a> TrackStream<'a> {
         if self.gm { 0.0 } else { self.first }
     }
 
-    /// The SVME at `t_s` (called in time order: it advances the processes).
-    fn svme_at(&mut self, t_s: f64, step: bool) -> f64 {
+    /// The SVME at `t_s`, main sample `sample` or a calibration (called in time order: it
+    /// advances the processes).
+    fn svme_at(&mut self, t_s: f64, sample: Option<usize>, step: bool) -> f64 {
         let s = self.s;
         if self.gm && step && t_s > self.t_prev {
             let phi = s.svme.transition(t_s - self.t_prev, s.tn_s);
@@ -160,7 +170,11 @@ impl<'a> TrackStream<'a> {
             std::f64::consts::FRAC_1_SQRT_2
                 * (self.first * Component::Sin.shape(t_s, s.tn_s) + self.cos_amp * Component::Cos.shape(t_s, s.tn_s))
         } else {
-            self.first * s.svme.shape(t_s, s.tn_s)
+            let shape = match sample {
+                Some(k) => self.shapes.at(s, k, t_s),
+                None => s.svme.shape(t_s, s.tn_s),
+            };
+            self.first * shape
         };
         if self.extras.is_empty() { e } else { e + self.extras.iter_mut().map(|x| x.value(t_s)).sum::<f64>() }
     }
@@ -180,12 +194,12 @@ impl Iterator for TrackStream<'_> {
             && tc < t
         {
             clock.next_j += 1;
-            let e = self.svme_at(tc, true);
+            let e = self.svme_at(tc, None, true);
             return Some(Measurement::Calibration { t_s: tc, z: e + self.cal_sigma * self.rng.normal() });
         }
         let k = self.i;
         self.i += 1;
-        let e = self.svme_at(t, k > 0);
+        let e = self.svme_at(t, Some(k), k > 0);
         let truth = self.s.u0 + self.s.u_dot * t;
         Some(Measurement::Sample { k, t_s: t, truth, svme: e, z: truth + e + self.s.sigma_n * self.rng.normal() })
     }
@@ -193,8 +207,13 @@ impl Iterator for TrackStream<'_> {
 
 /// Simulates run `run` of the scenario's seed.
 pub fn simulate(s: &Scenario, run: u64) -> Track {
+    simulate_with(s, run, SampleShapes::default())
+}
+
+/// [`simulate`] reading the shape at the main samples from `shapes` (of the same scenario).
+pub fn simulate_with(s: &Scenario, run: u64, shapes: SampleShapes) -> Track {
     let n = s.n_samples();
-    let mut stream = TrackStream::new(s, run);
+    let mut stream = TrackStream::new(s, run).with_shapes(shapes);
     let mut tr = Track {
         t_s: Vec::with_capacity(n),
         truth: Vec::with_capacity(n),
