@@ -107,3 +107,27 @@ impl SampleShapes {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{SampleShapes, SvmeModel};
+    use crate::model::Scenario;
+
+    #[test]
+    fn sample_shapes_are_the_shape_at_every_sample() {
+        for svme in SvmeModel::ALL {
+            let s = Scenario { svme, rate_hz: 7.0, tn_s: 13.0, t_max_s: 40.0, ..Scenario::default() };
+            let shapes = SampleShapes::of(&s);
+            assert_eq!(shapes.0.is_some(), svme == SvmeModel::Sine);
+            for k in 0..s.n_samples() + 3 {
+                let t = s.t_s(k);
+                // The sine directly, not through `shape`.
+                let want = match svme {
+                    SvmeModel::Sine => libm::sin(2.0 * std::f64::consts::PI * t / s.tn_s),
+                    _ => svme.shape(t, s.tn_s),
+                };
+                assert_eq!(shapes.at(&s, k, t).to_bits(), want.to_bits(), "{svme:?} sample {k}");
+            }
+        }
+    }
+}
