@@ -25,12 +25,10 @@
 //!
 //! The numerical core never depends on egui; the app lives behind the `gui` feature.
 
-pub mod analysis;
-pub mod estimate;
+// The numerical core is its own crate (`core/`); its modules keep their paths here.
+pub use svme_lab_core::{analysis, estimate, model, paper, radar};
+
 pub mod figure;
-pub mod model;
-pub mod paper;
-pub mod radar;
 pub mod study;
 
 #[cfg(feature = "gui")]
