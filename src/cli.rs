@@ -55,7 +55,7 @@ pub enum Command {
     /// browser's `#selftest`) computes the same bits.
     Digest,
     /// Prints the equation section of `docs/errata.md` (Markdown), generated from the
-    /// paper's equations as printed and as corrected (`src/paper/errata.rs`).
+    /// paper's equations as printed and as corrected (`core/src/paper/errata.rs`).
     Errata,
     /// Times the app's full recompute as the browser's `#bench` does (same cases, same
     /// warm-up, the median), to compare native and browser in one session.

@@ -1,4 +1,4 @@
-//! The paper's equations (`src/paper/errata.rs`): one source for the Paper view and for
+//! The paper's equations (`core/src/paper/errata.rs`): one source for the Paper view and for
 //! `docs/errata.md`, and the numbers their texts quote agree with the closed forms.
 
 use svme_lab::analysis::closed_form::{eq4, eq12_corrected, eq12_printed, linear_corrected, sine_corrected};

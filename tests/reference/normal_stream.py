@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent implementation of SVME Lab's Monte Carlo normal stream (src/model/random.rs).
+"""Independent implementation of SVME Lab's Monte Carlo normal stream (core/src/model/random.rs).
 
 Written from the published definitions, with Python's own maths library (so the ziggurat
 tables may differ from libm's in the last bit; values agree to rounding):

@@ -49,7 +49,7 @@ pub static UK: &[(&str, &str)] = &[
     ("{label} — log scale", "{label} — логарифмічна шкала"),
     ("{name} (not reached)", "{name} (не досягається)"),
     ("current scenario", "поточний сценарій"),
-    // SweepParam::label (src/analysis/sweep.rs); "Tn (s)", "σ_am (u)" in uk_views
+    // SweepParam::label (core/src/analysis/sweep.rs); "Tn (s)", "σ_am (u)" in uk_views
     ("rate (Hz)", "темп зондування (Гц)"),
     ("σ_n (u)", "σ_n (u)"),
     ("tracking time (s)", "час супроводу (с)"),
@@ -57,7 +57,7 @@ pub static UK: &[(&str, &str)] = &[
     ("n_max (samples)", "n_max (вимірювань)"),
     ("calibration rate (Hz)", "темп калібрування (Гц)"),
     ("calibration σ (u)", "σ калібрування (u)"),
-    // Metric::label (src/analysis/sweep.rs); Metric::unit: "u", "u/s" in uk_views, "×" above
+    // Metric::label (core/src/analysis/sweep.rs); Metric::unit: "u", "u/s" in uk_views, "×" above
     ("RMS position error from the SVME (u)", "СКВ похибки координати від ПВПЗ (u)"),
     ("RMS position error from the noise (u)", "СКВ похибки координати від шуму (u)"),
     ("RMS total position error (u)", "СКВ сумарної похибки координати (u)"),
@@ -67,7 +67,7 @@ pub static UK: &[(&str, &str)] = &[
     ("position RMS: plain Kalman ÷ bias-augmented (×)", "СКВ координати: фільтр Калмана ÷ з оцінюванням ПВПЗ (×)"),
     ("velocity RMS: plain Kalman ÷ bias-augmented (×)", "СКВ швидкості: фільтр Калмана ÷ з оцінюванням ПВПЗ (×)"),
     ("mean NEES (2 = honest covariance)", "середній NEES (2 — узгоджена коваріація)"),
-    // Metric::name (src/analysis/sweep.rs): the legend and hover readout of the sweep
+    // Metric::name (core/src/analysis/sweep.rs): the legend and hover readout of the sweep
     ("svme_rms_pos", "СКВ ПВПЗ, координата"),
     ("noise_rms_pos", "СКВ шуму, координата"),
     ("total_rms_pos", "СКВ сумарна, координата"),
@@ -77,7 +77,7 @@ pub static UK: &[(&str, &str)] = &[
     ("augmented_gain_pos", "виграш, координата"),
     ("augmented_gain_vel", "виграш, швидкість"),
     ("mean_nees", "середній NEES"),
-    // SweepAxis::check, SweepSpec::validate / check_grid (src/analysis/sweep.rs), as templates
+    // SweepAxis::check, SweepSpec::validate / check_grid (core/src/analysis/sweep.rs), as templates
     ("the range must be finite numbers", "межі діапазону мають бути скінченними числами"),
     ("range {lo}..{hi}: lo must be below hi", "діапазон {lo}..{hi}: нижня межа має бути меншою за верхню"),
     ("range {lo}..{hi}: a log axis needs lo > 0", "діапазон {lo}..{hi}: для логарифмічної осі нижня межа має бути > 0"),
@@ -149,7 +149,7 @@ pub static UK: &[(&str, &str)] = &[
     ("noise 1σ", "шумова 1σ"),
     ("noise 2σ", "шумова 2σ"),
     ("noise-free estimate (centre)", "оцінка без шуму (центр)"),
-    // ScenarioError::range (src/model/scenario.rs)
+    // ScenarioError::range (core/src/model/scenario.rs)
     ("must be between 0.001 s and 1e7 s", "має бути від 0.001 с до 1e7 с"),
     ("must be between 0 and 1e9 u", "має бути від 0 до 1e9 u"),
     ("must be between 0.001 Hz and 1e5 Hz", "має бути від 0.001 Гц до 1e5 Гц"),
@@ -173,7 +173,7 @@ pub static UK: &[(&str, &str)] = &[
         "calibration.rate_hz × t_max_s must be below 2,000,000 measurements",
         "calibration.rate_hz × t_max_s має бути менше 2 000 000 вимірювань",
     ),
-    // ScenarioError::range (src/radar/mod.rs)
+    // ScenarioError::range (core/src/radar/mod.rs)
     ("must be a finite number with |x0| ≤ 1e7 m", "має бути скінченним числом, |x0| ≤ 1e7 м"),
     ("must be a finite number with |y0| ≤ 1e7 m", "має бути скінченним числом, |y0| ≤ 1e7 м"),
     ("must be between −360° and 360°", "має бути від −360° до 360°"),

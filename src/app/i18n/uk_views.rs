@@ -77,7 +77,7 @@ pub static UK: &[(&str, &str)] = &[
     ("Linear drift (eq. 1)", "Лінійний дрейф (формула 1)"),
     ("Constant offset", "Стале зміщення"),
     ("Gauss–Markov process", "Гаус-марковський процес"),
-    // EstimatorKind::label (src/estimate/mod.rs)
+    // EstimatorKind::label (core/src/estimate/mod.rs)
     ("Fixed sample (LS)", "Фіксована вибірка (МНК)"),
     ("Recursive, growing memory", "Рекурентне згладжування, зростаюча пам'ять"),
     ("Recursive, memory-limited", "Рекурентне згладжування з обмеженою пам'яттю"),
