@@ -263,6 +263,11 @@ pub fn conditioning(s: &Scenario, kind: EstimatorKind) -> Conditioning {
 /// The sensitivity of the last point of the curve of `kind` (the end of tracking), for a
 /// valid scenario: what a sweep cell's value depends on.
 pub fn end_sensitivity(s: &Scenario, kind: EstimatorKind) -> f64 {
+    // The fixed sample's weights do not depend on any ratio: every point's sensitivity is
+    // 0 (see the module's docs), so there is no curve to compute.
+    if kind == EstimatorKind::FixedSample {
+        return 0.0;
+    }
     CurveStream::monitored(s, kind).last().map_or(0.0, |p| p.sensitivity)
 }
 
@@ -330,6 +335,32 @@ pub fn short_number(x: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::short_number;
+
+    #[test]
+    fn the_fixed_sample_end_sensitivity_is_its_monitored_streams() {
+        use super::end_sensitivity;
+        use crate::analysis::exact::CurveStream;
+        use crate::estimate::EstimatorKind;
+        use crate::model::{Scenario, Source, SourceModel, SvmeModel};
+        let mut two = Scenario { sigma_n: 0.2, ..Scenario::default() };
+        two.extra_sources.push(Source {
+            name: "b".to_owned(),
+            model: SourceModel::Linear,
+            tn_s: 30.0,
+            sigma_am: 0.5,
+            modelled: true,
+        });
+        for s in [
+            Scenario::default(),
+            Scenario { svme: SvmeModel::GaussMarkov, sigma_n: 0.3, ..Scenario::default() },
+            Scenario { sigma_n: 1e-6, sigma_am: 1e3, ..Scenario::default() },
+            two,
+        ] {
+            let kind = EstimatorKind::FixedSample;
+            let streamed = CurveStream::monitored(&s, kind).last().map_or(f64::NAN, |p| p.sensitivity);
+            assert_eq!(end_sensitivity(&s, kind).to_bits(), streamed.to_bits(), "{s:?}");
+        }
+    }
 
     #[test]
     fn short_numbers() {
