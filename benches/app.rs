@@ -5,14 +5,14 @@
 //! * one whole egui frame of the app at 1440 × 900 (layout and plot building, no GPU).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-
-/// The binary's allocator (`src/main.rs`), so that the recompute allocates as in the app.
-#[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use egui_kittest::Harness;
 use svme_lab::app::SvmeApp;
 use svme_lab::app::results::compute;
 use svme_lab::app::settings::{Settings, View};
+
+/// The binary's allocator (`src/main.rs`), so that the recompute allocates as in the app.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn recompute(c: &mut Criterion) {
     let settings = Settings::default();

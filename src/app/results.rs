@@ -169,11 +169,15 @@ pub fn estimate_track(kind: EstimatorKind, design: Option<&FilterDesign>, tr: &T
 pub fn estimate_tracks(kind: EstimatorKind, design: Option<&FilterDesign>, tracks: &[&Track]) -> Vec<TrackEstimates> {
     match design {
         Some(d) => {
-            let streams: Vec<(&[f64], &[f64])> = tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect();
-            d.run_many(&streams).into_iter().map(|values| TrackEstimates { kind, values }).collect()
+            d.run_many(&measurements(tracks)).into_iter().map(|values| TrackEstimates { kind, values }).collect()
         }
         None => tracks.iter().map(|t| estimate_track(kind, None, t)).collect(),
     }
+}
+
+/// Each track's measurements `(z, z_cal)`, as the filters take them.
+fn measurements<'a>(tracks: &[&'a Track]) -> Vec<(&'a [f64], &'a [f64])> {
+    tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect()
 }
 
 /// The paper's continuous fixed-sample curve for this SVME model, if it has one.
@@ -271,20 +275,16 @@ pub fn kind_results(
     let n = stream.len_points();
     let mut points = Vec::with_capacity(n);
     let mut cond = Conditioning::with_capacity(s, kind, n);
-    let estimates = if stream.shows_events() {
-        let streams: Vec<(&[f64], &[f64])> = tracks.iter().map(|t| (&t.z[..], &t.z_cal[..])).collect();
-        let mut runner = TrackRunner::new(s.dt_s(), s.n_samples(), &streams);
-        while let Some(p) = stream.next_with(&mut |ev| runner.apply(ev)) {
-            cond.add(p.point.t_s, p.sensitivity);
-            points.push(p.point);
-        }
-        runner.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect()
-    } else {
-        for p in stream {
-            cond.add(p.point.t_s, p.sensitivity);
-            points.push(p.point);
-        }
-        estimate_tracks(kind, None, tracks)
+    let streams = measurements(tracks);
+    // The fixed sample shows no events: its tracks are fitted below.
+    let mut runner = stream.shows_events().then(|| TrackRunner::new(s.dt_s(), s.n_samples(), &streams));
+    while let Some(p) = stream.next_with(&mut |ev| runner.iter_mut().for_each(|r| r.apply(ev))) {
+        cond.add(p.point.t_s, p.sensitivity);
+        points.push(p.point);
+    }
+    let estimates = match runner {
+        Some(r) => r.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect(),
+        None => estimate_tracks(kind, None, tracks),
     };
     (ErrorCurves { kind, points }, cond, estimates)
 }

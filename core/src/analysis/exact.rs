@@ -213,6 +213,13 @@ impl RecursiveState {
         let f = Matrix3::new(1.0, ev.dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, ev.phi_bias);
         let a = Matrix3::identity() - ev.gain * ev.h.transpose();
         let af = mul3(&a, &f);
+        if self.gm {
+            let mut pred = sandwich3(&f, &self.c);
+            pred[(2, 2)] += (1.0 - ev.phi_bias * ev.phi_bias) * self.factor;
+            self.c = sandwich3(&a, &pred);
+        } else {
+            self.e = af * self.e;
+        }
         let r = ev.r_true * self.factor;
         if self.plain && r > 0.0 {
             // The noise's β row and column are zero and the gain's β entry is 0: the
@@ -229,24 +236,9 @@ impl RecursiveState {
             self.noise[(0, 1)] = (m00 * a10 + m01 * a11) + g0 * g1 * r;
             self.noise[(1, 0)] = (m10 * a00 + m11 * a01) + g1 * g0 * r;
             self.noise[(1, 1)] = (m10 * a10 + m11 * a11) + g1 * g1 * r;
-            if self.gm {
-                let mut pred = sandwich3(&f, &self.c);
-                pred[(2, 2)] += (1.0 - ev.phi_bias * ev.phi_bias) * self.factor;
-                self.c = sandwich3(&a, &pred);
-            } else {
-                self.e = af * self.e;
-            }
-            return;
-        }
-        let kkt = ev.gain * ev.gain.transpose();
-        if self.gm {
-            let mut pred = sandwich3(&f, &self.c);
-            pred[(2, 2)] += (1.0 - ev.phi_bias * ev.phi_bias) * self.factor;
-            self.c = sandwich3(&a, &pred);
         } else {
-            self.e = af * self.e;
+            self.noise = sandwich3(&af, &self.noise) + ev.gain * ev.gain.transpose() * r;
         }
-        self.noise = sandwich3(&af, &self.noise) + kkt * r;
     }
 }
 
@@ -445,9 +437,9 @@ impl CurveStream {
         match &mut self.inner {
             StreamKind::Fixed(st) => st.shapes = shapes.clone(),
             StreamKind::Recursive { steps, shadow, .. } => {
-                *steps = steps.clone().with_shapes(shapes.clone());
+                steps.set_shapes(shapes.clone());
                 if let Some((sh, ..)) = shadow {
-                    *sh = sh.clone().with_shapes(shapes.clone());
+                    sh.set_shapes(shapes.clone());
                 }
             }
             StreamKind::Multi { .. } => {}
@@ -459,9 +451,7 @@ impl CurveStream {
     pub fn len_points(&self) -> usize {
         self.s.n_samples().saturating_sub(1)
     }
-}
 
-impl CurveStream {
     /// Whether the stream computes a single-source filter's events ([`CurveStream::next_with`]
     /// shows each of them); false for the fixed sample and several sources.
     pub fn shows_events(&self) -> bool {

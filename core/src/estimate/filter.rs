@@ -394,11 +394,10 @@ impl DesignSteps {
         Some(steps)
     }
 
-    /// The same design reading the SVME shape at the main samples from `shapes` (of the
-    /// same scenario) instead of evaluating it: the same events.
-    pub fn with_shapes(mut self, shapes: SampleShapes) -> Self {
+    /// Reads the SVME shape at the main samples from `shapes` (of the same scenario)
+    /// instead of evaluating it: the same events.
+    pub fn set_shapes(&mut self, shapes: SampleShapes) {
         self.shapes = shapes;
-        self
     }
 
     /// The filter's current `[U, U̇]` covariance, `u²`.

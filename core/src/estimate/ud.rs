@@ -123,9 +123,7 @@ impl Ud3 {
         }
         ([b[0] / alpha, b[1] / alpha, b[2] / alpha], alpha)
     }
-}
 
-impl Ud3 {
     /// [`Ud3::rank_one`] for a factor whose SVME state is absent (`U₀₁ = U₀₂ = D₀ = 0`, the
     /// plain filters) and `a = [0, a₁, a₂]`: the same operations without the terms of the
     /// absent state, which are exact zeros there, so the same bits.
