@@ -2,7 +2,7 @@
 //! cases, the same warm-up and the same median, so that the two can be compared in one
 //! session (issue 17: the browser within 1.5× of native).
 
-use super::results::compute;
+use super::results::{Cores, compute_on};
 use super::settings::Settings;
 use crate::estimate::EstimatorSet;
 
@@ -14,18 +14,25 @@ pub struct BenchCase {
     pub settings: Settings,
     /// Timed runs (the median is reported).
     pub runs: usize,
+    /// The cores it may use (one, as in the browser, unless the case says otherwise).
+    pub cores: Cores,
 }
 
 /// The cases: the defaults (what every control change costs), and the edge of the live
-/// range, 1 kHz × 60 s (60,001 samples, all six estimators, σ_n = 0.3).
+/// range, 1 kHz × 60 s (60,001 samples, all six estimators, σ_n = 0.3), on one core as
+/// in the browser; natively also the latter on every core, as the app computes it.
 pub fn cases() -> Vec<BenchCase> {
     let mut fast = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
     fast.scenario.rate_hz = 1000.0;
     fast.scenario.sigma_n = 0.3;
-    vec![
-        BenchCase { name: "full recompute at defaults", settings: Settings::default(), runs: 31 },
-        BenchCase { name: "at 1 kHz × 60 s", settings: fast, runs: 7 },
-    ]
+    let mut cases = vec![
+        BenchCase { name: "full recompute at defaults", settings: Settings::default(), runs: 31, cores: Cores::One },
+        BenchCase { name: "at 1 kHz × 60 s", settings: fast.clone(), runs: 7, cores: Cores::One },
+    ];
+    if cfg!(not(target_arch = "wasm32")) {
+        cases.push(BenchCase { name: "at 1 kHz × 60 s on every core", settings: fast, runs: 7, cores: Cores::All });
+    }
+    cases
 }
 
 /// Median time of `case.runs` recomputes, ms, after `warm_s` seconds of warm-up (the
@@ -33,12 +40,12 @@ pub fn cases() -> Vec<BenchCase> {
 pub fn median_ms(case: &BenchCase, warm_s: f64) -> f64 {
     let warm = web_time::Instant::now();
     while warm.elapsed().as_secs_f64() < warm_s {
-        std::hint::black_box(compute(&case.settings));
+        std::hint::black_box(compute_on(&case.settings, case.cores));
     }
     let mut times: Vec<f64> = (0..case.runs.max(1))
         .map(|_| {
             let start = web_time::Instant::now();
-            std::hint::black_box(compute(&case.settings));
+            std::hint::black_box(compute_on(&case.settings, case.cores));
             start.elapsed().as_secs_f64() * 1e3
         })
         .collect();

@@ -195,8 +195,26 @@ pub fn mc_steps(s: &Scenario, settings: &Settings) -> f64 {
     settings.mc_runs as f64 * s.n_samples() as f64 * settings.enabled_kinds().len() as f64
 }
 
-/// Computes everything but a large Monte Carlo.
+/// How many cores a recompute may use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cores {
+    /// This thread alone (the benches' one-core figures; always so in the browser).
+    One,
+    /// Every core, when the work pays for the threads ([`PARALLEL_MIN_STEPS`]; native only).
+    All,
+}
+
+/// Fewest sample × estimator steps for which a recompute spreads its estimators over the
+/// cores: below it (~2 ms of work) starting the threads costs more than it gains.
+pub const PARALLEL_MIN_STEPS: usize = 60_000;
+
+/// Computes everything but a large Monte Carlo, on every core when that pays.
 pub fn compute(settings: &Settings) -> Results {
+    compute_on(settings, Cores::All)
+}
+
+/// [`compute`] on the given cores: the same results either way.
+pub fn compute_on(settings: &Settings, cores: Cores) -> Results {
     let start = Instant::now();
     let (s, note) = live_scenario(settings);
     let mut notices: Vec<Notice> = note.into_iter().collect();
@@ -222,8 +240,7 @@ pub fn compute(settings: &Settings) -> Results {
     let mut curves = Vec::with_capacity(kinds.len());
     let mut conditioning = Vec::with_capacity(kinds.len());
     let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
-    for &k in &kinds {
-        let (c, m, e) = kind_results(&s, k, &all, &shapes);
+    for (c, m, e) in all_kind_results(&s, &kinds, &all, &shapes, cores) {
         curves.push(c);
         conditioning.push(m);
         per_kind.push(e.into_iter());
@@ -251,6 +268,56 @@ pub fn compute(settings: &Settings) -> Results {
         compute_ms: start.elapsed().as_secs_f64() * 1e3,
         notices,
     }
+}
+
+/// What [`kind_results`] gives for one estimator.
+type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>);
+
+/// [`kind_results`] of each of `kinds`, in their order. With [`Cores::All`] and enough work,
+/// the estimators are shared out over the cores (each is computed whole on one thread, so
+/// the results are the same bits); the costliest (listed last) are taken first.
+fn all_kind_results(
+    s: &Scenario,
+    kinds: &[EstimatorKind],
+    tracks: &[&Track],
+    shapes: &SampleShapes,
+    cores: Cores,
+) -> Vec<KindResults> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use std::sync::Mutex;
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(kinds.len());
+        if cores == Cores::All && threads > 1 && s.n_samples() * kinds.len() >= PARALLEL_MIN_STEPS {
+            let taken = AtomicUsize::new(0);
+            let slots: Vec<Mutex<Option<KindResults>>> = kinds.iter().map(|_| Mutex::new(None)).collect();
+            let work = || {
+                while let Some(i) = kinds.len().checked_sub(1 + taken.fetch_add(1, Ordering::Relaxed)) {
+                    let r = kind_results(s, kinds[i], tracks, shapes);
+                    if let Ok(mut slot) = slots[i].lock() {
+                        *slot = Some(r);
+                    }
+                }
+            };
+            std::thread::scope(|scope| {
+                for _ in 1..threads {
+                    scope.spawn(work);
+                }
+                work();
+            });
+            // A slot is empty only if its thread panicked, and then the scope re-raised the
+            // panic: computing it here is a fallback that never runs.
+            return slots
+                .into_iter()
+                .zip(kinds)
+                .map(|(slot, &k)| {
+                    slot.into_inner().ok().flatten().unwrap_or_else(|| kind_results(s, k, tracks, shapes))
+                })
+                .collect();
+        }
+    }
+    let _ = cores;
+    kinds.iter().map(|&k| kind_results(s, k, tracks, shapes)).collect()
 }
 
 /// One estimator's exact curves, their conditioning and its estimates along `tracks`
@@ -371,6 +438,29 @@ mod tests {
     use super::*;
     use crate::model::Calibration;
     use crate::model::track::simulate;
+
+    /// Shared out over the cores or not, a recompute gives the same results.
+    #[test]
+    fn every_core_gives_the_one_core_results() {
+        let mut settings = Settings { enabled: crate::estimate::EstimatorSet::ALL, ..Settings::default() };
+        settings.scenario.rate_hz = 200.0;
+        settings.scenario.sigma_n = 0.3;
+        assert!(settings.scenario.n_samples() * settings.enabled_kinds().len() >= PARALLEL_MIN_STEPS);
+        let one = compute_on(&settings, Cores::One);
+        let all = compute_on(&settings, Cores::All);
+        assert_eq!(one.curves.len(), 6);
+        for (a, b) in one.curves.iter().zip(&all.curves) {
+            assert_eq!((a.kind, &a.points), (b.kind, &b.points));
+        }
+        for (a, b) in one.conditioning.iter().zip(&all.conditioning) {
+            assert_eq!((&a.t_s, &a.sensitivity, &a.summary), (&b.t_s, &b.sensitivity, &b.summary));
+        }
+        let values = |r: &Results| -> Vec<(EstimatorKind, Vec<[f64; 2]>)> {
+            r.estimates.iter().chain(r.faded.iter().flatten()).map(|e| (e.kind, e.values.clone())).collect()
+        };
+        assert_eq!(values(&one), values(&all));
+        assert_eq!(values(&one).len(), 6 * (1 + FADED_TRACKS));
+    }
 
     /// The one-pass results against the three computations they replace, bit for bit.
     #[test]
