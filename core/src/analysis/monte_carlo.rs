@@ -14,7 +14,7 @@ use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{CovarianceForm, DesignSteps, Event, FilterDesign, Sym2};
 use crate::estimate::fixed_sample;
 use crate::estimate::multi::{MultiDesign, MultiSteps};
-use crate::model::random::{NormalStream, fill_normals};
+use crate::model::random::NormalStream;
 use crate::model::scenario::{MAX_RUN_SAMPLES, SizeCheck};
 use crate::model::track::{Measurement, TrackStream};
 use crate::model::{Scenario, ScenarioError, SvmeModel};
@@ -700,12 +700,19 @@ impl<const L: usize> PlainLanes<L> {
     fn advance(&mut self, prep: &Prepared, dt: f64, steps: &[PlainStep], sums: &mut Sums) {
         let sigma_n = prep.s.sigma_n;
         let (amp, mut a, mut b) = (self.amp, self.a, self.b);
-        // Draw a block of noise first (vectorised across the lanes), then filter it: the
-        // filter loop has no calls in it and vectorises too.
+        // Draw a block of noise first, then filter it: the filter loop has no calls in it
+        // and vectorises across the lanes. The deviates are drawn one at a time: the
+        // block fill across lanes (`random::fill_normals`, the same bits) is slower here,
+        // because wyrand's 128-bit multiply stays scalar (measured: the Monte Carlo bench
+        // 29–31 → 27–28 ms, `normal deviates` 3.3 against 2.0 ns a deviate).
         const BLOCK: usize = 64;
         let mut noise = [[0.0; L]; BLOCK];
         for block in steps.chunks(BLOCK) {
-            fill_normals(&mut self.rng, sigma_n, &mut noise[..block.len()]);
+            for row in &mut noise[..block.len()] {
+                for (x, rng) in row.iter_mut().zip(&mut self.rng) {
+                    *x = sigma_n * rng.normal();
+                }
+            }
             for (st, row) in block.iter().zip(&noise) {
                 for l in 0..L {
                     let m = amp[l] * st.shape + row[l];

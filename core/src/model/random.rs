@@ -224,6 +224,10 @@ const FILL_ROWS: usize = 32;
 /// after row `k − 1`: the same bits as calling [`NormalStream::normal`] lane by lane
 /// in row order, but computed a block of rows at a time so that the loop vectorises
 /// across the lanes (`L` runs side by side).
+///
+/// Kept for the `normal deviates` bench, which measures it against one deviate at a time:
+/// on x86_64 it is the slower of the two (wyrand's 128-bit multiply does not vectorise),
+/// so the Monte Carlo draws one at a time.
 pub fn fill_normals<const L: usize>(streams: &mut [NormalStream; L], scale: f64, out: &mut [[f64; L]]) {
     let Some(first) = streams.first() else {
         return;
