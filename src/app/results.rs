@@ -339,15 +339,13 @@ pub fn kind_results(
         return (curves, conditioning(s, kind), estimate_tracks(kind, design.as_ref(), tracks));
     }
     let mut stream = CurveStream::monitored(s, kind).with_shapes(shapes);
-    let n = stream.len_points();
-    let mut points = Vec::with_capacity(n);
-    let mut cond = Conditioning::with_capacity(s, kind, n);
     let streams = measurements(tracks);
     // The fixed sample shows no events: its tracks are fitted below.
     let mut runner = stream.shows_events().then(|| TrackRunner::new(s.dt_s(), s.n_samples(), &streams));
-    while let Some(p) = stream.next_with(&mut |ev| runner.iter_mut().for_each(|r| r.apply(ev))) {
-        cond.add(p.point.t_s, p.sensitivity);
-        points.push(p.point);
+    let (points, sensitivity) = stream.collect_with(&mut runner);
+    let mut cond = Conditioning::with_capacity(s, kind, points.len());
+    for (p, &k) in points.iter().zip(&sensitivity) {
+        cond.add(p.t_s, k);
     }
     let estimates = match runner {
         Some(r) => r.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect(),

@@ -17,7 +17,7 @@ use super::conditioning::Monitor;
 use super::sources::{SourcesStream, sources_curves_with};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{
-    CovarianceForm, DesignStart, DesignSteps, Event, FilterDesign, Sym2, mul3, sandwich3, two_point_gain,
+    CovarianceForm, DesignStart, DesignSteps, Event, FilterDesign, Sym2, TrackRunner, mul3, sandwich3, two_point_gain,
 };
 use crate::estimate::fixed_sample::Gram;
 use crate::model::{SampleShapes, Scenario, SvmeModel};
@@ -462,11 +462,7 @@ impl CurveStream {
     /// the monitor's second design) that led to it, in time order (see
     /// [`CurveStream::shows_events`]): measurements can be run through the same gains
     /// in the same pass.
-    ///
-    /// `on_event` is a trait object, not a generic: a generic would instantiate this whole
-    /// propagation in the calling crate, and the browser build compiles the UI crate for
-    /// size (measured: the browser's full recompute 1.3 → 0.9 ms, 158 → 110 ms at 1 kHz).
-    pub fn next_with(&mut self, on_event: &mut dyn FnMut(&Event)) -> Option<StreamPoint> {
+    pub fn next_with(&mut self, on_event: &mut impl FnMut(&Event)) -> Option<StreamPoint> {
         let s = &self.s;
         match &mut self.inner {
             StreamKind::Multi { stream, shadow } => {
@@ -507,6 +503,31 @@ impl CurveStream {
                 }
             }
         }
+    }
+}
+
+impl CurveStream {
+    /// Every remaining point and its sensitivity, each event of the filter applied to
+    /// `runner` as it is computed ([`CurveStream::next_with`]): the loop of the app's
+    /// recompute.
+    ///
+    /// Not generic and never inlined, so that the whole propagation is compiled here, in
+    /// the core crate: the browser build compiles the UI crate for size, and a generic
+    /// instantiated there ran the browser's recompute at 1.3 ms instead of 0.9 ms
+    /// (158 against 110 ms at 1 kHz × 60 s; measured in one session).
+    #[inline(never)]
+    pub fn collect_with(&mut self, runner: &mut Option<TrackRunner<'_>>) -> (Vec<CurvePoint>, Vec<f64>) {
+        let n = self.len_points();
+        let (mut points, mut sensitivity) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        while let Some(p) = self.next_with(&mut |ev| {
+            if let Some(r) = runner.as_mut() {
+                r.apply(ev);
+            }
+        }) {
+            points.push(p.point);
+            sensitivity.push(p.sensitivity);
+        }
+        (points, sensitivity)
     }
 }
 
