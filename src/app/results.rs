@@ -285,35 +285,31 @@ fn all_kind_results(
 ) -> Vec<KindResults> {
     #[cfg(not(target_arch = "wasm32"))]
     {
-        use std::sync::Mutex;
         use std::sync::atomic::{AtomicUsize, Ordering};
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(kinds.len());
         if cores == Cores::All && threads > 1 && s.n_samples() * kinds.len() >= PARALLEL_MIN_STEPS {
             let taken = AtomicUsize::new(0);
-            let slots: Vec<Mutex<Option<KindResults>>> = kinds.iter().map(|_| Mutex::new(None)).collect();
+            // Each thread returns what it computed, with the estimators' places in `kinds`.
             let work = || {
+                let mut done = Vec::new();
                 while let Some(i) = kinds.len().checked_sub(1 + taken.fetch_add(1, Ordering::Relaxed)) {
-                    let r = kind_results(s, kinds[i], tracks, shapes);
-                    if let Ok(mut slot) = slots[i].lock() {
-                        *slot = Some(r);
+                    done.push((i, kind_results(s, kinds[i], tracks, shapes)));
+                }
+                done
+            };
+            let mut done = std::thread::scope(|scope| {
+                let others: Vec<_> = (1..threads).map(|_| scope.spawn(work)).collect();
+                let mut done = work();
+                for h in others {
+                    match h.join() {
+                        Ok(d) => done.extend(d),
+                        Err(panic) => std::panic::resume_unwind(panic),
                     }
                 }
-            };
-            std::thread::scope(|scope| {
-                for _ in 1..threads {
-                    scope.spawn(work);
-                }
-                work();
+                done
             });
-            // A slot is empty only if its thread panicked, and then the scope re-raised the
-            // panic: computing it here is a fallback that never runs.
-            return slots
-                .into_iter()
-                .zip(kinds)
-                .map(|(slot, &k)| {
-                    slot.into_inner().ok().flatten().unwrap_or_else(|| kind_results(s, k, tracks, shapes))
-                })
-                .collect();
+            done.sort_unstable_by_key(|&(i, _)| i);
+            return done.into_iter().map(|(_, r)| r).collect();
         }
     }
     let _ = cores;
@@ -342,11 +338,7 @@ pub fn kind_results(
     let streams = measurements(tracks);
     // The fixed sample shows no events: its tracks are fitted below.
     let mut runner = stream.shows_events().then(|| TrackRunner::new(s.dt_s(), s.n_samples(), &streams));
-    let (points, sensitivity) = stream.collect_with(&mut runner);
-    let mut cond = Conditioning::with_capacity(s, kind, points.len());
-    for (p, &k) in points.iter().zip(&sensitivity) {
-        cond.add(p.t_s, k);
-    }
+    let (points, cond) = stream.collect_with(kind, &mut runner);
     let estimates = match runner {
         Some(r) => r.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect(),
         None => estimate_tracks(kind, None, tracks),

@@ -13,7 +13,7 @@
 
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
-use super::conditioning::Monitor;
+use super::conditioning::{Conditioning, Monitor};
 use super::sources::{SourcesStream, sources_curves_with};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{
@@ -504,30 +504,33 @@ impl CurveStream {
             }
         }
     }
-}
 
-impl CurveStream {
-    /// Every remaining point and its sensitivity, each event of the filter applied to
-    /// `runner` as it is computed ([`CurveStream::next_with`]): the loop of the app's
-    /// recompute.
+    /// Every remaining point, and the monitor over them (`kind`: the stream's estimator),
+    /// each event of the filter applied to `runner` as it is computed
+    /// ([`CurveStream::next_with`]): the loop of the app's recompute.
     ///
     /// Not generic and never inlined, so that the whole propagation is compiled here, in
     /// the core crate: the browser build compiles the UI crate for size, and a generic
     /// instantiated there ran the browser's recompute at 1.3 ms instead of 0.9 ms
     /// (158 against 110 ms at 1 kHz × 60 s; measured in one session).
     #[inline(never)]
-    pub fn collect_with(&mut self, runner: &mut Option<TrackRunner<'_>>) -> (Vec<CurvePoint>, Vec<f64>) {
+    pub fn collect_with(
+        &mut self,
+        kind: EstimatorKind,
+        runner: &mut Option<TrackRunner<'_>>,
+    ) -> (Vec<CurvePoint>, Conditioning) {
         let n = self.len_points();
-        let (mut points, mut sensitivity) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        let mut points = Vec::with_capacity(n);
+        let mut cond = Conditioning::with_capacity(&self.s, kind, n);
         while let Some(p) = self.next_with(&mut |ev| {
             if let Some(r) = runner.as_mut() {
                 r.apply(ev);
             }
         }) {
+            cond.add(p.point.t_s, p.sensitivity);
             points.push(p.point);
-            sensitivity.push(p.sensitivity);
         }
-        (points, sensitivity)
+        (points, cond)
     }
 }
 
