@@ -3,6 +3,7 @@
 use nalgebra::DMatrix;
 use svme_lab::analysis::contour::contour_lines;
 use svme_lab::analysis::exact::{exact_curves, exact_end_point};
+use svme_lab::analysis::information::{AugmentedGeometry, applies};
 use svme_lab::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepError, SweepJob, SweepParam, SweepSpec, sweep};
 use svme_lab::estimate::EstimatorKind;
 use svme_lab::model::{Calibration, Scenario, SvmeModel};
@@ -295,10 +296,14 @@ fn scaled_axes_give_the_single_scenario_values() {
                             } else {
                                 metric.of_point(exact_curves(&s, kind).points.last().expect("points"))
                             };
+                            // The augmented filter's cells along σ_n or σ_am come from its
+                            // information form (checked against a direct solve in
+                            // `analysis::information`): within rounding of its recursion.
+                            let tol = if kind == EstimatorKind::Augmented && applies(&s) { 1e-10 } else { 1e-12 };
                             for got in [r.get(ix, iy), stepped.result().get(ix, iy)] {
                                 assert!(
                                     (got.is_nan() && want.is_nan())
-                                        || close(got, want, 1e-12)
+                                        || close(got, want, tol)
                                         || (got - want).abs() < 1e-300,
                                     "{metric:?} {kind:?} {:?}×{:?} ({xv}, {yv}): {got} vs {want}",
                                     x.param,
@@ -313,4 +318,48 @@ fn scaled_axes_give_the_single_scenario_values() {
         }
     }
     assert!(checked > 3000, "{checked}");
+}
+
+/// The augmented filter's cells along a σ_n or σ_am axis are its information form at each
+/// cell's own scenario, bit for bit (the line's shared geometry does not depend on
+/// either); where the form does not apply (q > 0 on the other axis) a cell is the
+/// recursion's end point, as before.
+#[test]
+fn augmented_cells_along_the_variances_are_each_cells_information_form() {
+    let base = Scenario { sigma_n: 0.3, sigma_am: 1.5, svme: SvmeModel::Sine, ..Scenario::default() };
+    let noise = axis(SweepParam::Noise, 0.0, 2.0, AxisScale::Linear, 4);
+    let amp = axis(SweepParam::SigmaAm, 0.0, 3.0, AxisScale::Linear, 3);
+    let tn = axis(SweepParam::Tn, 10.0, 200.0, AxisScale::Log, 3);
+    let q = axis(SweepParam::Q, 0.0, 1e-3, AxisScale::Linear, 2);
+    let mut via_form = 0;
+    let mut via_recursion = 0;
+    for (x, y) in [(tn, noise), (noise, tn), (amp, tn), (noise, amp), (q, noise), (amp, q)] {
+        for metric in [Metric::TotalRmsVel, Metric::SvmeRmsPos, Metric::NoiseRmsVel, Metric::MeanNees] {
+            let sp = spec(base.clone(), x, y, metric, EstimatorKind::Augmented);
+            let r = sweep(sp.clone()).expect("valid");
+            for (iy, &yv) in r.ys.iter().enumerate() {
+                for (ix, &xv) in r.xs.iter().enumerate() {
+                    let s = sp.scenario_at(xv, yv);
+                    let want = match AugmentedGeometry::of(&s) {
+                        Some(g) => {
+                            via_form += 1;
+                            metric.of_point(&g.end_point(&s))
+                        }
+                        None => {
+                            via_recursion += 1;
+                            metric.of_point(&exact_end_point(&s, EstimatorKind::Augmented).expect("a point"))
+                        }
+                    };
+                    let got = r.get(ix, iy);
+                    assert!(
+                        got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                        "{metric:?} {:?}×{:?} ({xv}, {yv}): {got} vs {want}",
+                        x.param,
+                        y.param
+                    );
+                }
+            }
+        }
+    }
+    assert!(via_form > 100 && via_recursion > 10, "{via_form} {via_recursion}");
 }

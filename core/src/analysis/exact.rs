@@ -112,7 +112,7 @@ fn points_of(s: &Scenario, kind: EstimatorKind, last_only: bool) -> Vec<CurvePoi
     }
 }
 
-fn finish(
+pub(crate) fn finish(
     s: &Scenario,
     t_s: f64,
     shape_e: Option<(f64, f64)>,

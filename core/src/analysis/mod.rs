@@ -9,6 +9,7 @@ pub mod contour;
 pub mod csv;
 pub mod digest;
 pub mod exact;
+pub mod information;
 pub mod monte_carlo;
 pub mod sources;
 pub mod stats;

@@ -6,6 +6,7 @@
 //! velocity in `u/s`. Grid values are stored row by row: `values[iy * nx + ix]`.
 
 use super::exact::{CurvePoint, exact_end_point};
+use super::information::AugmentedGeometry;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 use crate::model::scenario::number_text;
@@ -674,6 +675,34 @@ impl ScaledAxis {
     }
 }
 
+/// A sweep axis along which the bias-augmented filter's cells share their geometry (the
+/// sample times and the shape: `σ_n` and `σ_am` change neither), so that each line
+/// across it needs one pass over its samples and every cell a few operations
+/// (`super::information`). Where the information form does not apply (process noise,
+/// calibrations, a Gauss–Markov SVME) a cell is computed on its own.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct InfoAxis {
+    /// The free parameter is on x (the geometries are then one per row).
+    on_x: bool,
+}
+
+impl InfoAxis {
+    fn of(spec: &SweepSpec) -> Option<Self> {
+        let free = |p| matches!(p, SweepParam::Noise | SweepParam::SigmaAm);
+        let metric = spec.metric;
+        if spec.estimator != EstimatorKind::Augmented || metric.is_comparison() || metric.source_index().is_some() {
+            return None;
+        }
+        if free(spec.y.param) {
+            Some(Self { on_x: false })
+        } else if free(spec.x.param) {
+            Some(Self { on_x: true })
+        } else {
+            None
+        }
+    }
+}
+
 /// A sweep in progress: computed cell by cell (x fastest), serially in small steps or in
 /// parallel batches, so that the app can show progress, stay responsive and cancel.
 ///
@@ -691,6 +720,10 @@ pub struct SweepJob {
     /// Reference end points by index along the other axis (`None` until computed; the
     /// inner `None` where the scenario gives no point).
     refs: Vec<Option<Option<CurvePoint>>>,
+    info: Option<InfoAxis>,
+    /// The augmented filter's geometries by index along the other axis (`None` until
+    /// computed; the inner `None` where the information form does not apply).
+    geometries: Vec<Option<Option<AugmentedGeometry>>>,
 }
 
 impl SweepJob {
@@ -705,7 +738,13 @@ impl SweepJob {
             Some(ScaledAxis { on_x: false, .. }) => xs.len(),
             None => 0,
         };
-        Ok(Self { spec, xs, ys, values, scaled, refs: vec![None; n_refs] })
+        let info = if scaled.is_some() || spec.x.param == spec.y.param { None } else { InfoAxis::of(&spec) };
+        let n_geometries = match info {
+            Some(InfoAxis { on_x: true }) => ys.len(),
+            Some(InfoAxis { on_x: false }) => xs.len(),
+            None => 0,
+        };
+        Ok(Self { spec, xs, ys, values, scaled, refs: vec![None; n_refs], info, geometries: vec![None; n_geometries] })
     }
 
     /// Grid points in all.
@@ -723,10 +762,21 @@ impl SweepJob {
         self.cells_done() >= self.cells()
     }
 
-    /// Index of cell `i`'s reference point.
-    fn ref_index(&self, scaled: ScaledAxis, i: usize) -> usize {
+    /// Index of cell `i`'s reference along the other axis, when the reused axis is x (`on_x`) or y.
+    fn ref_index(&self, on_x: bool, i: usize) -> usize {
         let nx = self.xs.len();
-        if scaled.on_x { i / nx } else { i % nx }
+        if on_x { i / nx } else { i % nx }
+    }
+
+    /// The augmented filter's geometry at index `j` of the other axis.
+    fn geometry(&self, info: InfoAxis, j: usize) -> Option<AugmentedGeometry> {
+        let (x, y) = if info.on_x { (REFERENCE, self.ys[j]) } else { (self.xs[j], REFERENCE) };
+        // The cells of the line differ from this scenario only in σ_n or σ_am, which the
+        // geometry does not depend on; an invalid reference (outside a range) gives none,
+        // and its cells are computed on their own.
+        let s = self.spec.scenario_at(x, y);
+        s.validate().ok()?;
+        AugmentedGeometry::of(&s)
     }
 
     /// The reference end point at index `j` of the other axis.
@@ -740,6 +790,15 @@ impl SweepJob {
     fn cell(&self, i: usize) -> f64 {
         let nx = self.xs.len();
         let (x, y) = (self.xs[i % nx], self.ys[i / nx]);
+        if let Some(info) = self.info
+            && let Some(Some(Some(g))) = self.geometries.get(self.ref_index(info.on_x, i))
+        {
+            let s = self.spec.scenario_at(x, y);
+            if s.validate().is_err() {
+                return f64::NAN;
+            }
+            return self.spec.metric.of_point(&g.end_point(&s));
+        }
         let Some(scaled) = self.scaled else {
             return self.spec.value_at(x, y);
         };
@@ -747,7 +806,7 @@ impl SweepJob {
             return f64::NAN;
         }
         let value = if scaled.on_x { x } else { y };
-        match self.refs.get(self.ref_index(scaled, i)) {
+        match self.refs.get(self.ref_index(scaled.on_x, i)) {
             Some(Some(Some(p))) => self.spec.metric.of_point(&scaled.scale(p, value)),
             Some(Some(None)) => f64::NAN,
             // Not prepared (not reached: callers prepare first): compute the cell directly.
@@ -757,10 +816,22 @@ impl SweepJob {
 
     /// Computes the reference points the cells in `range` need and does not have yet.
     fn prepare(&mut self, range: std::ops::Range<usize>, parallel: bool) {
+        if let Some(info) = self.info {
+            let mut missing: Vec<usize> = range.clone().map(|i| self.ref_index(info.on_x, i)).collect();
+            missing.sort_unstable();
+            missing.dedup();
+            missing.retain(|&j| self.geometries.get(j).is_some_and(Option::is_none));
+            let found = self.map_indices(&missing, parallel, |job, j| job.geometry(info, j));
+            for (j, g) in missing.into_iter().zip(found) {
+                if let Some(slot) = self.geometries.get_mut(j) {
+                    *slot = Some(g);
+                }
+            }
+        }
         let Some(scaled) = self.scaled else {
             return;
         };
-        let mut missing: Vec<usize> = range.map(|i| self.ref_index(scaled, i)).collect();
+        let mut missing: Vec<usize> = range.map(|i| self.ref_index(scaled.on_x, i)).collect();
         missing.sort_unstable();
         missing.dedup();
         missing.retain(|&j| self.refs.get(j).is_some_and(Option::is_none));
