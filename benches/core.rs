@@ -57,7 +57,9 @@ fn sweep_workload(estimator: EstimatorKind) -> SweepSpec {
 fn sweeps(c: &mut Criterion) {
     let mut g = c.benchmark_group("sweep 100x100, Tn 10..600 s x noise, 10 Hz");
     g.sample_size(10);
-    for kind in [EstimatorKind::FixedSample, EstimatorKind::Recursive, EstimatorKind::Augmented] {
+    for kind in
+        [EstimatorKind::FixedSample, EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider]
+    {
         for (mode, parallel) in [("one core", false), ("all cores", true)] {
             let spec = sweep_workload(kind);
             g.bench_function(format!("{}, {mode}", kind.name()), |b| {
