@@ -331,11 +331,16 @@ fn augmented_cells_along_the_variances_are_each_cells_information_form() {
     let amp = axis(SweepParam::SigmaAm, 0.0, 3.0, AxisScale::Linear, 3);
     let tn = axis(SweepParam::Tn, 10.0, 200.0, AxisScale::Log, 3);
     let q = axis(SweepParam::Q, 0.0, 1e-3, AxisScale::Linear, 2);
+    // σ_n so small that the line's reference σ_am = 1 is out of range (σ_am/σ_n ≤ 1e12),
+    // while the cells' σ_am are not: the geometry comes from a valid cell.
+    let quiet = Scenario { sigma_n: 1e-13, ..base.clone() };
+    let small_amp = axis(SweepParam::SigmaAm, 1e-3, 1e-2, AxisScale::Log, 3);
     let mut via_form = 0;
     let mut via_recursion = 0;
-    for (x, y) in [(tn, noise), (noise, tn), (amp, tn), (noise, amp), (q, noise), (amp, q)] {
+    let cases = [(tn, noise), (noise, tn), (amp, tn), (noise, amp), (q, noise), (amp, q)].map(|c| (&base, c));
+    for (b, (x, y)) in cases.into_iter().chain([(&quiet, (small_amp, tn)), (&quiet, (tn, small_amp))]) {
         for metric in [Metric::TotalRmsVel, Metric::SvmeRmsPos, Metric::NoiseRmsVel, Metric::MeanNees] {
-            let sp = spec(base.clone(), x, y, metric, EstimatorKind::Augmented);
+            let sp = spec(b.clone(), x, y, metric, EstimatorKind::Augmented);
             let r = sweep(sp.clone()).expect("valid");
             for (iy, &yv) in r.ys.iter().enumerate() {
                 for (ix, &xv) in r.xs.iter().enumerate() {

@@ -252,7 +252,7 @@ mod tests {
         // one, with the SVME's bias, whatever the prior; only the reported covariance
         // (which counts the prior's β) depends on σ_am.
         for svme in [SvmeModel::Linear, SvmeModel::Constant] {
-            for sigma_am in [0.0, 1.0, 1e3, 1e6] {
+            for sigma_am in [0.0, 1.0, 1e3, 1e6, 1e12] {
                 let s = Scenario {
                     svme,
                     sigma_am,

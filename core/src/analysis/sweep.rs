@@ -770,13 +770,16 @@ impl SweepJob {
 
     /// The augmented filter's geometry at index `j` of the other axis.
     fn geometry(&self, info: InfoAxis, j: usize) -> Option<AugmentedGeometry> {
-        let (x, y) = if info.on_x { (REFERENCE, self.ys[j]) } else { (self.xs[j], REFERENCE) };
-        // The cells of the line differ from this scenario only in σ_n or σ_am, which the
-        // geometry does not depend on; an invalid reference (outside a range) gives none,
-        // and its cells are computed on their own.
-        let s = self.spec.scenario_at(x, y);
-        s.validate().ok()?;
-        AugmentedGeometry::of(&s)
+        // The line's cells differ only in σ_n or σ_am, which the geometry does not depend
+        // on: any valid one of them (the reference value first) gives it. With none valid
+        // every cell of the line is NaN anyway.
+        let free = if info.on_x { &self.xs } else { &self.ys };
+        std::iter::once(REFERENCE).chain(free.iter().copied()).find_map(|v| {
+            let (x, y) = if info.on_x { (v, self.ys[j]) } else { (self.xs[j], v) };
+            let s = self.spec.scenario_at(x, y);
+            s.validate().ok()?;
+            Some(AugmentedGeometry::of(&s))
+        })?
     }
 
     /// The reference end point at index `j` of the other axis.
@@ -814,13 +817,11 @@ impl SweepJob {
         }
     }
 
-    /// Computes the reference points the cells in `range` need and does not have yet.
+    /// Computes the reference points (or geometries) the cells in `range` need and does not have yet.
     fn prepare(&mut self, range: std::ops::Range<usize>, parallel: bool) {
         if let Some(info) = self.info {
-            let mut missing: Vec<usize> = range.clone().map(|i| self.ref_index(info.on_x, i)).collect();
-            missing.sort_unstable();
-            missing.dedup();
-            missing.retain(|&j| self.geometries.get(j).is_some_and(Option::is_none));
+            let missing =
+                self.missing(info.on_x, range.clone(), |j| self.geometries.get(j).is_some_and(Option::is_none));
             let found = self.map_indices(&missing, parallel, |job, j| job.geometry(info, j));
             for (j, g) in missing.into_iter().zip(found) {
                 if let Some(slot) = self.geometries.get_mut(j) {
@@ -828,19 +829,24 @@ impl SweepJob {
                 }
             }
         }
-        let Some(scaled) = self.scaled else {
-            return;
-        };
-        let mut missing: Vec<usize> = range.map(|i| self.ref_index(scaled.on_x, i)).collect();
-        missing.sort_unstable();
-        missing.dedup();
-        missing.retain(|&j| self.refs.get(j).is_some_and(Option::is_none));
-        let points = self.map_indices(&missing, parallel, |job, j| job.reference(scaled, j));
-        for (j, p) in missing.into_iter().zip(points) {
-            if let Some(slot) = self.refs.get_mut(j) {
-                *slot = Some(p);
+        if let Some(scaled) = self.scaled {
+            let missing = self.missing(scaled.on_x, range, |j| self.refs.get(j).is_some_and(Option::is_none));
+            let points = self.map_indices(&missing, parallel, |job, j| job.reference(scaled, j));
+            for (j, p) in missing.into_iter().zip(points) {
+                if let Some(slot) = self.refs.get_mut(j) {
+                    *slot = Some(p);
+                }
             }
         }
+    }
+
+    /// The indices along the other axis that the cells in `range` use and that `lacking` says are not computed yet.
+    fn missing(&self, on_x: bool, range: std::ops::Range<usize>, lacking: impl Fn(usize) -> bool) -> Vec<usize> {
+        let mut idx: Vec<usize> = range.map(|i| self.ref_index(on_x, i)).collect();
+        idx.sort_unstable();
+        idx.dedup();
+        idx.retain(|&j| lacking(j));
+        idx
     }
 
     fn map_indices<T: Send>(&self, idx: &[usize], parallel: bool, f: impl Fn(&Self, usize) -> T + Sync) -> Vec<T> {
