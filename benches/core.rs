@@ -71,6 +71,17 @@ fn sweeps(c: &mut Criterion) {
             });
         }
     }
+    // The design comparison: plain Kalman ÷ bias-augmented, RMS velocity.
+    for (mode, parallel) in [("one core", false), ("all cores", true)] {
+        let spec = SweepSpec { metric: Metric::AugmentedGainVel, ..sweep_workload(EstimatorKind::Augmented) };
+        g.bench_function(format!("augmented_gain_vel, {mode}"), |b| {
+            b.iter(|| {
+                let mut job = SweepJob::new(spec.clone()).expect("valid");
+                job.run_all(parallel, |_| true);
+                std::hint::black_box(job.result())
+            })
+        });
+    }
     g.finish();
 }
 

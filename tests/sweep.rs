@@ -299,7 +299,8 @@ fn scaled_axes_give_the_single_scenario_values() {
                             // The augmented filter's cells along σ_n or σ_am come from its
                             // information form (checked against a direct solve in
                             // `analysis::information`): within rounding of its recursion.
-                            let tol = if kind == EstimatorKind::Augmented && applies(&s) { 1e-10 } else { 1e-12 };
+                            let by_form = kind == EstimatorKind::Augmented || metric.is_comparison();
+                            let tol = if by_form && applies(&s) { 1e-10 } else { 1e-12 };
                             for got in [r.get(ix, iy), stepped.result().get(ix, iy)] {
                                 assert!(
                                     (got.is_nan() && want.is_nan())
@@ -339,25 +340,34 @@ fn augmented_cells_along_the_variances_are_each_cells_information_form() {
     let mut via_recursion = 0;
     let cases = [(tn, noise), (noise, tn), (amp, tn), (noise, amp), (q, noise), (amp, q)].map(|c| (&base, c));
     for (b, (x, y)) in cases.into_iter().chain([(&quiet, (small_amp, tn)), (&quiet, (tn, small_amp))]) {
-        for metric in [Metric::TotalRmsVel, Metric::SvmeRmsPos, Metric::NoiseRmsVel, Metric::MeanNees] {
+        let metrics = [Metric::TotalRmsVel, Metric::SvmeRmsPos, Metric::NoiseRmsVel, Metric::MeanNees];
+        for metric in metrics.into_iter().chain([Metric::AugmentedGainVel, Metric::AugmentedGainPos]) {
             let sp = spec(b.clone(), x, y, metric, EstimatorKind::Augmented);
             let r = sweep(sp.clone()).expect("valid");
             for (iy, &yv) in r.ys.iter().enumerate() {
                 for (ix, &xv) in r.xs.iter().enumerate() {
                     let s = sp.scenario_at(xv, yv);
-                    let want = match AugmentedGeometry::of(&s) {
+                    let end = |k| exact_end_point(&s, k).expect("a point");
+                    let aug = match AugmentedGeometry::of(&s) {
                         Some(g) => {
                             via_form += 1;
-                            metric.of_point(&g.end_point(&s))
+                            g.end_point(&s)
                         }
                         None => {
                             via_recursion += 1;
-                            metric.of_point(&exact_end_point(&s, EstimatorKind::Augmented).expect("a point"))
+                            end(EstimatorKind::Augmented)
                         }
+                    };
+                    // A comparison's plain Kalman filter is scaled from its line's
+                    // reference (within rounding of computing it), not recomputed.
+                    let (want, tol) = if metric.is_comparison() {
+                        (metric.of_comparison(&end(EstimatorKind::Kalman), &aug), 1e-12)
+                    } else {
+                        (metric.of_point(&aug), 0.0)
                     };
                     let got = r.get(ix, iy);
                     assert!(
-                        got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                        got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) || close(got, want, tol),
                         "{metric:?} {:?}×{:?} ({xv}, {yv}): {got} vs {want}",
                         x.param,
                         y.param

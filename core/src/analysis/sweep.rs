@@ -445,17 +445,26 @@ impl Metric {
                 let (Some(plain), Some(aug)) = (end(EstimatorKind::Kalman), end(EstimatorKind::Augmented)) else {
                     return f64::NAN;
                 };
-                let pick = |p: &CurvePoint| {
-                    let t = p.total_psin();
-                    if self == Self::AugmentedGainPos { t.p11 } else { t.p22 }
-                };
-                let (num, den) = (pick(&plain), pick(&aug));
-                if den > 0.0 { (num / den).sqrt() } else { f64::NAN }
+                self.of_comparison(&plain, &aug)
             }
             Self::SourceSharePos(i) => super::budget::source_share(s, kind, usize::from(i), false),
             Self::SourceShareVel(i) => super::budget::source_share(s, kind, usize::from(i), true),
             _ => end(kind).map_or(f64::NAN, |p| self.of_point(&p)),
         }
+    }
+
+    /// A comparison metric from the plain Kalman filter's and the bias-augmented filter's
+    /// end points (`NaN` for the other metrics, or a zero-error denominator).
+    pub fn of_comparison(self, plain: &CurvePoint, aug: &CurvePoint) -> f64 {
+        let pick = |p: &CurvePoint| {
+            let t = p.total_psin();
+            match self {
+                Self::AugmentedGainPos => t.p11,
+                _ => t.p22,
+            }
+        };
+        let (num, den) = (pick(plain), pick(aug));
+        if self.is_comparison() && den > 0.0 { (num / den).sqrt() } else { f64::NAN }
     }
 
     /// The metric of one estimator's end point (not for the comparison metrics).
@@ -616,6 +625,9 @@ struct ScaledAxis {
     param: SweepParam,
     /// The scaled parameter is on x (the reference points are then one per row).
     on_x: bool,
+    /// The estimator whose end points are scaled: the sweep's own, or the plain Kalman
+    /// filter of a comparison metric (see [`InfoAxis`]).
+    kind: EstimatorKind,
 }
 
 /// The value at which the reference points of a scaled axis are computed.
@@ -646,10 +658,11 @@ impl ScaledAxis {
         let (x, y) = (spec.x.param, spec.y.param);
         let ok = |p, o| scales_exactly(p, o, spec.metric, spec.estimator, &spec.base);
         // Prefer scaling y: the reference points are then the first row's, computed up front.
+        let kind = spec.estimator;
         if ok(y, x) {
-            Some(Self { param: y, on_x: false })
+            Some(Self { param: y, on_x: false, kind })
         } else if ok(x, y) {
-            Some(Self { param: x, on_x: true })
+            Some(Self { param: x, on_x: true, kind })
         } else {
             None
         }
@@ -679,27 +692,40 @@ impl ScaledAxis {
 /// sample times and the shape: `σ_n` and `σ_am` change neither), so that each line
 /// across it needs one pass over its samples and every cell a few operations
 /// (`super::information`). Where the information form does not apply (process noise,
-/// calibrations, a Gauss–Markov SVME) a cell is computed on its own.
+/// calibrations, a Gauss–Markov SVME) a cell is computed on its own. For the comparison
+/// metrics (plain Kalman ÷ augmented) the plain Kalman filter's end point comes from a
+/// [`ScaledAxis`] of the same parameter where it scales (`q = 0`), else per cell.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct InfoAxis {
     /// The free parameter is on x (the geometries are then one per row).
     on_x: bool,
+    /// The metric compares the plain Kalman filter with the augmented one.
+    compare: bool,
 }
 
 impl InfoAxis {
     fn of(spec: &SweepSpec) -> Option<Self> {
         let free = |p| matches!(p, SweepParam::Noise | SweepParam::SigmaAm);
         let metric = spec.metric;
-        if spec.estimator != EstimatorKind::Augmented || metric.is_comparison() || metric.source_index().is_some() {
+        let compare = metric.is_comparison();
+        if (spec.estimator != EstimatorKind::Augmented && !compare) || metric.source_index().is_some() {
             return None;
         }
         if free(spec.y.param) {
-            Some(Self { on_x: false })
+            Some(Self { on_x: false, compare })
         } else if free(spec.x.param) {
-            Some(Self { on_x: true })
+            Some(Self { on_x: true, compare })
         } else {
             None
         }
+    }
+
+    /// The plain Kalman filter's scaled axis for a comparison metric, where it scales.
+    fn kalman_axis(self, spec: &SweepSpec) -> Option<ScaledAxis> {
+        let (param, other) = if self.on_x { (spec.x.param, spec.y.param) } else { (spec.y.param, spec.x.param) };
+        // Any metric of one estimator's end point: they all scale alike.
+        let scales = scales_exactly(param, other, Metric::TotalRmsVel, EstimatorKind::Kalman, &spec.base);
+        (self.compare && scales).then_some(ScaledAxis { param, on_x: self.on_x, kind: EstimatorKind::Kalman })
     }
 }
 
@@ -732,16 +758,18 @@ impl SweepJob {
         spec.check_grid()?;
         let (xs, ys) = (spec.x.values(), spec.y.values());
         let values = Vec::with_capacity(xs.len() * ys.len());
-        let scaled = if spec.x.param == spec.y.param { None } else { ScaledAxis::of(&spec) };
+        let distinct = spec.x.param != spec.y.param;
+        let info = if distinct { InfoAxis::of(&spec) } else { None };
+        let scaled =
+            if distinct { ScaledAxis::of(&spec).or_else(|| info.and_then(|a| a.kalman_axis(&spec))) } else { None };
         let n_refs = match scaled {
             Some(ScaledAxis { on_x: true, .. }) => ys.len(),
             Some(ScaledAxis { on_x: false, .. }) => xs.len(),
             None => 0,
         };
-        let info = if scaled.is_some() || spec.x.param == spec.y.param { None } else { InfoAxis::of(&spec) };
         let n_geometries = match info {
-            Some(InfoAxis { on_x: true }) => ys.len(),
-            Some(InfoAxis { on_x: false }) => xs.len(),
+            Some(InfoAxis { on_x: true, .. }) => ys.len(),
+            Some(InfoAxis { on_x: false, .. }) => xs.len(),
             None => 0,
         };
         Ok(Self { spec, xs, ys, values, scaled, refs: vec![None; n_refs], info, geometries: vec![None; n_geometries] })
@@ -787,20 +815,20 @@ impl SweepJob {
         let (x, y) = if scaled.on_x { (REFERENCE, self.ys[j]) } else { (self.xs[j], REFERENCE) };
         // The cell's own scenario is validated; the reference differs from it only in the
         // scaled parameter, which the estimator's gains do not depend on.
-        exact_end_point(&self.spec.scenario_at(x, y), self.spec.estimator)
+        exact_end_point(&self.spec.scenario_at(x, y), scaled.kind)
     }
 
     fn cell(&self, i: usize) -> f64 {
         let nx = self.xs.len();
         let (x, y) = (self.xs[i % nx], self.ys[i / nx]);
-        if let Some(info) = self.info
-            && let Some(Some(Some(g))) = self.geometries.get(self.ref_index(info.on_x, i))
-        {
-            let s = self.spec.scenario_at(x, y);
-            if s.validate().is_err() {
-                return f64::NAN;
+        if let Some(info) = self.info {
+            if let Some(Some(Some(g))) = self.geometries.get(self.ref_index(info.on_x, i)) {
+                return self.info_cell(info, g, i);
             }
-            return self.spec.metric.of_point(&g.end_point(&s));
+            if info.compare {
+                // The scaled axis is the plain Kalman filter's, not the metric's.
+                return self.spec.value_at(x, y);
+            }
         }
         let Some(scaled) = self.scaled else {
             return self.spec.value_at(x, y);
@@ -815,6 +843,27 @@ impl SweepJob {
             // Not prepared (not reached: callers prepare first): compute the cell directly.
             _ => self.spec.value_at(x, y),
         }
+    }
+
+    /// Cell `i` from its line's augmented geometry `g` (and, comparing, the plain Kalman
+    /// filter's end point, scaled from the line's reference where it scales).
+    fn info_cell(&self, info: InfoAxis, g: &AugmentedGeometry, i: usize) -> f64 {
+        let nx = self.xs.len();
+        let (x, y) = (self.xs[i % nx], self.ys[i / nx]);
+        let s = self.spec.scenario_at(x, y);
+        if s.validate().is_err() {
+            return f64::NAN;
+        }
+        let aug = g.end_point(&s);
+        if !info.compare {
+            return self.spec.metric.of_point(&aug);
+        }
+        let scaled_plain = self.scaled.and_then(|a| match self.refs.get(self.ref_index(a.on_x, i)) {
+            Some(Some(p)) => Some(p.map(|p| a.scale(&p, if a.on_x { x } else { y }))),
+            _ => None,
+        });
+        let plain = scaled_plain.unwrap_or_else(|| exact_end_point(&s, EstimatorKind::Kalman));
+        plain.map_or(f64::NAN, |p| self.spec.metric.of_comparison(&p, &aug))
     }
 
     /// Computes the reference points (or geometries) the cells in `range` need and does not have yet.
