@@ -546,9 +546,10 @@ pub fn sweep(args: &SweepArgs, out: &mut dyn Write) -> Result<(), UsageError> {
         }
     }
     if unreliable > 0 {
+        let names: Vec<&str> = run::sweep_estimators(&spec).iter().map(|k| k.label()).collect();
         eprintln!(
             "warning: {} is unstable at {unreliable} of {} grid points: rounding decides their value (reliable = 0)",
-            spec.estimator.label(),
+            names.join(" or "),
             flags.len()
         );
     }

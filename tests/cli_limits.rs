@@ -225,3 +225,42 @@ fn numbers_in_errors_are_short() {
     assert_eq!(code, 2);
     assert!(err.contains("--noise = 1e-300"), "{err}");
 }
+
+/// A comparison metric's value comes from the plain Kalman and the bias-augmented filter,
+/// whatever `--estimator` says: its `reliable` flag and warning are theirs (the
+/// augmented recursion is decided by rounding from σ_am/σ_n ~ 1e3, the growing-memory
+/// filter of the default `--estimator` never is).
+#[test]
+fn a_comparison_sweep_flags_the_filters_it_compares() {
+    let (code, out, err) = run(&[
+        "sweep",
+        "--x",
+        "sigma-am:1..3000:log:3",
+        "--y",
+        "rate:5..10:lin:2",
+        "--noise",
+        "1",
+        "--metric",
+        "augmented_gain_vel",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("Bias-augmented") && err.contains("grid points"), "{err}");
+    let flags = column(&out, "reliable");
+    let xs = column(&out, "x");
+    assert_eq!(flags.len(), 6);
+    for (x, f) in xs.iter().zip(&flags) {
+        let x: f64 = x.parse().expect("x");
+        assert_eq!(
+            f,
+            if x < 2.0 {
+                "1"
+            } else if x > 2999.0 {
+                "0"
+            } else {
+                f
+            },
+            "σ_am = {x}"
+        );
+    }
+    assert!(flags.iter().any(|f| f == "0"));
+}

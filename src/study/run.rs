@@ -288,14 +288,28 @@ pub fn mc_table(
     table::monitored_mc_table(s, result)
 }
 
+/// The estimators a sweep's values come from: the plain Kalman and the bias-augmented
+/// filter for the comparison metrics, else the sweep's own.
+pub fn sweep_estimators(spec: &SweepSpec) -> Vec<crate::estimate::EstimatorKind> {
+    use crate::estimate::EstimatorKind;
+    if spec.metric.is_comparison() {
+        vec![EstimatorKind::Kalman, EstimatorKind::Augmented]
+    } else {
+        vec![spec.estimator]
+    }
+}
+
 /// Whether each sweep cell (x fastest) is reliable: its scenario is invalid (`NaN`, nothing
-/// to decide) or the monitor finds its end point not decided by rounding.
+/// to decide) or the monitor finds the end point of every estimator the value comes from
+/// ([`sweep_estimators`]) not decided by rounding.
 pub fn sweep_reliable(spec: &SweepSpec, r: &crate::analysis::sweep::SweepResult, parallel: bool) -> Vec<bool> {
     use crate::analysis::conditioning;
     let cells: Vec<(f64, f64)> = r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| (x, y))).collect();
+    let kinds = sweep_estimators(spec);
     let flag = |&(x, y): &(f64, f64)| {
         let sc = spec.scenario_at(x, y);
-        sc.validate().is_err() || conditioning::is_reliable(conditioning::end_sensitivity(&sc, spec.estimator))
+        sc.validate().is_err()
+            || kinds.iter().all(|&k| conditioning::is_reliable(conditioning::end_sensitivity(&sc, k)))
     };
     #[cfg(not(target_arch = "wasm32"))]
     if parallel {

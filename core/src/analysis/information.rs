@@ -210,39 +210,61 @@ mod tests {
     /// whitened rows `H/√r` stacked on the prior's row `e_β/σ_am`, by a QR factorisation
     /// (so the conditioning is the stack's, not squared): `P = R⁻¹R⁻ᵀ` and the estimator
     /// matrix `W = R⁻¹·Q₁ᵀ/√r`; then the error covariances of `W·z − θ` for z = H·θ + n.
+    fn direct_solve(s: &Scenario, like: &CurvePoint) -> CurvePoint {
+        let n = s.n_samples();
+        let t_end = s.t_s(n - 1);
+        // Rows [1, t − t_end, shape]: parameters (U at the end, U̇, β).
+        let h = DMatrix::from_fn(n, 3, |i, j| match j {
+            0 => 1.0,
+            1 => s.t_s(i) - t_end,
+            _ => s.svme.shape(s.t_s(i), s.tn_s),
+        });
+        let sd = if s.sigma_n > 0.0 { s.sigma_n } else { 1.0 };
+        let mut stack = DMatrix::zeros(n + 1, 3);
+        stack.rows_mut(0, n).copy_from(&(&h / sd));
+        stack[(n, 2)] = 1.0 / s.sigma_am;
+        let qr = stack.qr();
+        let r_inv = qr.r().try_inverse().expect("full rank");
+        let p = &r_inv * r_inv.transpose();
+        let w = &r_inv * qr.q().rows(0, n).transpose() / sd;
+        // Error = (W·H − I)·θ + W·n; only β enters the first term.
+        let resp: DVector<f64> = (&w * &h - DMatrix::identity(3, 3)).column(2).into_owned();
+        let noise = &w * w.transpose() * (s.sigma_n * s.sigma_n);
+        CurvePoint {
+            en: resp[0],
+            v: resp[1],
+            svme_psin: Sym2::outer(resp[0], resp[1]).scaled(s.sigma_am * s.sigma_am),
+            noise_psin: Sym2 { p11: noise[(0, 0)], p12: noise[(0, 1)], p22: noise[(1, 1)] },
+            reported_psin: Sym2 { p11: p[(0, 0)], p12: p[(0, 1)], p22: p[(1, 1)] },
+            ..*like
+        }
+    }
+
     #[test]
     fn the_end_point_equals_a_direct_solve_of_the_batch_problem() {
         for s in scenarios().into_iter().filter(|s| s.n_samples() <= 400 && s.sigma_am > 0.0) {
-            let n = s.n_samples();
-            let t_end = s.t_s(n - 1);
-            // Rows [1, t − t_end, shape]: parameters (U at the end, U̇, β).
-            let h = DMatrix::from_fn(n, 3, |i, j| match j {
-                0 => 1.0,
-                1 => s.t_s(i) - t_end,
-                _ => s.svme.shape(s.t_s(i), s.tn_s),
-            });
-            let sd = if s.sigma_n > 0.0 { s.sigma_n } else { 1.0 };
-            let mut stack = DMatrix::zeros(n + 1, 3);
-            stack.rows_mut(0, n).copy_from(&(&h / sd));
-            stack[(n, 2)] = 1.0 / s.sigma_am;
-            let qr = stack.qr();
-            let r_inv = qr.r().try_inverse().expect("full rank");
-            let p = &r_inv * r_inv.transpose();
-            let w = &r_inv * qr.q().rows(0, n).transpose() / sd;
-            // Error = (W·H − I)·θ + W·n; only β enters the first term.
-            let resp: DVector<f64> = (&w * &h - DMatrix::identity(3, 3)).column(2).into_owned();
-            let noise = &w * w.transpose() * (s.sigma_n * s.sigma_n);
             let got = AugmentedGeometry::of(&s).expect("applies").end_point(&s);
-            let direct = CurvePoint {
-                en: resp[0],
-                v: resp[1],
-                svme_psin: Sym2::outer(resp[0], resp[1]).scaled(s.sigma_am * s.sigma_am),
-                noise_psin: Sym2 { p11: noise[(0, 0)], p12: noise[(0, 1)], p22: noise[(1, 1)] },
-                reported_psin: Sym2 { p11: p[(0, 0)], p12: p[(0, 1)], p22: p[(1, 1)] },
-                ..got
-            };
+            let direct = direct_solve(&s, &got);
             let d = worst_difference(&got, &direct);
             assert!(d < 1e-10, "{s:?}: {d:e}\n{got:?}\n{direct:?}");
+        }
+    }
+
+    /// Where σ_am ≫ σ_n the recursion's end point is decided by rounding (the monitor
+    /// flags the sine from σ_am/σ_n ~ 1e3: it moves by ~1e-9 relative there, ~2e-6 at 1e5,
+    /// ~4e-4 at 1e8); the information form still agrees with the direct solve.
+    #[test]
+    fn at_large_amplitude_ratios_the_end_point_is_still_the_direct_solves() {
+        // (Not beyond 1e8: the direct solve forms the response as W·H − I, which cannot
+        // resolve less than ~1e-16 per unit β, and σ_am times that becomes visible.)
+        for ratio in [1e3, 1e5, 1e8] {
+            for (rate_hz, tn_s, t_max_s) in [(10.0, 60.0, 60.0), (2.0, 40.0, 100.0), (5.0, 300.0, 30.0)] {
+                let s = Scenario { sigma_am: ratio * 0.5, sigma_n: 0.5, rate_hz, tn_s, t_max_s, ..Scenario::default() };
+                let got = AugmentedGeometry::of(&s).expect("applies").end_point(&s);
+                let direct = direct_solve(&s, &got);
+                let d = worst_difference(&got, &direct);
+                assert!(d < 1e-9, "{s:?}: {d:e}\n{got:?}\n{direct:?}");
+            }
         }
     }
 
