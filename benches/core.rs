@@ -57,12 +57,15 @@ fn sweep_workload(estimator: EstimatorKind) -> SweepSpec {
 fn sweeps(c: &mut Criterion) {
     let mut g = c.benchmark_group("sweep 100x100, Tn 10..600 s x noise, 10 Hz");
     g.sample_size(10);
-    for kind in
-        [EstimatorKind::FixedSample, EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider]
-    {
+    let kinds =
+        [EstimatorKind::FixedSample, EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider];
+    let mut cases: Vec<(String, SweepSpec)> = kinds.map(|k| (k.name().to_owned(), sweep_workload(k))).into();
+    // The design comparison: plain Kalman ÷ bias-augmented, RMS velocity.
+    let comparison = SweepSpec { metric: Metric::AugmentedGainVel, ..sweep_workload(EstimatorKind::Augmented) };
+    cases.push(("augmented_gain_vel".to_owned(), comparison));
+    for (name, spec) in &cases {
         for (mode, parallel) in [("one core", false), ("all cores", true)] {
-            let spec = sweep_workload(kind);
-            g.bench_function(format!("{}, {mode}", kind.name()), |b| {
+            g.bench_function(format!("{name}, {mode}"), |b| {
                 b.iter(|| {
                     let mut job = SweepJob::new(spec.clone()).expect("valid");
                     job.run_all(parallel, |_| true);
@@ -70,17 +73,6 @@ fn sweeps(c: &mut Criterion) {
                 })
             });
         }
-    }
-    // The design comparison: plain Kalman ÷ bias-augmented, RMS velocity.
-    for (mode, parallel) in [("one core", false), ("all cores", true)] {
-        let spec = SweepSpec { metric: Metric::AugmentedGainVel, ..sweep_workload(EstimatorKind::Augmented) };
-        g.bench_function(format!("augmented_gain_vel, {mode}"), |b| {
-            b.iter(|| {
-                let mut job = SweepJob::new(spec.clone()).expect("valid");
-                job.run_all(parallel, |_| true);
-                std::hint::black_box(job.result())
-            })
-        });
     }
     g.finish();
 }

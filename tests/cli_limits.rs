@@ -248,19 +248,15 @@ fn a_comparison_sweep_flags_the_filters_it_compares() {
     let flags = column(&out, "reliable");
     let xs = column(&out, "x");
     assert_eq!(flags.len(), 6);
+    // σ_am = 1 is fine for both filters; σ_am = 3000 is not for the augmented one.
     for (x, f) in xs.iter().zip(&flags) {
         let x: f64 = x.parse().expect("x");
-        assert_eq!(
-            f,
-            if x < 2.0 {
-                "1"
-            } else if x > 2999.0 {
-                "0"
-            } else {
-                f
-            },
-            "σ_am = {x}"
-        );
+        if x < 2.0 {
+            assert_eq!(f, "1", "σ_am = {x}");
+        }
+        if x > 2999.0 {
+            assert_eq!(f, "0", "σ_am = {x}");
+        }
     }
     assert!(flags.iter().any(|f| f == "0"));
 }

@@ -96,6 +96,7 @@ impl AugmentedGeometry {
             // The shape is the line 1 − 2t/Tn itself: exact fit, no residual.
             SvmeModel::Linear => ([1.0 - 2.0 * t_mean_s / s.tn_s, -2.0 / s.tn_s], 0.0),
             SvmeModel::Constant => ([1.0, 0.0], 0.0),
+            // (Gauss–Markov does not get here: `applies`.)
             SvmeModel::Sine | SvmeModel::GaussMarkov => {
                 let shapes: Vec<f64> = (0..n).map(|i| s.svme.shape(s.t_s(i), s.tn_s)).collect();
                 let (mut s_h, mut s_th) = (Sum::default(), Sum::default());
@@ -125,9 +126,8 @@ impl AugmentedGeometry {
         let v = (s.sigma_am / sd) * (s.sigma_am / sd);
         let den = 1.0 + v * self.rho;
         let d = self.t_end_s - self.t_mean_s;
-        let to_end =
-            |p: &Sym2| Sym2 { p11: p.p11 + 2.0 * d * p.p12 + d * d * p.p22, p12: p.p12 + d * p.p22, p22: p.p22 };
-        let g_end = to_end(&self.g_inv);
+        // Moving the position from t̄ forward by d is `to_epoch0` of −d.
+        let g_end = self.g_inv.to_epoch0(-d);
         let [w0, w1] = self.fit;
         let (wn, wv) = (w0 + w1 * d, w1);
         let ww = Sym2::outer(wn, wv);
@@ -240,13 +240,18 @@ mod tests {
         }
     }
 
+    /// The information form of `s` is within `tol` of [`direct_solve`].
+    fn assert_matches_direct_solve(s: &Scenario, tol: f64) {
+        let got = AugmentedGeometry::of(s).expect("applies").end_point(s);
+        let direct = direct_solve(s, &got);
+        let d = worst_difference(&got, &direct);
+        assert!(d < tol, "{s:?}: {d:e}\n{got:?}\n{direct:?}");
+    }
+
     #[test]
     fn the_end_point_equals_a_direct_solve_of_the_batch_problem() {
         for s in scenarios().into_iter().filter(|s| s.n_samples() <= 400 && s.sigma_am > 0.0) {
-            let got = AugmentedGeometry::of(&s).expect("applies").end_point(&s);
-            let direct = direct_solve(&s, &got);
-            let d = worst_difference(&got, &direct);
-            assert!(d < 1e-10, "{s:?}: {d:e}\n{got:?}\n{direct:?}");
+            assert_matches_direct_solve(&s, 1e-10);
         }
     }
 
@@ -260,10 +265,7 @@ mod tests {
         for ratio in [1e3, 1e5, 1e8] {
             for (rate_hz, tn_s, t_max_s) in [(10.0, 60.0, 60.0), (2.0, 40.0, 100.0), (5.0, 300.0, 30.0)] {
                 let s = Scenario { sigma_am: ratio * 0.5, sigma_n: 0.5, rate_hz, tn_s, t_max_s, ..Scenario::default() };
-                let got = AugmentedGeometry::of(&s).expect("applies").end_point(&s);
-                let direct = direct_solve(&s, &got);
-                let d = worst_difference(&got, &direct);
-                assert!(d < 1e-9, "{s:?}: {d:e}\n{got:?}\n{direct:?}");
+                assert_matches_direct_solve(&s, 1e-9);
             }
         }
     }

@@ -762,17 +762,11 @@ impl SweepJob {
         let info = if distinct { InfoAxis::of(&spec) } else { None };
         let scaled =
             if distinct { ScaledAxis::of(&spec).or_else(|| info.and_then(|a| a.kalman_axis(&spec))) } else { None };
-        let n_refs = match scaled {
-            Some(ScaledAxis { on_x: true, .. }) => ys.len(),
-            Some(ScaledAxis { on_x: false, .. }) => xs.len(),
-            None => 0,
-        };
-        let n_geometries = match info {
-            Some(InfoAxis { on_x: true, .. }) => ys.len(),
-            Some(InfoAxis { on_x: false, .. }) => xs.len(),
-            None => 0,
-        };
-        Ok(Self { spec, xs, ys, values, scaled, refs: vec![None; n_refs], info, geometries: vec![None; n_geometries] })
+        // One reference (or geometry) per line across the reused axis: per row when it is x.
+        let lines = |on_x: bool| if on_x { ys.len() } else { xs.len() };
+        let refs = vec![None; scaled.map_or(0, |a| lines(a.on_x))];
+        let geometries = vec![None; info.map_or(0, |a| lines(a.on_x))];
+        Ok(Self { spec, xs, ys, values, scaled, refs, info, geometries })
     }
 
     /// Grid points in all.
@@ -823,7 +817,7 @@ impl SweepJob {
         let (x, y) = (self.xs[i % nx], self.ys[i / nx]);
         if let Some(info) = self.info {
             if let Some(Some(Some(g))) = self.geometries.get(self.ref_index(info.on_x, i)) {
-                return self.info_cell(info, g, i);
+                return self.info_cell(info, g, i, (x, y));
             }
             if info.compare {
                 // The scaled axis is the plain Kalman filter's, not the metric's.
@@ -845,11 +839,9 @@ impl SweepJob {
         }
     }
 
-    /// Cell `i` from its line's augmented geometry `g` (and, comparing, the plain Kalman
-    /// filter's end point, scaled from the line's reference where it scales).
-    fn info_cell(&self, info: InfoAxis, g: &AugmentedGeometry, i: usize) -> f64 {
-        let nx = self.xs.len();
-        let (x, y) = (self.xs[i % nx], self.ys[i / nx]);
+    /// Cell `i` at `(x, y)` from its line's augmented geometry `g` (and, comparing, the
+    /// plain Kalman filter's end point, scaled from the line's reference where it scales).
+    fn info_cell(&self, info: InfoAxis, g: &AugmentedGeometry, i: usize, (x, y): (f64, f64)) -> f64 {
         let s = self.spec.scenario_at(x, y);
         if s.validate().is_err() {
             return f64::NAN;
