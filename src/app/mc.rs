@@ -2,17 +2,39 @@
 //! after the other (each in parallel on native, a chunk at a time in the browser).
 
 use super::background::{Job, Runner};
+use super::results::computed_as;
 use crate::analysis::monte_carlo::{McJob, McResult};
+use crate::estimate::EstimatorKind;
+use crate::model::Scenario;
 
 /// The Monte Carlo of every enabled estimator.
 pub struct McBatch {
     jobs: Vec<McJob>,
+    /// Each estimator of the result, in order, with the job that computes it (one job
+    /// serves every estimator that is the same filter: [`computed_as`]).
+    shown: Vec<(EstimatorKind, usize)>,
 }
 
 impl McBatch {
-    /// A batch of jobs, run in order.
-    pub fn new(jobs: Vec<McJob>) -> Self {
-        Self { jobs }
+    /// The Monte Carlo of `kinds` in `s`: `runs` runs, every `every`-th sample reported.
+    /// An estimator whose job cannot be made is left out.
+    pub fn of(s: &Scenario, kinds: &[EstimatorKind], runs: usize, every: usize) -> Self {
+        let (mut jobs, mut shown) = (Vec::new(), Vec::<(EstimatorKind, usize)>::new());
+        for &k in kinds {
+            let from = computed_as(s, k, kinds);
+            if let Some(&(_, j)) = shown.iter().find(|&&(shown_kind, _)| from != k && shown_kind == from) {
+                shown.push((k, j));
+            } else if let Ok(job) = McJob::new(s, k, runs, every) {
+                shown.push((k, jobs.len()));
+                jobs.push(job);
+            }
+        }
+        Self { jobs, shown }
+    }
+
+    /// True when there is nothing to run.
+    pub fn is_empty(&self) -> bool {
+        self.jobs.is_empty()
     }
 }
 
@@ -50,7 +72,8 @@ impl Job for McBatch {
     }
 
     fn output(&self) -> Vec<McResult> {
-        self.jobs.iter().map(McJob::result).collect()
+        let results: Vec<McResult> = self.jobs.iter().map(McJob::result).collect();
+        self.shown.iter().map(|&(kind, j)| McResult { kind, ..results[j].clone() }).collect()
     }
 }
 

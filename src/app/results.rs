@@ -9,7 +9,7 @@ use crate::analysis::closed_form::{self, ClosedForm};
 use crate::analysis::conditioning::{Conditioning, conditioning};
 use crate::analysis::exact::{CurveStream, ErrorCurves, exact_curves_with};
 use crate::analysis::monte_carlo::McResult;
-use crate::estimate::filter::{FilterDesign, TrackRunner};
+use crate::estimate::filter::{FilterDesign, TrackRunner, same_filter};
 use crate::estimate::{EstimatorKind, fixed_sample};
 use crate::model::track::{Track, simulate_with};
 use crate::model::{SampleShapes, Scenario, SvmeModel};
@@ -273,10 +273,56 @@ pub fn compute_on(settings: &Settings, cores: Cores) -> Results {
 /// What [`kind_results`] gives for one estimator.
 type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>);
 
-/// [`kind_results`] of each of `kinds`, in their order. With [`Cores::All`] and enough work,
-/// the estimators are shared out over the cores (each is computed whole on one thread, so
-/// the results are the same bits); the costliest (listed last) are taken first.
+/// [`kind_results`] of each of `kinds`, in their order. An estimator that is the same
+/// filter as one listed before it ([`computed_as`]: the Kalman filter at `q = 0` is the
+/// growing-memory filter) is computed once and its results copied under its own name.
 fn all_kind_results(
+    s: &Scenario,
+    kinds: &[EstimatorKind],
+    tracks: &[&Track],
+    shapes: &SampleShapes,
+    cores: Cores,
+) -> Vec<KindResults> {
+    let own: Vec<EstimatorKind> = kinds.iter().copied().filter(|&k| computed_as(s, k, kinds) == k).collect();
+    let mut computed: Vec<Option<KindResults>> =
+        distinct_kind_results(s, &own, tracks, shapes, cores).into_iter().map(Some).collect();
+    let index = |k: EstimatorKind| own.iter().position(|&o| o == k);
+    // Copies first (their originals come earlier), then the originals are moved out.
+    let copies: Vec<Option<KindResults>> = kinds
+        .iter()
+        .map(|&k| {
+            let from = computed_as(s, k, kinds);
+            (from != k).then(|| index(from).and_then(|i| computed[i].clone())).flatten().map(|r| relabel(r, k))
+        })
+        .collect();
+    kinds
+        .iter()
+        .zip(copies)
+        .filter_map(|(&k, copy)| copy.or_else(|| index(k).and_then(|i| computed[i].take())))
+        .collect()
+}
+
+/// The estimator among `kinds` whose results are `kind`'s in `s`: the first listed that is
+/// the same filter ([`same_filter`]), else `kind` itself.
+pub fn computed_as(s: &Scenario, kind: EstimatorKind, kinds: &[EstimatorKind]) -> EstimatorKind {
+    kinds.iter().copied().take_while(|&k| k != kind).find(|&k| same_filter(k, kind, s)).unwrap_or(kind)
+}
+
+/// Results computed for another estimator, named `kind`.
+fn relabel((mut curves, mut cond, mut estimates): KindResults, kind: EstimatorKind) -> KindResults {
+    curves.kind = kind;
+    cond.summary.kind = kind;
+    for e in &mut estimates {
+        e.kind = kind;
+    }
+    (curves, cond, estimates)
+}
+
+/// [`kind_results`] of each of `kinds` (distinct filters), in their order. With
+/// [`Cores::All`] and enough work, the estimators are shared out over the cores (each is
+/// computed whole on one thread, so the results are the same bits); the costliest (listed
+/// last) are taken first.
+fn distinct_kind_results(
     s: &Scenario,
     kinds: &[EstimatorKind],
     tracks: &[&Track],
@@ -353,15 +399,22 @@ pub fn sync_monte_carlo(s: &Scenario, settings: &Settings) -> Option<Vec<McResul
         return None;
     }
     let every = (s.n_samples() / 400).max(1);
-    settings
-        .enabled_kinds()
-        .into_iter()
-        .map(|k| {
-            let mut job = crate::analysis::monte_carlo::McJob::new(s, k, settings.mc_runs, every).ok()?;
-            job.step(usize::MAX);
-            Some(job.result())
-        })
-        .collect()
+    let kinds = settings.enabled_kinds();
+    let mut done: Vec<McResult> = Vec::with_capacity(kinds.len());
+    for &k in &kinds {
+        // The same filter as one before it: the same bits, under its own name.
+        let from = computed_as(s, k, &kinds);
+        let result = match done.iter().find(|r| r.kind == from) {
+            Some(r) if from != k => McResult { kind: k, ..r.clone() },
+            _ => {
+                let mut job = crate::analysis::monte_carlo::McJob::new(s, k, settings.mc_runs, every).ok()?;
+                job.step(usize::MAX);
+                job.result()
+            }
+        };
+        done.push(result);
+    }
+    Some(done)
 }
 
 /// The Monte Carlo the views show, and whether it belongs to the current settings.
@@ -425,6 +478,8 @@ pub fn capped_runs(s: &Scenario, settings: &Settings) -> usize {
 
 #[cfg(test)]
 mod tests {
+    use super::super::background::Job;
+    use super::super::mc::McBatch;
     use super::*;
     use crate::model::Calibration;
     use crate::model::track::simulate;
@@ -450,6 +505,50 @@ mod tests {
         };
         assert_eq!(values(&one), values(&all));
         assert_eq!(values(&one).len(), 6 * (1 + FADED_TRACKS));
+    }
+
+    /// An estimator that is the same filter as one before it (the Kalman filter at q = 0,
+    /// a memory-limited filter that never freezes) is copied from it: the same bits as
+    /// computing it alone, under its own name, in the curves, the monitor, the tracks and
+    /// the Monte Carlo.
+    #[test]
+    fn a_copied_estimator_equals_the_estimator_computed_alone() {
+        let mut settings = Settings { enabled: crate::estimate::EstimatorSet::ALL, mc_runs: 30, ..Settings::default() };
+        settings.scenario.rate_hz = 20.0;
+        settings.scenario.sigma_n = 0.3;
+        settings.scenario.estimators.n_max = settings.scenario.n_samples();
+        let kinds = settings.enabled_kinds();
+        let s = &settings.scenario;
+        assert_eq!(computed_as(s, EstimatorKind::Kalman, &kinds), EstimatorKind::Recursive);
+        assert_eq!(computed_as(s, EstimatorKind::MemoryLimited, &kinds), EstimatorKind::Recursive);
+        assert_eq!(computed_as(s, EstimatorKind::Consider, &kinds), EstimatorKind::Consider);
+        let without = [EstimatorKind::MemoryLimited, EstimatorKind::Kalman];
+        assert_eq!(computed_as(s, EstimatorKind::Kalman, &without), EstimatorKind::MemoryLimited);
+        let all = compute_on(&settings, Cores::One);
+        let all_mc = sync_monte_carlo(&settings.scenario, &settings).expect("small");
+        for kind in [EstimatorKind::MemoryLimited, EstimatorKind::Kalman] {
+            let alone_settings = Settings { enabled: crate::estimate::EstimatorSet::of(&[kind]), ..settings.clone() };
+            let alone = compute_on(&alone_settings, Cores::One);
+            let at = kinds.iter().position(|&k| k == kind).expect("enabled");
+            assert_eq!((all.curves[at].kind, &all.curves[at].points), (kind, &alone.curves[0].points));
+            let (a, b) = (&all.conditioning[at], &alone.conditioning[0]);
+            assert_eq!((&a.t_s, &a.sensitivity, &a.summary), (&b.t_s, &b.sensitivity, &b.summary));
+            let values = |r: &Results, i: usize| -> Vec<(EstimatorKind, Vec<[f64; 2]>)> {
+                std::iter::once(&r.estimates[i])
+                    .chain(r.faded.iter().map(|f| &f[i]))
+                    .map(|e| (e.kind, e.values.clone()))
+                    .collect()
+            };
+            assert_eq!(values(&all, at), values(&alone, 0));
+            let alone_mc = sync_monte_carlo(&alone_settings.scenario, &alone_settings).expect("small");
+            assert_eq!((all_mc[at].kind, &all_mc[at].points), (kind, &alone_mc[0].points));
+            let mut batch = McBatch::of(s, &kinds, 30, 1);
+            let mut batch_alone = McBatch::of(s, &[kind], 30, 1);
+            assert!(batch.run_all(&mut |_| true) && batch_alone.run_all(&mut |_| true));
+            let (out, out_alone) = (batch.output(), batch_alone.output());
+            assert_eq!(out.len(), kinds.len());
+            assert_eq!((out[at].kind, &out[at].points), (kind, &out_alone[0].points));
+        }
     }
 
     /// The one-pass results against the three computations they replace, bit for bit.

@@ -7,7 +7,6 @@ use super::results::{self, McShown, McStatus, capped_runs, compute, live_scenari
 use super::settings::{Settings, Theme, View};
 use super::views::{Action, Changes};
 use super::{SvmeApp, i18n, mc};
-use crate::analysis::monte_carlo::McJob;
 
 impl SvmeApp {
     /// The update step: everything the drawing reads is brought up to date here.
@@ -75,15 +74,12 @@ impl SvmeApp {
         }
         let runs = capped_runs(live, &self.settings);
         let every = (live.n_samples() / 400).max(1);
-        let jobs: Vec<McJob> = if self.settings.mc_runs == 0 {
-            Vec::new()
-        } else {
-            self.settings.enabled.iter().filter_map(|k| McJob::new(live, k, runs, every).ok()).collect()
-        };
-        if jobs.is_empty() {
+        let kinds = if self.settings.mc_runs == 0 { Vec::new() } else { self.settings.enabled_kinds() };
+        let batch = mc::McBatch::of(live, &kinds, runs, every);
+        if batch.is_empty() {
             self.mc = McShown::default();
         } else {
-            self.runner.start(mc::McBatch::new(jobs), self.results_generation);
+            self.runner.start(batch, self.results_generation);
             self.mc.status = McStatus::Updating;
         }
     }

@@ -372,7 +372,7 @@ enum StreamKind {
         state: RecursiveState,
         first: Option<CurvePoint>,
         /// The same filter designed at `r·(1 + δ)`: the monitor's second computation.
-        shadow: Option<(DesignSteps, RecursiveState, CurvePoint, Monitor)>,
+        shadow: Option<Shadow>,
     },
     /// Several sources (or one the single-source filters do not cover): the sum of the
     /// per-source curves, with the monitor's second computation at `r·(1 + δ)`.
@@ -380,6 +380,20 @@ enum StreamKind {
         stream: SourcesStream,
         shadow: Option<(SourcesStream, Monitor)>,
     },
+}
+
+/// The monitor's second computation of a single-source filter: the filter designed at
+/// `r·(1 + δ)` and its propagation.
+#[derive(Clone, Debug)]
+struct Shadow {
+    /// Its own design; `None` when the design is [scale-free](DesignSteps::is_scale_free):
+    /// then its gains are the first design's, bit for bit, and its covariance the first
+    /// design's in the unit `r·(1 + δ)`, so it is read from there instead of computed again.
+    design: Option<DesignSteps>,
+    state: RecursiveState,
+    /// The point after the start, until it is shown.
+    first: CurvePoint,
+    monitor: Monitor,
 }
 
 /// One point of a [`CurveStream`].
@@ -415,20 +429,26 @@ impl CurveStream {
             None => StreamKind::Fixed(FixedState::new(s)),
             Some(steps) => {
                 let (state, first) = RecursiveState::start(s, &steps.start, 1.0);
-                let shadow = if monitor {
-                    DesignSteps::new(s, kind, CovarianceForm::SquareRoot, 1.0 + super::conditioning::PERTURBATION).map(
-                        |sh| {
-                            let (st, p) = RecursiveState::start(s, &sh.start, 1.0 + super::conditioning::PERTURBATION);
-                            (sh, st, p, Monitor::default())
-                        },
-                    )
-                } else {
-                    None
-                };
+                let shadow = monitor.then(|| Self::shadow(s, kind, &steps, true)).flatten();
                 StreamKind::Recursive { steps, state, first: Some(first), shadow }
             }
         };
         Self { s: s.clone(), inner }
+    }
+
+    /// The monitor's second computation beside `steps` (`reuse`: read a scale-free
+    /// design's events from `steps` rather than design it again; the same bits).
+    fn shadow(s: &Scenario, kind: EstimatorKind, steps: &DesignSteps, reuse: bool) -> Option<Shadow> {
+        let factor = 1.0 + super::conditioning::PERTURBATION;
+        let (design, start) = if reuse && steps.is_scale_free() {
+            (None, DesignStart { p1_filter: steps.start_p_filter_at(factor), ..steps.start })
+        } else {
+            let d = DesignSteps::new(s, kind, CovarianceForm::SquareRoot, factor)?;
+            let start = d.start;
+            (Some(d), start)
+        };
+        let (state, first) = RecursiveState::start(s, &start, factor);
+        Some(Shadow { design, state, first, monitor: Monitor::default() })
     }
 
     /// The same stream reading the SVME shape at the main samples from `shapes` (of the
@@ -438,8 +458,8 @@ impl CurveStream {
             StreamKind::Fixed(st) => st.shapes = shapes.clone(),
             StreamKind::Recursive { steps, shadow, .. } => {
                 steps.set_shapes(shapes.clone());
-                if let Some((sh, ..)) = shadow {
-                    sh.set_shapes(shapes.clone());
+                if let Some(d) = shadow.as_mut().and_then(|sh| sh.design.as_mut()) {
+                    d.set_shapes(shapes.clone());
                 }
             }
             StreamKind::Multi { .. } => {}
@@ -483,17 +503,22 @@ impl CurveStream {
             },
             StreamKind::Recursive { steps, state, first, shadow } => {
                 if let Some(point) = first.take() {
-                    let sensitivity = shadow.as_mut().map_or(0.0, |(_, _, p, m)| m.sensitivity(s, &point, p));
+                    let sensitivity = shadow.as_mut().map_or(0.0, |sh| sh.monitor.sensitivity(s, &point, &sh.first));
                     return Some(StreamPoint { point, sensitivity });
                 }
                 loop {
                     let ev = steps.next()?;
                     on_event(&ev);
                     state.advance(&ev);
-                    let shadow_point = shadow.as_mut().and_then(|(sh, st, _, m)| {
-                        let e2 = sh.next()?;
-                        st.advance(&e2);
-                        Some((st.point(s, e2.t_s, e2.p_filter), m))
+                    let shadow_point = shadow.as_mut().and_then(|sh| {
+                        let e2 = match sh.design.as_mut() {
+                            Some(d) => d.next()?,
+                            None => {
+                                Event { p_filter: steps.p_filter_at(1.0 + super::conditioning::PERTURBATION), ..ev }
+                            }
+                        };
+                        sh.state.advance(&e2);
+                        Some((sh.state.point(s, e2.t_s, e2.p_filter), &mut sh.monitor))
                     });
                     if ev.sample.is_some() {
                         let point = state.point(s, ev.t_s, ev.p_filter);
@@ -539,5 +564,94 @@ impl Iterator for CurveStream {
 
     fn next(&mut self) -> Option<StreamPoint> {
         self.next_with(&mut |_| {})
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::conditioning::PERTURBATION;
+    use crate::model::Calibration;
+
+    fn scenarios() -> Vec<Scenario> {
+        let base = Scenario { rate_hz: 5.0, t_max_s: 40.0, tn_s: 30.0, sigma_n: 0.4, ..Scenario::default() };
+        let mut out = Vec::new();
+        for svme in [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov, SvmeModel::Constant] {
+            out.push(Scenario { svme, ..base.clone() });
+        }
+        out.push(Scenario { sigma_n: 0.0, ..base.clone() });
+        out.push(Scenario { sigma_n: 1e-150, sigma_am: 1e-148, ..base.clone() });
+        let mut short = base.clone();
+        short.estimators.n_max = 2;
+        out.push(short);
+        let mut calibrated = base;
+        calibrated.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.1 });
+        out.push(calibrated);
+        out
+    }
+
+    /// The claim behind reading the monitor's second design from the first: a scale-free
+    /// design at `r·(1 + δ)`, stepped on its own, has the first one's gains and the first
+    /// one's covariance in its unit, bit for bit; other designs are not scale-free.
+    #[test]
+    fn a_scale_free_design_at_another_r_is_the_first_rescaled() {
+        let factor = 1.0 + PERTURBATION;
+        for s in scenarios() {
+            for kind in [EstimatorKind::Recursive, EstimatorKind::MemoryLimited, EstimatorKind::Kalman] {
+                let mut a = DesignSteps::new(&s, kind, CovarianceForm::SquareRoot, 1.0).expect("recursive");
+                let mut b = DesignSteps::new(&s, kind, CovarianceForm::SquareRoot, factor).expect("recursive");
+                assert!(a.is_scale_free() && b.is_scale_free());
+                assert_eq!(a.start_p_filter_at(factor), b.start.p1_filter);
+                let mut events = 0;
+                while let Some(ea) = a.next() {
+                    let eb = b.next().expect("as many events");
+                    assert_eq!(
+                        (ea.gain, ea.t_s, ea.h, ea.r_true, ea.phi_bias),
+                        (eb.gain, eb.t_s, eb.h, eb.r_true, eb.phi_bias)
+                    );
+                    assert_eq!(a.p_filter_at(factor), eb.p_filter);
+                    events += 1;
+                }
+                assert!(b.next().is_none() && events + 2 == s.n_samples());
+            }
+            let mut noisy = s.clone();
+            noisy.estimators.q = 1e-3;
+            for (sc, kind) in
+                [(&noisy, EstimatorKind::Kalman), (&s, EstimatorKind::Augmented), (&s, EstimatorKind::Consider)]
+            {
+                let d = DesignSteps::new(sc, kind, CovarianceForm::SquareRoot, 1.0).expect("recursive");
+                assert!(!d.is_scale_free(), "{kind:?}");
+            }
+            // With q > 0 the gains do move with r: the claim would be false there.
+            let gains = |f| {
+                DesignSteps::new(&noisy, EstimatorKind::Kalman, CovarianceForm::SquareRoot, f)
+                    .expect("recursive")
+                    .map(|e| e.gain)
+                    .collect::<Vec<_>>()
+            };
+            assert_ne!(gains(1.0), gains(factor));
+        }
+    }
+
+    /// The monitored stream with the second design read from the first gives the points and
+    /// sensitivities of the one that designs it again.
+    #[test]
+    fn the_monitor_reading_a_scale_free_design_gives_the_same_bits() {
+        for s in scenarios() {
+            for kind in EstimatorKind::ALL.into_iter().filter(|&k| k != EstimatorKind::FixedSample) {
+                let with = |reuse: bool| {
+                    let steps = DesignSteps::new(&s, kind, CovarianceForm::SquareRoot, 1.0).expect("recursive");
+                    let (state, first) = RecursiveState::start(&s, &steps.start, 1.0);
+                    let shadow = CurveStream::shadow(&s, kind, &steps, reuse);
+                    assert_eq!(shadow.as_ref().map(|sh| sh.design.is_none()), Some(reuse && steps.is_scale_free()));
+                    let inner = StreamKind::Recursive { steps, state, first: Some(first), shadow };
+                    CurveStream { s: s.clone(), inner }.collect::<Vec<_>>()
+                };
+                let (read, designed) = (with(true), with(false));
+                assert_eq!(read.len() + 1, s.n_samples());
+                assert_eq!(read, designed, "{kind:?} in {s:?}");
+                assert!(read.iter().all(|p| p.sensitivity.is_finite()));
+            }
+        }
     }
 }

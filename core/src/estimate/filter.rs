@@ -204,12 +204,41 @@ pub enum CovarianceForm {
 
 /// What a recursive filter models: the SVME state(s), whether it estimates them, its
 /// process noise, when its gains freeze.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Model {
     pub(crate) models_bias: bool,
     pub(crate) estimates_bias: bool,
     pub(crate) q: f64,
     pub(crate) freeze_at: Option<usize>,
+}
+
+impl Model {
+    /// The same model with a freeze that never takes effect removed: the gains freeze
+    /// after sample `f` only when a sample follows it (`f + 1 < n`).
+    fn effective(self, n_samples: usize) -> Self {
+        Self { freeze_at: self.freeze_at.filter(|&f| f + 1 < n_samples), ..self }
+    }
+}
+
+/// Whether `a` and `b` are the same filter in the valid scenario `s`. Two recursive
+/// filters are the same filter when they model the same: at `q = 0` the Kalman filter is
+/// the growing-memory filter, and a memory-limited filter whose gains would freeze at or
+/// after the last sample never freezes. Every computation takes a filter from its model
+/// alone ([`model_of`]), so the two give the same gains, curves, conditioning, track
+/// estimates and Monte Carlo, bit for bit (`tests/same_filter.rs`). The fixed sample is
+/// no recursive filter: `false` for it.
+pub fn same_filter(a: EstimatorKind, b: EstimatorKind, s: &Scenario) -> bool {
+    let n = s.n_samples();
+    match (model_of(a, s), model_of(b, s)) {
+        (Some(ma), Some(mb)) => ma.effective(n) == mb.effective(n),
+        _ => false,
+    }
+}
+
+/// The first estimator in [`EstimatorKind::ALL`] order that is the [`same_filter`] as
+/// `kind` in `s` (`None` when there is none before it).
+pub fn same_filter_as(kind: EstimatorKind, s: &Scenario) -> Option<EstimatorKind> {
+    EstimatorKind::ALL.into_iter().take_while(|&k| k != kind).find(|&k| same_filter(k, kind, s))
 }
 
 pub(crate) fn model_of(kind: EstimatorKind, s: &Scenario) -> Option<Model> {
@@ -270,6 +299,12 @@ impl CalClock {
     }
 }
 
+/// The design's variance unit `r·r_factor`, `u²` (`r = σ_n²`, or 1 when `σ_n = 0`).
+fn design_unit(s: &Scenario, r_factor: f64) -> f64 {
+    let sd = if s.sigma_n > 0.0 { s.sigma_n } else { 1.0 };
+    sd * sd * r_factor
+}
+
 /// A filter design computed one event at a time, in constant memory: an iterator over the
 /// [`Event`]s of [`FilterDesign::events`], with the design's start in [`DesignSteps::start`].
 ///
@@ -325,7 +360,7 @@ impl DesignSteps {
         let dt = s.dt_s();
         // Ratios first, squares after: σ_n² alone may underflow (σ_n = 1e-200).
         let sd = if s.sigma_n > 0.0 { s.sigma_n } else { 1.0 };
-        let unit = sd * sd * r_factor;
+        let unit = design_unit(s, r_factor);
         let var_am_hat = (s.sigma_am / sd) * (s.sigma_am / sd) / r_factor;
         let q_hat = m.q / sd / sd / r_factor;
         let cal_r_hat = s.estimators.calibration.map_or(1.0, |c| (c.sigma / sd) * (c.sigma / sd) / r_factor);
@@ -400,15 +435,41 @@ impl DesignSteps {
         self.shapes = shapes;
     }
 
+    /// Whether the design at any `r_factor` has the same gains, bit for bit, and its
+    /// covariance differs only by its unit ([`DesignSteps::p_filter_at`]): a plain filter
+    /// without process noise. Its covariance in units of `r` starts from the two noises of
+    /// variance 1 and takes no ratio of variances, so `r` never enters it.
+    pub(crate) fn is_scale_free(&self) -> bool {
+        !self.m.models_bias && self.q_hat == 0.0 && matches!(self.cov, Cov::Ud(_))
+    }
+
+    /// The `[U, U̇]` covariance of a [scale-free](DesignSteps::is_scale_free) design at
+    /// `r·r_factor` after the same events, `u²`: the same bits as that design's own.
+    pub(crate) fn p_filter_at(&self, r_factor: f64) -> Sym2 {
+        self.p_filter_in(design_unit(&self.s, r_factor))
+    }
+
+    /// [`DesignStart::p1_filter`] of the same design at `r·r_factor` (see
+    /// [`DesignSteps::p_filter_at`]); only before the first event.
+    pub(crate) fn start_p_filter_at(&self, r_factor: f64) -> Sym2 {
+        debug_assert_eq!(self.k, 2, "the start's covariance is only known before the first event");
+        self.p_filter_at(r_factor)
+    }
+
     /// The filter's current `[U, U̇]` covariance, `u²`.
     fn p_filter(&self) -> Sym2 {
+        self.p_filter_in(self.unit)
+    }
+
+    /// The filter's current `[U, U̇]` covariance in a variance unit `unit`.
+    fn p_filter_in(&self, unit: f64) -> Sym2 {
         match &self.cov {
             Cov::Ud(ud) => {
                 // The [U, U̇] block of U·D·Uᵀ (factor indices 1, 2): P₁₁ = D₁ + U₁₂²·D₂, P₁₂ = U₁₂·D₂, P₂₂ = D₂.
                 let (u12, d1, d2) = (ud.u[2], ud.d[1], ud.d[2]);
-                Sym2 { p11: (d1 + u12 * u12 * d2).max(0.0), p12: u12 * d2, p22: d2.max(0.0) }.scaled(self.unit)
+                Sym2 { p11: (d1 + u12 * u12 * d2).max(0.0), p12: u12 * d2, p22: d2.max(0.0) }.scaled(unit)
             }
-            Cov::Plain(p) => Sym2::from_uv_block(p).scaled(self.unit),
+            Cov::Plain(p) => Sym2::from_uv_block(p).scaled(unit),
         }
     }
 
