@@ -4,7 +4,9 @@ use nalgebra::DMatrix;
 use svme_lab::analysis::contour::contour_lines;
 use svme_lab::analysis::exact::{exact_curves, exact_end_point};
 use svme_lab::analysis::information::{AugmentedGeometry, applies};
-use svme_lab::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepError, SweepJob, SweepParam, SweepSpec, sweep};
+use svme_lab::analysis::sweep::{
+    AxisScale, CELL_COST, Metric, SweepAxis, SweepError, SweepJob, SweepParam, SweepSpec, sweep,
+};
 use svme_lab::estimate::EstimatorKind;
 use svme_lab::model::{Calibration, Scenario, SvmeModel};
 
@@ -377,4 +379,56 @@ fn augmented_cells_along_the_variances_are_each_cells_information_form() {
         }
     }
     assert!(via_form > 100 && via_recursion > 10, "{via_form} {via_recursion}");
+}
+
+/// A sweep's cost counts what its job computes: a line reused across a σ axis (a scaled
+/// end point, the bias-augmented filter's geometry) once, every other cell on its own.
+#[test]
+fn the_cost_counts_a_reused_line_once() {
+    let tn = axis(SweepParam::Tn, 10.0, 600.0, AxisScale::Log, 7);
+    let noise = axis(SweepParam::Noise, 0.01, 10.0, AxisScale::Log, 5);
+    let base = Scenario { rate_hz: 10.0, ..Scenario::default() };
+    let samples = |sp: &SweepSpec, x: f64, y: f64| {
+        let s = sp.scenario_at(x, y);
+        s.t_max_s * s.rate_hz
+    };
+    let (xs, ys) = (tn.values(), noise.values());
+    let cells = (xs.len() * ys.len()) as f64;
+    // Every cell on its own: the sum of the cells' samples (times the filters compared).
+    let each = |sp: &SweepSpec, filters: f64| -> f64 {
+        ys.iter().flat_map(|&y| xs.iter().map(move |&x| (x, y))).map(|(x, y)| filters * samples(sp, x, y)).sum::<f64>()
+            + cells * CELL_COST
+    };
+    // One computation per line along σ_n (a line per Tn value).
+    let lines = |sp: &SweepSpec, filters: f64| -> f64 {
+        xs.iter().map(|&x| filters * samples(sp, x, ys[0])).sum::<f64>() + cells * CELL_COST
+    };
+    let of = |b: &Scenario, metric, kind| spec(b.clone(), tn, noise, metric, kind);
+    for (kind, reused) in [
+        (EstimatorKind::Recursive, true),
+        (EstimatorKind::FixedSample, true),
+        (EstimatorKind::Augmented, true),
+        (EstimatorKind::Consider, false),
+    ] {
+        let sp = of(&base, Metric::TotalRmsVel, kind);
+        let want = if reused { lines(&sp, 1.0) } else { each(&sp, 1.0) };
+        assert!(close(sp.cost(), want, 1e-12), "{kind:?}: {} against {want}", sp.cost());
+    }
+    // The comparison takes both filters by line; with q > 0 neither form applies.
+    let cmp = of(&base, Metric::AugmentedGainVel, EstimatorKind::Recursive);
+    assert!(close(cmp.cost(), lines(&cmp, 2.0), 1e-12), "{}", cmp.cost());
+    let mut noisy = base.clone();
+    noisy.estimators.q = 0.01;
+    let aug = of(&noisy, Metric::TotalRmsVel, EstimatorKind::Augmented);
+    assert!(close(aug.cost(), each(&aug, 1.0), 1e-12), "{}", aug.cost());
+    let cmp = of(&noisy, Metric::AugmentedGainVel, EstimatorKind::Recursive);
+    assert!(close(cmp.cost(), each(&cmp, 2.0), 1e-12), "{}", cmp.cost());
+    // The same axis twice is no σ line: every cell on its own.
+    let same = SweepSpec {
+        y: axis(SweepParam::Tn, 20.0, 40.0, AxisScale::Linear, 5),
+        ..of(&base, Metric::TotalRmsVel, EstimatorKind::Recursive)
+    };
+    let direct: f64 =
+        same.y.values().iter().flat_map(|&y| xs.iter().map(move |&x| (x, y))).map(|(x, y)| samples(&same, x, y)).sum();
+    assert!(close(same.cost(), direct + cells * CELL_COST, 1e-12));
 }

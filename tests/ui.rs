@@ -363,6 +363,37 @@ fn the_paper_view_follows_tn_and_its_verdicts_change_at_48_s() {
     assert_eq!(h.query_all_by_label("✔ holds").count(), 3);
 }
 
+/// A preview's estimate follows the work its job does: a sweep whose lines are reused
+/// (the growing-memory filter along σ_n) costs about one line per column, one computed cell
+/// by cell (the consider filter) a line per cell, and both previews stay within the budget
+/// at the same measured speed.
+#[test]
+fn a_preview_is_sized_by_the_work_its_sweep_does() {
+    use svme_lab::analysis::sweep::{AxisScale, SweepAxis, SweepParam};
+    use svme_lab::app::views::sweep::{PREVIEW_BUDGET_MS, preview_spec, spec_of};
+    let mut settings = Settings::default();
+    settings.scenario.rate_hz = 10.0;
+    settings.sweep.study.x = SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 100 };
+    settings.sweep.study.y = SweepAxis { param: SweepParam::Noise, lo: 0.01, hi: 10.0, scale: AxisScale::Log, n: 100 };
+    settings.sweep.study.estimator = EstimatorKind::Recursive;
+    let by_lines = spec_of(&settings);
+    settings.sweep.study.estimator = EstimatorKind::Consider;
+    let by_cells = spec_of(&settings);
+    let ratio = by_cells.cost() / by_lines.cost();
+    assert!(ratio > 50.0, "a cell-by-cell sweep costs {ratio} × one by lines");
+    // A speed at which the by-lines sweep is 4 budgets: shrinking both axes by ½ would
+    // only halve its cost, so the preview shrinks on until it fits.
+    let ms_per_cost = 4.0 * PREVIEW_BUDGET_MS / by_lines.cost();
+    for full in [&by_lines, &by_cells] {
+        let coarse = preview_spec(full, ms_per_cost, PREVIEW_BUDGET_MS).expect("over the budget: a preview");
+        let ms = coarse.cost() * ms_per_cost;
+        let least = coarse.x.n == 4 && coarse.y.n == 4;
+        assert!(ms <= PREVIEW_BUDGET_MS || least, "{} × {}: {ms} ms", coarse.x.n, coarse.y.n);
+    }
+    let coarse = preview_spec(&by_lines, ms_per_cost, PREVIEW_BUDGET_MS).expect("a preview");
+    assert!(coarse.x.n < 50 && coarse.x.n > 8, "{} × {}", coarse.x.n, coarse.y.n);
+}
+
 #[test]
 fn a_sweep_previews_coarsely_while_a_slider_is_dragged_and_refines_when_the_drag_stops() {
     use svme_lab::analysis::sweep::{AxisScale, SweepAxis, SweepParam};

@@ -6,7 +6,7 @@
 //! velocity in `u/s`. Grid values are stored row by row: `values[iy * nx + ix]`.
 
 use super::exact::{CurvePoint, exact_end_point};
-use super::information::AugmentedGeometry;
+use super::information::{self, AugmentedGeometry};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 use crate::model::scenario::number_text;
@@ -572,19 +572,46 @@ impl SweepSpec {
         self.metric.evaluate(&s, self.estimator)
     }
 
-    /// Work of the grid, in samples propagated (for progress and cost estimates).
+    /// Work of the grid, in samples propagated (for progress and cost estimates). Where
+    /// [`SweepJob`] reuses one computation per line across an axis (a scaled end point, the
+    /// bias-augmented filter's geometry), the line's samples count once and each cell
+    /// [`CELL_COST`]; every other cell counts its own samples, once per filter it computes.
     pub fn cost(&self) -> f64 {
         let (xs, ys) = (self.x.values(), self.y.values());
-        let per = if self.metric.is_comparison() { 2.0 } else { 1.0 };
-        ys.iter()
-            .flat_map(|&y| xs.iter().map(move |&x| (x, y)))
-            .map(|(x, y)| {
+        let distinct = self.x.param != self.y.param;
+        let info = if distinct { InfoAxis::of(self) } else { None };
+        let scaled =
+            if distinct { ScaledAxis::of(self).or_else(|| info.and_then(|a| a.kalman_axis(self))) } else { None };
+        let filters = if self.metric.is_comparison() { 2 } else { 1 };
+        let on_x = scaled.map(|a| a.on_x).or(info.map(|a| a.on_x));
+        let mut cost = 0.0;
+        for (iy, &y) in ys.iter().enumerate() {
+            for (ix, &x) in xs.iter().enumerate() {
                 let s = self.scenario_at(x, y);
-                (s.t_max_s * s.rate_hz).clamp(0.0, crate::model::scenario::MAX_SAMPLES as f64) * per
-            })
-            .sum()
+                let samples = (s.t_max_s * s.rate_hz).clamp(0.0, crate::model::scenario::MAX_SAMPLES as f64);
+                // The information form serves the lines where it applies; the others recurse per cell.
+                let by_info = info.is_some() && information::applies(&s);
+                let per_line = (usize::from(scaled.is_some()) + usize::from(by_info)).min(filters);
+                let per_cell = (filters - per_line) as f64;
+                // A line's reused computation, counted at its first cell.
+                let first_of_line = match on_x {
+                    Some(true) => ix == 0,
+                    Some(false) => iy == 0,
+                    None => false,
+                };
+                cost += samples * per_cell + CELL_COST;
+                if first_of_line {
+                    cost += samples * per_line as f64;
+                }
+            }
+        }
+        cost
     }
 }
+
+/// What a cell costs beyond its samples, in samples propagated: the metric of an end point
+/// scaled from its line's (a few hundred nanoseconds).
+pub const CELL_COST: f64 = 4.0;
 
 /// A computed grid.
 #[derive(Clone, Debug, PartialEq)]

@@ -62,12 +62,21 @@ pub fn preview_spec(spec: &SweepSpec, ms_per_cost: f64, budget_ms: f64) -> Optio
     if full_ms.is_nan() || full_ms <= budget_ms {
         return None;
     }
-    // The cost grows with nx·ny: shrink both axes by √(budget / estimate).
-    let f = (budget_ms / full_ms).sqrt();
-    let shrink = |n: usize| ((n as f64 * f).floor() as usize).clamp(PREVIEW_MIN_POINTS.min(n), n);
+    // A grid of cells computed on their own costs ∝ nx·ny: shrink both axes by
+    // √(budget / estimate). Where lines are reused it shrinks more slowly, so shrink on
+    // until the estimate is within the budget or both axes are at their least.
+    let mut f = (budget_ms / full_ms).sqrt();
+    let shrink = |n: usize, f: f64| ((n as f64 * f).floor() as usize).clamp(PREVIEW_MIN_POINTS.min(n), n);
     let mut coarse = spec.clone();
-    coarse.x.n = shrink(spec.x.n);
-    coarse.y.n = shrink(spec.y.n);
+    for _ in 0..24 {
+        coarse.x.n = shrink(spec.x.n, f);
+        coarse.y.n = shrink(spec.y.n, f);
+        let least = coarse.x.n == PREVIEW_MIN_POINTS.min(spec.x.n) && coarse.y.n == PREVIEW_MIN_POINTS.min(spec.y.n);
+        if least || coarse.cost() * ms_per_cost <= budget_ms {
+            break;
+        }
+        f *= 0.8;
+    }
     (coarse.x.n < spec.x.n || coarse.y.n < spec.y.n).then_some(coarse)
 }
 
