@@ -727,24 +727,34 @@ impl<'a> TrackRunner<'a> {
     /// Applies the next event to every stream.
     #[inline]
     pub fn apply(&mut self, ev: &Event) {
-        for (j, (z, z_cal)) in self.streams.iter().enumerate() {
-            if !self.live[j] {
-                continue;
-            }
-            let meas = match ev.sample {
-                Some(k) => z.get(k),
-                None => {
-                    self.cal_next[j] += 1;
-                    z_cal.get(self.cal_next[j] - 1)
+        let streams = self.streams.iter().zip(&mut self.live).zip(&mut self.x);
+        match ev.sample {
+            // A main sample: one pass over the streams, no per-stream indexing.
+            Some(k) => {
+                for ((((z, _), live), x), out) in streams.zip(&mut self.out) {
+                    if !*live {
+                        continue;
+                    }
+                    match z.get(k) {
+                        Some(&zk) => {
+                            *x = ev.update(x, zk);
+                            out.push([x[0], x[1]]);
+                        }
+                        None => *live = false,
+                    }
                 }
-            };
-            let Some(&zk) = meas else {
-                self.live[j] = false;
-                continue;
-            };
-            self.x[j] = ev.update(&self.x[j], zk);
-            if ev.sample.is_some() {
-                self.out[j].push([self.x[j][0], self.x[j][1]]);
+            }
+            None => {
+                for ((((_, z_cal), live), x), next) in streams.zip(&mut self.cal_next) {
+                    if !*live {
+                        continue;
+                    }
+                    *next += 1;
+                    match z_cal.get(*next - 1) {
+                        Some(&zk) => *x = ev.update(x, zk),
+                        None => *live = false,
+                    }
+                }
             }
         }
     }
@@ -752,5 +762,54 @@ impl<'a> TrackRunner<'a> {
     /// The estimated `[U, U̇]` of every stream at every main sample from the second on.
     pub fn finish(self) -> Vec<Vec<[f64; 2]>> {
         self.out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Calibration;
+    use crate::model::track::simulate;
+
+    /// The runner against the definition, stream by stream: every event takes the stream's
+    /// next measurement of its kind (a main sample, or the next calibration); a stream
+    /// that runs out stops. Streams of every length, with and without calibrations.
+    #[test]
+    fn the_track_runner_follows_the_events_stream_by_stream() {
+        let mut s = Scenario { rate_hz: 4.0, t_max_s: 20.0, sigma_n: 0.5, ..Scenario::default() };
+        s.estimators.calibration = Some(Calibration { rate_hz: 0.6, sigma: 0.2 });
+        for kind in [EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider] {
+            let design = FilterDesign::new(&s, kind).expect("recursive");
+            let tracks: Vec<_> = (0..4).map(|r| simulate(&s, r)).collect();
+            // Full streams, one cut short in its main samples, one in its calibrations, one of a single sample.
+            let streams: Vec<(&[f64], &[f64])> = vec![
+                (&tracks[0].z, &tracks[0].z_cal),
+                (&tracks[1].z[..30], &tracks[1].z_cal),
+                (&tracks[2].z, &tracks[2].z_cal[..tracks[2].z_cal.len().min(3)]),
+                (&tracks[3].z[..1], &tracks[3].z_cal),
+            ];
+            let got = design.run_many(&streams);
+            for ((z, z_cal), got) in streams.iter().zip(&got) {
+                let mut want = Vec::new();
+                if z.len() >= 2 {
+                    let mut x = Vector3::new(z[1], (z[1] - z[0]) / s.dt_s(), 0.0);
+                    want.push([x[0], x[1]]);
+                    let mut cal = z_cal.iter();
+                    for ev in &design.events {
+                        let zk = match ev.sample {
+                            Some(k) => z.get(k),
+                            None => cal.next(),
+                        };
+                        let Some(&zk) = zk else { break };
+                        x = ev.update(&x, zk);
+                        if ev.sample.is_some() {
+                            want.push([x[0], x[1]]);
+                        }
+                    }
+                }
+                assert_eq!(got, &want, "{kind:?}");
+            }
+            assert!(got[1].len() == 29 && got[3].is_empty() && got[0].len() + 1 == s.n_samples());
+        }
     }
 }
