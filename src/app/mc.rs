@@ -36,6 +36,24 @@ impl McBatch {
     pub fn is_empty(&self) -> bool {
         self.jobs.is_empty()
     }
+
+    /// True when the batch has a result for each of `kinds` (none was left out).
+    pub fn covers(&self, kinds: &[EstimatorKind]) -> bool {
+        self.shown.len() == kinds.len()
+    }
+
+    /// Runs every job to its end on this thread (a Monte Carlo small enough for the frame).
+    pub fn run_here(&mut self) {
+        for job in &mut self.jobs {
+            job.step(usize::MAX);
+        }
+    }
+
+    /// The results, one per estimator in order (each copy under its own name).
+    pub fn results(&self) -> Vec<McResult> {
+        let results: Vec<McResult> = self.jobs.iter().map(McJob::result).collect();
+        self.shown.iter().map(|&(kind, j)| McResult { kind, ..results[j].clone() }).collect()
+    }
 }
 
 impl Job for McBatch {
@@ -72,8 +90,7 @@ impl Job for McBatch {
     }
 
     fn output(&self) -> Vec<McResult> {
-        let results: Vec<McResult> = self.jobs.iter().map(McJob::result).collect();
-        self.shown.iter().map(|&(kind, j)| McResult { kind, ..results[j].clone() }).collect()
+        self.results()
     }
 }
 

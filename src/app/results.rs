@@ -400,21 +400,13 @@ pub fn sync_monte_carlo(s: &Scenario, settings: &Settings) -> Option<Vec<McResul
     }
     let every = (s.n_samples() / 400).max(1);
     let kinds = settings.enabled_kinds();
-    let mut done: Vec<McResult> = Vec::with_capacity(kinds.len());
-    for &k in &kinds {
-        // The same filter as one before it: the same bits, under its own name.
-        let from = computed_as(s, k, &kinds);
-        let result = match done.iter().find(|r| r.kind == from) {
-            Some(r) if from != k => McResult { kind: k, ..r.clone() },
-            _ => {
-                let mut job = crate::analysis::monte_carlo::McJob::new(s, k, settings.mc_runs, every).ok()?;
-                job.step(usize::MAX);
-                job.result()
-            }
-        };
-        done.push(result);
+    let mut batch = super::mc::McBatch::of(s, &kinds, settings.mc_runs, every);
+    // An estimator whose job cannot be made sends the whole Monte Carlo to the background.
+    if !batch.covers(&kinds) {
+        return None;
     }
-    Some(done)
+    batch.run_here();
+    Some(batch.results())
 }
 
 /// The Monte Carlo the views show, and whether it belongs to the current settings.

@@ -572,16 +572,23 @@ impl SweepSpec {
         self.metric.evaluate(&s, self.estimator)
     }
 
+    /// The axes along which [`SweepJob`] computes one thing per line: a scaled end point,
+    /// the bias-augmented filter's geometry (only across two different parameters).
+    fn reused_axes(&self) -> (Option<ScaledAxis>, Option<InfoAxis>) {
+        if self.x.param == self.y.param {
+            return (None, None);
+        }
+        let info = InfoAxis::of(self);
+        (ScaledAxis::of(self).or_else(|| info.and_then(|a| a.kalman_axis(self))), info)
+    }
+
     /// Work of the grid, in samples propagated (for progress and cost estimates). Where
     /// [`SweepJob`] reuses one computation per line across an axis (a scaled end point, the
     /// bias-augmented filter's geometry), the line's samples count once and each cell
     /// [`CELL_COST`]; every other cell counts its own samples, once per filter it computes.
     pub fn cost(&self) -> f64 {
         let (xs, ys) = (self.x.values(), self.y.values());
-        let distinct = self.x.param != self.y.param;
-        let info = if distinct { InfoAxis::of(self) } else { None };
-        let scaled =
-            if distinct { ScaledAxis::of(self).or_else(|| info.and_then(|a| a.kalman_axis(self))) } else { None };
+        let (scaled, info) = self.reused_axes();
         let filters = if self.metric.is_comparison() { 2 } else { 1 };
         let on_x = scaled.map(|a| a.on_x).or(info.map(|a| a.on_x));
         let mut cost = 0.0;
@@ -785,10 +792,7 @@ impl SweepJob {
         spec.check_grid()?;
         let (xs, ys) = (spec.x.values(), spec.y.values());
         let values = Vec::with_capacity(xs.len() * ys.len());
-        let distinct = spec.x.param != spec.y.param;
-        let info = if distinct { InfoAxis::of(&spec) } else { None };
-        let scaled =
-            if distinct { ScaledAxis::of(&spec).or_else(|| info.and_then(|a| a.kalman_axis(&spec))) } else { None };
+        let (scaled, info) = spec.reused_axes();
         // One reference (or geometry) per line across the reused axis: per row when it is x.
         let lines = |on_x: bool| if on_x { ys.len() } else { xs.len() };
         let refs = vec![None; scaled.map_or(0, |a| lines(a.on_x))];
