@@ -3,7 +3,9 @@
 //! * a full recompute at the default settings (what every control change costs), and at
 //!   1 kHz × 60 s (60,000 samples, all six estimators, σ_n = 0.3: the edge of the live range),
 //!   on one core; the latter also on every core, as the app computes it;
-//! * one whole egui frame of the app at 1440 × 900 (layout and plot building, no GPU).
+//! * one whole egui frame of the app at 1440 × 900 (layout and plot building, no GPU), at
+//!   the defaults and at 1 kHz × 60 s;
+//! * one frame of a drag at 1 kHz × 60 s (a new setting every frame).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use egui_kittest::Harness;
@@ -47,7 +49,54 @@ fn frame(c: &mut Criterion) {
         h.run_steps(3);
         c.bench_function(&format!("app: one frame, {view:?} view"), |b| b.iter(|| h.step()));
     }
+    for view in [View::Errors, View::Tracks] {
+        let cases = svme_lab::app::bench::cases();
+        let settings = Settings { view, ..cases[1].settings.clone() };
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(1440.0, 900.0))
+            .with_context_setup(svme_lab::app::fonts::install)
+            .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
+        h.run_steps(3);
+        c.bench_function(&format!("app: one frame at 1 kHz, {view:?} view"), |b| b.iter(|| h.step()));
+    }
 }
 
-criterion_group!(benches, recompute, frame);
+/// A drag at 1 kHz × 60 s: every frame a new Tn, as a slider gives, so every frame asks
+/// for a recompute (the app's: all six estimators, on every core).
+fn drag(c: &mut Criterion) {
+    let cases = svme_lab::app::bench::cases();
+    let settings = Settings { view: View::Errors, ..cases[1].settings.clone() };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1440.0, 900.0))
+        .with_context_setup(svme_lab::app::fonts::install)
+        .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
+    h.run_steps(3);
+    let mut i = 0u64;
+    let mut group = c.benchmark_group("app");
+    group.sample_size(20);
+    group.bench_function("one frame of a drag at 1 kHz, Errors view", |b| {
+        b.iter(|| {
+            i += 1;
+            h.state_mut().settings.scenario.tn_s = 60.0 + (i % 10_000) as f64 * 1e-3;
+            h.step();
+        })
+    });
+    group.finish();
+    // How often the curves follow the drag: frames and new results in 3 s of it.
+    let (mut frames, mut results, mut longest_ms) = (0, 0, 0.0_f64);
+    let start = std::time::Instant::now();
+    while start.elapsed().as_secs_f64() < 3.0 {
+        i += 1;
+        let shown = h.state().results.scenario.tn_s;
+        h.state_mut().settings.scenario.tn_s = 60.0 + (i % 10_000) as f64 * 1e-3;
+        let frame = std::time::Instant::now();
+        h.step();
+        longest_ms = longest_ms.max(frame.elapsed().as_secs_f64() * 1e3);
+        frames += 1;
+        results += usize::from(h.state().results.scenario.tn_s != shown);
+    }
+    println!("a drag at 1 kHz for 3 s: {frames} frames (the longest {longest_ms:.0} ms), {results} new results");
+}
+
+criterion_group!(benches, recompute, frame, drag);
 criterion_main!(benches);

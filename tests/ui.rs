@@ -2,7 +2,7 @@
 #![cfg(feature = "gui")]
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use svme_lab::app::settings::{Settings, View};
 use svme_lab::app::{PRESETS, SvmeApp};
 use svme_lab::estimate::EstimatorKind;
@@ -66,7 +66,8 @@ fn each_preset_applies() {
         (p.apply)(&mut want);
         assert_eq!(h.state().settings.scenario, want.scenario, "{}", p.name);
         assert_eq!(h.state().settings.enabled, want.enabled, "{}", p.name);
-        assert_eq!(h.state().results.scenario.rate_hz, want.scenario.rate_hz.min(1e9));
+        // A large preset (1 kHz) is computed in the background: its results come soon after.
+        wait_for_results(&mut h, &svme_lab::app::results::live_scenario(&want).0);
     }
 }
 
@@ -454,4 +455,87 @@ fn a_sweep_previews_coarsely_while_a_slider_is_dragged_and_refines_when_the_drag
     assert!(coarse.cost() * ms_per_cost <= PREVIEW_BUDGET_MS, "{} ms", coarse.cost() * ms_per_cost);
     assert!(coarse.x.n >= 8 && coarse.y.n >= 8, "{} × {}", coarse.x.n, coarse.y.n);
     assert_eq!(preview_spec(&full, 0.5 * PREVIEW_BUDGET_MS / full.cost(), PREVIEW_BUDGET_MS), None);
+}
+
+/// The bits of two results' curves, monitor and track estimates.
+fn same_results(a: &svme_lab::app::results::Results, b: &svme_lab::app::results::Results) -> bool {
+    let values = |r: &svme_lab::app::results::Results| -> Vec<Vec<[f64; 2]>> {
+        r.estimates.iter().chain(r.faded.iter().flatten()).map(|e| e.values.clone()).collect()
+    };
+    a.scenario == b.scenario
+        && a.curves.iter().map(|c| (c.kind, &c.points)).eq(b.curves.iter().map(|c| (c.kind, &c.points)))
+        && a.conditioning.iter().map(|c| &c.sensitivity).eq(b.conditioning.iter().map(|c| &c.sensitivity))
+        && values(a) == values(b)
+}
+
+/// Steps the app until its results are of `scenario` (a recompute in the background).
+fn wait_for_results(h: &mut Harness<'static, SvmeApp>, scenario: &svme_lab::model::Scenario) {
+    for _ in 0..3000 {
+        if &h.state().results.scenario == scenario && h.query_by_label_contains("Updating…").is_none() {
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        h.step();
+    }
+    panic!("the recompute did not finish");
+}
+
+/// A recompute too large for a frame goes to the background: the frames meanwhile keep
+/// the earlier results on screen and say so, naming what changed; what comes is the
+/// results of the settings, bit for bit. A small one is still done within the frame.
+#[test]
+fn a_large_recompute_runs_beside_the_frames() {
+    use svme_lab::app::recompute::fits_frame;
+    use svme_lab::app::results::{Cores, compute_on};
+    let mut h = harness(Settings::default());
+    let before = h.state().results.scenario.clone();
+    let mut big = h.state().settings.clone();
+    big.scenario.rate_hz = 200.0;
+    big.scenario.tn_s = 50.0;
+    assert!(!fits_frame(&big));
+    h.state_mut().settings = big.clone();
+    // The frame that starts the recompute shows the earlier results, and says so.
+    h.step();
+    assert_eq!(h.state().results.scenario, before);
+    let node = h.get_by_label_contains("Updating…");
+    let label = node.accesskit_node().label().or(node.accesskit_node().value()).unwrap_or_default();
+    assert!(label.contains("rate") && label.contains("Tn"), "{label}");
+    wait_for_results(&mut h, &big.scenario);
+    assert!(same_results(&h.state().results, &compute_on(&big, Cores::One)));
+    // Small again: done in the frame that sees the change.
+    let mut small = big.clone();
+    small.scenario.rate_hz = 2.0;
+    assert!(fits_frame(&small));
+    h.state_mut().settings = small.clone();
+    h.step();
+    assert!(same_results(&h.state().results, &compute_on(&small, Cores::One)));
+    assert!(h.query_by_label_contains("Updating…").is_none());
+}
+
+/// While a slider is dragged over large settings, the curves keep following it: a change
+/// during a recompute does not cancel it, and the last settings are computed after it.
+#[test]
+fn a_drag_over_large_settings_keeps_showing_new_results() {
+    let mut h = harness(Settings::default());
+    let start = h.state().results.scenario.rate_hz;
+    let mut settings = h.state().settings.clone();
+    let mut shown_during = None;
+    for i in 0..1000 {
+        // A new rate every frame, as a drag gives.
+        settings.scenario.rate_hz = 250.0 + 0.25 * i as f64;
+        assert!(!svme_lab::app::recompute::fits_frame(&settings));
+        h.state_mut().settings = settings.clone();
+        h.step();
+        let rate = h.state().results.scenario.rate_hz;
+        if rate != start && i >= 20 {
+            shown_during = Some(rate);
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let rate = shown_during.expect("no result came while the settings kept changing");
+    assert!(rate >= 250.0 && rate < settings.scenario.rate_hz, "{rate}");
+    wait_for_results(&mut h, &settings.scenario);
+    let want = svme_lab::app::results::compute_on(&settings, svme_lab::app::results::Cores::One);
+    assert!(same_results(&h.state().results, &want));
 }

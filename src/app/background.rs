@@ -1,6 +1,7 @@
 //! Long work off the UI thread: a worker thread (all cores) on native, a slice per frame
 //! in the browser (no threads there). A result carries the generation of the settings it
-//! was started for, so the app can drop a stale one. Used for the Monte Carlo and sweeps.
+//! was started for, so the app can drop a stale one. Used for the Monte Carlo, sweeps and
+//! recomputes too large for a frame.
 
 #[cfg(not(target_arch = "wasm32"))]
 use std::sync::{
@@ -27,8 +28,8 @@ pub trait Job: Send + 'static {
     /// Runs to the end (in parallel where it can), calling `progress(done)` between
     /// batches; returns `false` if `progress` asked to stop.
     fn run_all(&mut self, progress: &mut dyn FnMut(usize) -> bool) -> bool;
-    /// The result.
-    fn output(&self) -> Self::Output;
+    /// The result (the job is done with: a large result is moved out, not copied).
+    fn output(self) -> Self::Output;
 }
 
 /// A job in progress.
@@ -155,9 +156,7 @@ impl<J: Job> Runner<J> {
                 job.step();
             }
             if job.is_done() {
-                let res = job.output();
-                self.job = None;
-                return Some((self.generation, res));
+                return self.job.take().map(|job| (self.generation, job.output()));
             }
             None
         }

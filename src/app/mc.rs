@@ -89,7 +89,7 @@ impl Job for McBatch {
         true
     }
 
-    fn output(&self) -> Vec<McResult> {
+    fn output(self) -> Vec<McResult> {
         self.results()
     }
 }

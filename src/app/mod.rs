@@ -25,6 +25,7 @@ mod mc;
 pub mod messages;
 mod param;
 pub mod presets;
+pub mod recompute;
 pub mod results;
 pub mod settings;
 mod shell;
@@ -80,6 +81,10 @@ pub struct SvmeApp {
     /// Counts Monte Carlo results received.
     mc_generation: u64,
     runner: mc::McRunner,
+    /// A recompute too large for the frame, in the background ([`recompute`]).
+    recompute: recompute::RecomputeRunner,
+    /// What that recompute is for (its settings' [`update::compute_key`]).
+    recomputing_for: Option<Settings>,
     last_frame: Option<Instant>,
     frame_ms: f64,
     /// "Reset view" was asked for: the next frame refits every plot.
@@ -106,7 +111,9 @@ pub struct SvmeApp {
 impl SvmeApp {
     /// A new app with these settings.
     pub fn new(settings: Settings) -> Self {
-        let results = compute(&settings);
+        // Replaced at once, below: the settings' own results are computed in this frame
+        // whatever their size (no earlier results to show meanwhile).
+        let results = compute(&Settings::default());
         let mut app = Self {
             settings,
             results,
@@ -123,6 +130,8 @@ impl SvmeApp {
             results_generation: 0,
             mc_generation: 0,
             runner: mc::McRunner::default(),
+            recompute: recompute::RecomputeRunner::default(),
+            recomputing_for: None,
             last_frame: None,
             frame_ms: 0.0,
             reset_view: false,
@@ -136,7 +145,7 @@ impl SvmeApp {
             last_preset: None,
             layout: layout::Layout::default(),
         };
-        app.recompute_if_needed();
+        app.recompute(true);
         app
     }
 

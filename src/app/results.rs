@@ -215,77 +215,158 @@ pub fn compute(settings: &Settings) -> Results {
 
 /// [`compute`] on the given cores: the same results either way.
 pub fn compute_on(settings: &Settings, cores: Cores) -> Results {
-    let start = Instant::now();
-    let (s, note) = live_scenario(settings);
-    let mut notices: Vec<Notice> = note.into_iter().collect();
-    let kinds = settings.enabled_kinds();
-
-    let closed = closed_form_of(s.svme)
-        .map(|f| {
-            (1..=CLOSED_POINTS)
-                .map(|j| {
-                    let t = s.t_max_s * j as f64 / CLOSED_POINTS as f64;
-                    (t, f(t, s.tn_s))
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    // The shape at every sample, for every design and track below.
-    let shapes = SampleShapes::of(&s);
-    let track = simulate_with(&s, settings.highlighted_run, shapes.clone());
-    let faded_tracks: Vec<Track> = (1..=FADED_TRACKS as u64)
-        .map(|r| simulate_with(&s, settings.highlighted_run.wrapping_add(r), shapes.clone()))
-        .collect();
-    let all: Vec<&Track> = std::iter::once(&track).chain(&faded_tracks).collect();
-    let mut curves = Vec::with_capacity(kinds.len());
-    let mut conditioning = Vec::with_capacity(kinds.len());
-    let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
-    for (c, m, e) in all_kind_results(&s, &kinds, &all, &shapes, cores) {
-        curves.push(c);
-        conditioning.push(m);
-        per_kind.push(e.into_iter());
-    }
-    let estimates = per_kind.iter_mut().filter_map(Iterator::next).collect();
-    let faded = faded_tracks.iter().map(|_| per_kind.iter_mut().filter_map(Iterator::next).collect()).collect();
-    let steps = mc_steps(&s, settings);
-    if steps > APP_MAX_MC_STEPS {
-        notices.push(Notice::McCapped {
-            runs: settings.mc_runs,
-            n_samples: s.n_samples(),
-            estimators: kinds.len(),
-            max_steps: APP_MAX_MC_STEPS,
-            capped_runs: capped_runs(&s, settings),
-        });
-    }
-    Results {
-        scenario: s,
-        curves,
-        closed,
-        track,
-        estimates,
-        faded,
-        conditioning,
-        compute_ms: start.elapsed().as_secs_f64() * 1e3,
-        notices,
-    }
+    let mut partial = Partial::new(settings);
+    partial.run_all(cores);
+    partial.finish()
 }
 
 /// What [`kind_results`] gives for one estimator.
 type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>);
 
-/// [`kind_results`] of each of `kinds`, in their order. An estimator that is the same
-/// filter as one listed before it ([`computed_as`]: the Kalman filter at `q = 0` is the
-/// growing-memory filter) is computed once and its results copied under its own name.
-fn all_kind_results(
+/// A recompute in progress: everything but the estimators is computed when it is made,
+/// then each distinct estimator is computed by a [`step`](Self::step) (or all of them by
+/// [`run_all`](Self::run_all)), and [`finish`](Self::finish) gives the [`Results`]. The
+/// same results however it is stepped.
+///
+/// An estimator that is the same filter as one listed before it ([`computed_as`]: the
+/// Kalman filter at `q = 0` is the growing-memory filter) is computed once and its results
+/// copied under its own name.
+#[derive(Debug)]
+pub struct Partial {
+    /// Time spent computing so far, ms (a recompute stepped over frames is idle between them).
+    busy_ms: f64,
+    s: Scenario,
+    notices: Vec<Notice>,
+    /// The enabled estimators, in order.
+    kinds: Vec<EstimatorKind>,
+    /// Those computed (the others are copies of one of these), in order.
+    own: Vec<EstimatorKind>,
+    closed: Vec<(f64, ClosedForm)>,
+    /// The shape at every sample, for every design and track.
+    shapes: SampleShapes,
+    track: Track,
+    faded_tracks: Vec<Track>,
+    /// The results of `own`, in order, so far.
+    computed: Vec<KindResults>,
+}
+
+impl Partial {
+    /// The recompute of `settings`, before any estimator.
+    pub fn new(settings: &Settings) -> Self {
+        let start = Instant::now();
+        let (s, note) = live_scenario(settings);
+        let mut notices: Vec<Notice> = note.into_iter().collect();
+        let kinds = settings.enabled_kinds();
+        let own: Vec<EstimatorKind> = kinds.iter().copied().filter(|&k| computed_as(&s, k, &kinds) == k).collect();
+        let closed = closed_form_of(s.svme)
+            .map(|f| {
+                (1..=CLOSED_POINTS)
+                    .map(|j| {
+                        let t = s.t_max_s * j as f64 / CLOSED_POINTS as f64;
+                        (t, f(t, s.tn_s))
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        let shapes = SampleShapes::of(&s);
+        let track = simulate_with(&s, settings.highlighted_run, shapes.clone());
+        let faded_tracks: Vec<Track> = (1..=FADED_TRACKS as u64)
+            .map(|r| simulate_with(&s, settings.highlighted_run.wrapping_add(r), shapes.clone()))
+            .collect();
+        if mc_steps(&s, settings) > APP_MAX_MC_STEPS {
+            notices.push(Notice::McCapped {
+                runs: settings.mc_runs,
+                n_samples: s.n_samples(),
+                estimators: kinds.len(),
+                max_steps: APP_MAX_MC_STEPS,
+                capped_runs: capped_runs(&s, settings),
+            });
+        }
+        let computed = Vec::with_capacity(own.len());
+        let busy_ms = ms_since(start);
+        Self { busy_ms, s, notices, kinds, own, closed, shapes, track, faded_tracks, computed }
+    }
+
+    /// Estimators computed so far and in all (copies not counted).
+    pub fn progress(&self) -> (usize, usize) {
+        (self.computed.len(), self.own.len())
+    }
+
+    /// Whether every estimator is computed.
+    pub fn is_done(&self) -> bool {
+        self.computed.len() == self.own.len()
+    }
+
+    /// Computes the next estimator, on this thread.
+    pub fn step(&mut self) {
+        let start = Instant::now();
+        if let Some(&kind) = self.own.get(self.computed.len()) {
+            let tracks = self.tracks();
+            let r = kind_results(&self.s, kind, &tracks, &self.shapes);
+            self.computed.push(r);
+        }
+        self.busy_ms += ms_since(start);
+    }
+
+    /// Computes every estimator left, on the given cores.
+    pub fn run_all(&mut self, cores: Cores) {
+        let start = Instant::now();
+        let rest = &self.own[self.computed.len()..];
+        let tracks = self.tracks();
+        let done = distinct_kind_results(&self.s, rest, &tracks, &self.shapes, cores);
+        self.computed.extend(done);
+        self.busy_ms += ms_since(start);
+    }
+
+    fn tracks(&self) -> Vec<&Track> {
+        std::iter::once(&self.track).chain(&self.faded_tracks).collect()
+    }
+
+    /// The results (every estimator computed first, on this thread, if some are left).
+    pub fn finish(mut self) -> Results {
+        while !self.is_done() {
+            self.step();
+        }
+        let start = Instant::now();
+        let Self { busy_ms, s, notices, kinds, own, closed, track, faded_tracks, computed, .. } = self;
+        let mut curves = Vec::with_capacity(kinds.len());
+        let mut conditioning = Vec::with_capacity(kinds.len());
+        let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
+        for (c, m, e) in with_copies(&s, &kinds, &own, computed) {
+            curves.push(c);
+            conditioning.push(m);
+            per_kind.push(e.into_iter());
+        }
+        let estimates = per_kind.iter_mut().filter_map(Iterator::next).collect();
+        let faded = faded_tracks.iter().map(|_| per_kind.iter_mut().filter_map(Iterator::next).collect()).collect();
+        Results {
+            scenario: s,
+            curves,
+            closed,
+            track,
+            estimates,
+            faded,
+            conditioning,
+            compute_ms: busy_ms + ms_since(start),
+            notices,
+        }
+    }
+}
+
+fn ms_since(start: Instant) -> f64 {
+    start.elapsed().as_secs_f64() * 1e3
+}
+
+/// The results of each of `kinds`, in their order, from those of `own` (the estimators of
+/// `kinds` that are computed, in order): an estimator that is the same filter as one before
+/// it is a copy of that one's results under its own name.
+fn with_copies(
     s: &Scenario,
     kinds: &[EstimatorKind],
-    tracks: &[&Track],
-    shapes: &SampleShapes,
-    cores: Cores,
+    own: &[EstimatorKind],
+    computed: Vec<KindResults>,
 ) -> Vec<KindResults> {
-    let own: Vec<EstimatorKind> = kinds.iter().copied().filter(|&k| computed_as(s, k, kinds) == k).collect();
-    let mut computed: Vec<Option<KindResults>> =
-        distinct_kind_results(s, &own, tracks, shapes, cores).into_iter().map(Some).collect();
+    let mut computed: Vec<Option<KindResults>> = computed.into_iter().map(Some).collect();
     let index = |k: EstimatorKind| own.iter().position(|&o| o == k);
     // Copies first (their originals come earlier), then the originals are moved out.
     let copies: Vec<Option<KindResults>> = kinds

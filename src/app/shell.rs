@@ -91,6 +91,12 @@ impl SvmeApp {
                     &[("n", &s.n_samples()), ("rate", &format!("{:.4}", s.rate_hz))],
                 ));
             }
+            if let Some(age) = self.results_age() {
+                // Shown on a phone too: the curves on screen are not of the settings.
+                ui.separator();
+                ui.spinner();
+                ui.colored_label(ui.visuals().warn_fg_color, age);
+            }
             if self.runner.is_running() {
                 let (done, total) = self.runner.progress();
                 ui.separator();
@@ -126,6 +132,18 @@ impl SvmeApp {
                 }
             }
         });
+    }
+
+    /// What the status bar says while a recompute is under way in the background: the
+    /// results shown are of before the change of the fields it names.
+    fn results_age(&self) -> Option<String> {
+        if !self.is_recomputing() {
+            return None;
+        }
+        let (live, _) = results::live_scenario(&self.settings);
+        let changed: Vec<&str> = results::changed_fields(&self.results.scenario, &live).into_iter().map(t).collect();
+        let what = if changed.is_empty() { t("earlier settings").to_owned() } else { changed.join(", ") };
+        Some(fill("Updating…: the curves and tracks are of before the change of {what}", &[("what", &what)]))
     }
 
     /// What the status bar says of a Monte Carlo result that is not of the current settings.

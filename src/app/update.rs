@@ -6,7 +6,7 @@ use super::messages::{Arg, Message};
 use super::results::{self, McShown, McStatus, capped_runs, compute, live_scenario, sync_monte_carlo};
 use super::settings::{Settings, Theme, View};
 use super::views::{Action, Changes};
-use super::{SvmeApp, i18n, mc};
+use super::{SvmeApp, i18n, mc, recompute};
 
 impl SvmeApp {
     /// The update step: everything the drawing reads is brought up to date here.
@@ -27,6 +27,9 @@ impl SvmeApp {
         #[cfg(not(target_arch = "wasm32"))]
         self.open_dropped_files(ctx);
         self.recompute_if_needed();
+        if self.is_recomputing() {
+            ctx.request_repaint();
+        }
         let t_end = self.results.track.t_s.last().copied().unwrap_or(0.0);
         if self.tracks.playing {
             self.settings.cursor_s = self.tracks.advance(self.settings.cursor_s, dt_s, t_end);
@@ -44,37 +47,90 @@ impl SvmeApp {
         }
     }
 
-    /// Recomputes when a setting that the results depend on changed.
+    /// Recomputes when a setting that the results depend on changed: within the frame when
+    /// that is small ([`recompute::fits_frame`]), else in the background, the results on
+    /// screen staying (marked as updating) until it is done. A recompute under way is not
+    /// cancelled by a further change: it finishes, is shown, and the latest settings are
+    /// computed next, so that the curves keep following a slider while it is dragged.
     pub(super) fn recompute_if_needed(&mut self) {
+        self.recompute(false);
+    }
+
+    /// [`Self::recompute_if_needed`]; `in_frame`: within the frame whatever its size (the
+    /// app's first results).
+    pub(super) fn recompute(&mut self, in_frame: bool) {
+        if let Some((_, results)) = self.recompute.poll(8.0) {
+            if let Some(key) = self.recomputing_for.take() {
+                self.install(results, key);
+            }
+        }
         let key = compute_key(&self.settings);
         if self.computed_for.as_ref() == Some(&key) {
+            // Back at the settings shown: what is under way is for others.
+            self.cancel_recompute();
+            return;
+        }
+        if self.recomputing_for.as_ref() == Some(&key) {
             return;
         }
         let (live, _) = live_scenario(&self.settings);
         if let Err(e) = live.validate().and_then(|()| results::check_live(&live)) {
             // Keep the last good results; say what is wrong.
             self.invalid = Some(e);
+            self.cancel_recompute();
             return;
         }
         self.invalid = None;
-        self.results = compute(&self.settings);
+        if in_frame || recompute::fits_frame(&key) {
+            self.cancel_recompute();
+            let results = compute(&key);
+            self.install(results, key);
+        } else if !self.recompute.is_running() {
+            self.recompute.start(recompute::RecomputeJob::new(&key), self.results_generation);
+            self.recomputing_for = Some(key);
+        }
+    }
+
+    /// Whether the results shown are of earlier settings, a recompute of the current ones
+    /// being under way.
+    pub(super) fn is_recomputing(&self) -> bool {
+        self.recompute.is_running()
+    }
+
+    fn cancel_recompute(&mut self) {
+        self.recompute.cancel();
+        self.recomputing_for = None;
+    }
+
+    /// Shows the results computed for `key` (a [`compute_key`]), and starts their Monte
+    /// Carlo when they are of the current settings (else it waits for those).
+    fn install(&mut self, results: results::Results, key: Settings) {
+        self.results = results;
         self.results_generation += 1;
         self.runner.cancel();
-        self.restart_monte_carlo(&live);
+        if key == compute_key(&self.settings) {
+            let (live, _) = live_scenario(&key);
+            self.restart_monte_carlo(&live, &key);
+        } else {
+            self.mc_generation += 1;
+            if self.mc.result.is_some() {
+                self.mc.status = McStatus::Updating;
+            }
+        }
         self.computed_for = Some(key);
     }
 
     /// The Monte Carlo of new settings: in the frame when it is small, else in the
     /// background, the last complete result staying on screen (marked stale) meanwhile.
-    fn restart_monte_carlo(&mut self, live: &crate::model::Scenario) {
+    fn restart_monte_carlo(&mut self, live: &crate::model::Scenario, settings: &Settings) {
         self.mc_generation += 1;
-        if let Some(result) = sync_monte_carlo(live, &self.settings) {
+        if let Some(result) = sync_monte_carlo(live, settings) {
             self.mc = McShown { result: Some(result), computed_for: Some(live.clone()), status: McStatus::Current };
             return;
         }
-        let runs = capped_runs(live, &self.settings);
+        let runs = capped_runs(live, settings);
         let every = (live.n_samples() / 400).max(1);
-        let kinds = if self.settings.mc_runs == 0 { Vec::new() } else { self.settings.enabled_kinds() };
+        let kinds = if settings.mc_runs == 0 { Vec::new() } else { settings.enabled_kinds() };
         let batch = mc::McBatch::of(live, &kinds, runs, every);
         if batch.is_empty() {
             self.mc = McShown::default();

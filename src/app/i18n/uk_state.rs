@@ -54,6 +54,10 @@ pub static UK: &[(&str, &str)] = &[
         "Монте-Карло скасовано: бліді точки — до зміни параметрів: {what}",
     ),
     (
+        "Updating…: the curves and tracks are of before the change of {what}",
+        "Оновлення…: криві й траєкторії — до зміни параметрів: {what}",
+    ),
+    (
         "Monte Carlo updating…: the faded points are of before the change of {what}",
         "Монте-Карло оновлюється…: бліді точки — до зміни параметрів: {what}",
     ),

@@ -26,7 +26,7 @@ impl Job for SweepJob {
         SweepJob::run_all(self, true, progress)
     }
 
-    fn output(&self) -> SweepResult {
+    fn output(self) -> SweepResult {
         self.result()
     }
 }
