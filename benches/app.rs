@@ -83,7 +83,8 @@ fn drag(c: &mut Criterion) {
     });
     group.finish();
     // How often the curves follow the drag: frames and new results in 3 s of it.
-    let (mut frames, mut results, mut longest_ms) = (0, 0, 0.0_f64);
+    // Frames without and with new results: count, total and longest time, ms.
+    let mut stats = [(0usize, 0.0_f64, 0.0_f64); 2];
     let start = std::time::Instant::now();
     while start.elapsed().as_secs_f64() < 3.0 {
         i += 1;
@@ -91,11 +92,16 @@ fn drag(c: &mut Criterion) {
         h.state_mut().settings.scenario.tn_s = 60.0 + (i % 10_000) as f64 * 1e-3;
         let frame = std::time::Instant::now();
         h.step();
-        longest_ms = longest_ms.max(frame.elapsed().as_secs_f64() * 1e3);
-        frames += 1;
-        results += usize::from(h.state().results.scenario.tn_s != shown);
+        let ms = frame.elapsed().as_secs_f64() * 1e3;
+        let st = &mut stats[usize::from(h.state().results.scenario.tn_s != shown)];
+        *st = (st.0 + 1, st.1 + ms, st.2.max(ms));
     }
-    println!("a drag at 1 kHz for 3 s: {frames} frames (the longest {longest_ms:.0} ms), {results} new results");
+    let [(n0, t0, l0), (n1, t1, l1)] = stats;
+    println!(
+        "a drag at 1 kHz for 3 s: {n0} frames without new results (mean {:.1} ms, longest {l0:.0} ms), {n1} with (mean {:.1} ms, longest {l1:.0} ms)",
+        t0 / n0.max(1) as f64,
+        t1 / n1.max(1) as f64
+    );
 }
 
 criterion_group!(benches, recompute, frame, drag);

@@ -70,7 +70,7 @@ fn harness(settings: &Settings, (width, height): (u32, u32)) -> Harness<'static,
 
 /// Is the app computing something that will change the picture?
 fn busy(app: &SvmeApp) -> bool {
-    app.mc.status == McStatus::Updating || app.sweep.is_running()
+    app.mc.status == McStatus::Updating || app.sweep.is_running() || app.is_recomputing()
 }
 
 /// Does `label` read as `template` with its holes (`{name}`) filled in?

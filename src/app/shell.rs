@@ -143,7 +143,7 @@ impl SvmeApp {
         let (live, _) = results::live_scenario(&self.settings);
         let changed: Vec<&str> = results::changed_fields(&self.results.scenario, &live).into_iter().map(t).collect();
         let what = if changed.is_empty() { t("earlier settings").to_owned() } else { changed.join(", ") };
-        Some(fill("Updating…: the curves and tracks are of before the change of {what}", &[("what", &what)]))
+        Some(fill("Updating…: the curves shown are of before the change of {what}", &[("what", &what)]))
     }
 
     /// What the status bar says of a Monte Carlo result that is not of the current settings.

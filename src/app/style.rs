@@ -82,6 +82,15 @@ pub fn hovered(h: &egui_plot::HoverPosition<'_>) -> (String, egui_plot::PlotPoin
 /// A value shown on a log axis, from its base-10 logarithm: plain between 0.001 and 10⁴,
 /// else in scientific notation.
 pub fn format_pow10(log_value: f64) -> String {
+    // A whole decade from 10⁴ up reads as a power (a log axis's labels: 1, 100, 10⁴, 10⁶).
+    if log_value.fract() == 0.0 && (4.0..=99.0).contains(&log_value) {
+        let digits: String = (log_value as u32)
+            .to_string()
+            .chars()
+            .map(|c| ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][c.to_digit(10).unwrap_or(0) as usize])
+            .collect();
+        return format!("10{digits}");
+    }
     format_value(10f64.powf(log_value))
 }
 
@@ -99,12 +108,27 @@ pub fn format_value(v: f64) -> String {
 
 /// Grid marks for an axis whose coordinate is `log10` of the value: decades, then 2 and 5
 /// (or every digit when zoomed in), so that tick labels read 1, 2, 5, 10, … instead of
-/// 10^0.1 steps. Very narrow ranges fall back to egui_plot's own spacing.
+/// 10^0.1 steps. Where decades are too close for their labels (many decades on a short
+/// axis, such as the NEES plot's 10⁰…10⁵), every 2nd, 5th or 10th decade is the labelled
+/// step and the others are plain lines. Very narrow ranges fall back to egui_plot's own
+/// spacing.
 pub fn log_grid(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     let (a, b) = input.bounds;
     let span = b - a;
     if !(a.is_finite() && b.is_finite() && (0.5..=300.0).contains(&span)) {
         return egui_plot::log_grid_spacer(10)(input);
+    }
+    // egui_plot's `base_step_size` is 8 points in axis units (its least grid spacing); a
+    // y label shows in full from 30 points apart.
+    let min_labelled = LABEL_POINTS / 8.0 * input.base_step_size;
+    let decades = [1_i64, 2, 5, 10, 20, 50, 100].into_iter().find(|&d| d as f64 >= min_labelled).unwrap_or(100);
+    if span > 5.0 && decades > 1 {
+        return ((a.ceil() as i64)..=(b.floor() as i64))
+            .map(|k| egui_plot::GridMark {
+                value: k as f64,
+                step_size: if k.rem_euclid(decades) == 0 { decades as f64 } else { 1.0 },
+            })
+            .collect();
     }
     let mantissas: &[f64] = if span > 5.0 {
         &[1.0]
@@ -124,6 +148,9 @@ pub fn log_grid(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     }
     marks
 }
+
+/// Points between two labelled marks at which egui_plot shows a y tick label in full.
+const LABEL_POINTS: f64 = 30.0;
 
 /// The egui id of a plot drawn through [`Fit::apply`] (e.g. `"nees"`, `"sweep-map"`).
 pub fn plot_id_of(plot_id: impl std::hash::Hash + std::fmt::Debug) -> egui::Id {
@@ -364,4 +391,45 @@ pub fn source_colour(i: usize) -> Color32 {
     ];
     let [r, g, b] = PALETTE[i % PALETTE.len()];
     Color32::from_rgb(r, g, b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{LABEL_POINTS, log_grid};
+    use egui_plot::GridInput;
+
+    #[test]
+    fn whole_decades_from_10_000_up_read_as_powers() {
+        assert_eq!(super::format_pow10(4.0), "10⁴");
+        assert_eq!(super::format_pow10(12.0), "10¹²");
+        assert_eq!(super::format_pow10(3.0), "1000");
+        assert_eq!(super::format_pow10(0.0), "1");
+        assert_eq!(super::format_pow10(-2.0), "0.01");
+        // Between decades (a hover's value): the number itself.
+        assert_eq!(super::format_pow10(4.5), super::format_value(10f64.powf(4.5)));
+    }
+
+    /// On a short axis over many decades (the NEES plot's 10⁰…10⁵), the labelled marks are
+    /// decades far enough apart for egui_plot to show their labels, and every decade keeps
+    /// its line; on a tall one every decade is labelled.
+    #[test]
+    fn log_grid_labels_the_decades_that_fit() {
+        let (a, b) = (0.26, 5.3);
+        for height in [60.0, 100.0, 150.0, 250.0, 400.0, 1000.0] {
+            // Axis units per point; egui_plot's base step is 8 points.
+            let per_point = (b - a) / height;
+            let marks = log_grid(GridInput { bounds: (a, b), base_step_size: 8.0 * per_point });
+            let values: Vec<f64> = marks.iter().map(|m| m.value).collect();
+            assert_eq!(values, [1.0, 2.0, 3.0, 4.0, 5.0], "height {height}");
+            let top = marks.iter().map(|m| m.step_size).fold(0.0, f64::max);
+            let labelled: Vec<f64> = marks.iter().filter(|m| m.step_size == top).map(|m| m.value).collect();
+            assert!(top / per_point >= LABEL_POINTS, "height {height}: labels {} points apart", top / per_point);
+            assert!(labelled.len() >= if height >= 100.0 { 2 } else { 1 }, "height {height}: {labelled:?}");
+            // No coarser step than needed: half of it would be too close.
+            if top > 1.0 {
+                assert!(1.0 / per_point < LABEL_POINTS, "height {height}: every decade would fit");
+            }
+            assert_eq!(top == 1.0, height >= 250.0, "height {height}");
+        }
+    }
 }

@@ -93,7 +93,7 @@ impl SvmeApp {
 
     /// Whether the results shown are of earlier settings, a recompute of the current ones
     /// being under way.
-    pub(super) fn is_recomputing(&self) -> bool {
+    pub fn is_recomputing(&self) -> bool {
         self.recompute.is_running()
     }
 

@@ -54,8 +54,8 @@ pub static UK: &[(&str, &str)] = &[
         "Монте-Карло скасовано: бліді точки — до зміни параметрів: {what}",
     ),
     (
-        "Updating…: the curves and tracks are of before the change of {what}",
-        "Оновлення…: криві й траєкторії — до зміни параметрів: {what}",
+        "Updating…: the curves shown are of before the change of {what}",
+        "Оновлення…: показані криві — до зміни параметрів: {what}",
     ),
     (
         "Monte Carlo updating…: the faded points are of before the change of {what}",
