@@ -12,7 +12,10 @@ import svme_lab
 # A Monte Carlo of about 2e10 run × sample steps: minutes, unless interrupted.
 LONG = textwrap.dedent(
     """
-    import sys, svme_lab
+    import signal, sys, svme_lab
+    # Python leaves SIGINT ignored when its parent did (a job started in the background
+    # by a non-interactive shell): Ctrl+C is then Python's KeyboardInterrupt again.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     print("started", flush=True)
     try:
         svme_lab.mc(1_000_000, tn=600.0, rate=30.0, estimator="augmented")
