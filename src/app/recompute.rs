@@ -16,11 +16,20 @@ pub const FRAME_STEPS: usize = 50_000;
 /// costs nothing).
 pub fn steps(settings: &Settings) -> usize {
     let (s, _) = live_scenario(settings);
+    // A float-to-integer cast saturates: a huge product cannot wrap.
+    let calibration = s.estimators.calibration.map_or(0, |c| (c.rate_hz * s.t_max_s) as usize);
+    s.n_samples()
+        .saturating_add(calibration)
+        .saturating_mul(computed_estimators(settings))
+        .saturating_mul(s.n_sources().max(1))
+}
+
+/// The enabled estimators that a recompute computes: those that are not a copy of another
+/// ([`computed_as`]).
+fn computed_estimators(settings: &Settings) -> usize {
+    let (s, _) = live_scenario(settings);
     let kinds = settings.enabled_kinds();
-    let computed = kinds.iter().filter(|&&k| computed_as(&s, k, &kinds) == k).count();
-    let calibration = s.estimators.calibration.map_or(0.0, |c| (c.rate_hz * s.t_max_s).max(0.0));
-    let samples = s.n_samples().saturating_add(calibration.min(usize::MAX as f64 / 2.0) as usize);
-    samples.saturating_mul(computed).saturating_mul(s.n_sources().max(1))
+    kinds.iter().filter(|&&k| computed_as(&s, k, &kinds) == k).count()
 }
 
 /// Whether the recompute of `settings` is done within the frame ([`FRAME_STEPS`]).
@@ -41,10 +50,7 @@ pub struct RecomputeJob {
 impl RecomputeJob {
     /// The recompute of `settings` (the same results as [`super::results::compute`]).
     pub fn new(settings: &Settings) -> Self {
-        let (s, _) = live_scenario(settings);
-        let kinds = settings.enabled_kinds();
-        let estimators = kinds.iter().filter(|&&k| computed_as(&s, k, &kinds) == k).count();
-        Self { settings: settings.clone(), estimators, partial: None }
+        Self { settings: settings.clone(), estimators: computed_estimators(settings), partial: None }
     }
 
     fn partial(&mut self) -> &mut Partial {
@@ -87,12 +93,9 @@ impl Job for RecomputeJob {
         progress(total)
     }
 
-    fn output(mut self) -> Results {
-        self.partial();
-        match self.partial {
-            Some(p) => p.finish(),
-            None => Partial::new(&self.settings).finish(),
-        }
+    fn output(self) -> Results {
+        let Self { settings, partial, .. } = self;
+        partial.unwrap_or_else(|| Partial::new(&settings)).finish()
     }
 }
 
