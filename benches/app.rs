@@ -39,25 +39,23 @@ fn recompute(c: &mut Criterion) {
     group.finish();
 }
 
+/// The app at 1440 × 900 with its own fonts, after its first frames.
+fn app_harness(settings: Settings) -> Harness<'static, SvmeApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1440.0, 900.0))
+        .with_context_setup(svme_lab::app::fonts::install)
+        .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
+    h.run_steps(3);
+    h
+}
+
 fn frame(c: &mut Criterion) {
-    for view in [View::Errors, View::Tracks] {
-        let settings = Settings { view, ..Settings::default() };
-        let mut h = Harness::builder()
-            .with_size(egui::vec2(1440.0, 900.0))
-            .with_context_setup(svme_lab::app::fonts::install)
-            .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
-        h.run_steps(3);
-        c.bench_function(&format!("app: one frame, {view:?} view"), |b| b.iter(|| h.step()));
-    }
-    for view in [View::Errors, View::Tracks] {
-        let cases = svme_lab::app::bench::cases();
-        let settings = Settings { view, ..cases[1].settings.clone() };
-        let mut h = Harness::builder()
-            .with_size(egui::vec2(1440.0, 900.0))
-            .with_context_setup(svme_lab::app::fonts::install)
-            .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
-        h.run_steps(3);
-        c.bench_function(&format!("app: one frame at 1 kHz, {view:?} view"), |b| b.iter(|| h.step()));
+    let fast = svme_lab::app::bench::cases()[1].settings.clone();
+    for (at, base) in [("", Settings::default()), (" at 1 kHz", fast)] {
+        for view in [View::Errors, View::Tracks] {
+            let mut h = app_harness(Settings { view, ..base.clone() });
+            c.bench_function(&format!("app: one frame{at}, {view:?} view"), |b| b.iter(|| h.step()));
+        }
     }
 }
 
@@ -65,33 +63,26 @@ fn frame(c: &mut Criterion) {
 /// for a recompute (the app's: all six estimators, on every core).
 fn drag(c: &mut Criterion) {
     let cases = svme_lab::app::bench::cases();
-    let settings = Settings { view: View::Errors, ..cases[1].settings.clone() };
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1440.0, 900.0))
-        .with_context_setup(svme_lab::app::fonts::install)
-        .build_ui_state(|ui, app: &mut SvmeApp| app.ui_root(ui), SvmeApp::new(settings));
-    h.run_steps(3);
+    let mut h = app_harness(Settings { view: View::Errors, ..cases[1].settings.clone() });
     let mut i = 0u64;
+    // The next step of the drag.
+    let mut drag_step = |h: &mut Harness<'static, SvmeApp>| {
+        i += 1;
+        h.state_mut().settings.scenario.tn_s = 60.0 + (i % 10_000) as f64 * 1e-3;
+        h.step();
+    };
     let mut group = c.benchmark_group("app");
     group.sample_size(20);
-    group.bench_function("one frame of a drag at 1 kHz, Errors view", |b| {
-        b.iter(|| {
-            i += 1;
-            h.state_mut().settings.scenario.tn_s = 60.0 + (i % 10_000) as f64 * 1e-3;
-            h.step();
-        })
-    });
+    group.bench_function("one frame of a drag at 1 kHz, Errors view", |b| b.iter(|| drag_step(&mut h)));
     group.finish();
-    // How often the curves follow the drag: frames and new results in 3 s of it.
-    // Frames without and with new results: count, total and longest time, ms.
+    // How often the curves follow the drag, in 3 s of it: the frames without and with new
+    // results, each as count, total and longest time, ms.
     let mut stats = [(0usize, 0.0_f64, 0.0_f64); 2];
     let start = std::time::Instant::now();
     while start.elapsed().as_secs_f64() < 3.0 {
-        i += 1;
         let shown = h.state().results.scenario.tn_s;
-        h.state_mut().settings.scenario.tn_s = 60.0 + (i % 10_000) as f64 * 1e-3;
         let frame = std::time::Instant::now();
-        h.step();
+        drag_step(&mut h);
         let ms = frame.elapsed().as_secs_f64() * 1e3;
         let st = &mut stats[usize::from(h.state().results.scenario.tn_s != shown)];
         *st = (st.0 + 1, st.1 + ms, st.2.max(ms));

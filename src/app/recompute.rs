@@ -3,7 +3,7 @@
 //! screen, marked as updating, and every frame stays short.
 
 use super::background::{Job, Runner};
-use super::results::{Cores, Partial, Results, computed_as, live_scenario};
+use super::results::{Cores, Partial, Results, computed_kinds, live_scenario};
 use super::settings::Settings;
 
 /// Most sample × estimator steps (each source counted) a recompute does within the frame:
@@ -20,16 +20,8 @@ pub fn steps(settings: &Settings) -> usize {
     let calibration = s.estimators.calibration.map_or(0, |c| (c.rate_hz * s.t_max_s) as usize);
     s.n_samples()
         .saturating_add(calibration)
-        .saturating_mul(computed_estimators(settings))
+        .saturating_mul(computed_kinds(&s, &settings.enabled_kinds()).len())
         .saturating_mul(s.n_sources().max(1))
-}
-
-/// The enabled estimators that a recompute computes: those that are not a copy of another
-/// ([`computed_as`]).
-fn computed_estimators(settings: &Settings) -> usize {
-    let (s, _) = live_scenario(settings);
-    let kinds = settings.enabled_kinds();
-    kinds.iter().filter(|&&k| computed_as(&s, k, &kinds) == k).count()
 }
 
 /// Whether the recompute of `settings` is done within the frame ([`FRAME_STEPS`]).
@@ -50,7 +42,9 @@ pub struct RecomputeJob {
 impl RecomputeJob {
     /// The recompute of `settings` (the same results as [`super::results::compute`]).
     pub fn new(settings: &Settings) -> Self {
-        Self { settings: settings.clone(), estimators: computed_estimators(settings), partial: None }
+        let (s, _) = live_scenario(settings);
+        let estimators = computed_kinds(&s, &settings.enabled_kinds()).len();
+        Self { settings: settings.clone(), estimators, partial: None }
     }
 
     fn partial(&mut self) -> &mut Partial {

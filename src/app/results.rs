@@ -257,7 +257,7 @@ impl Partial {
         let (s, note) = live_scenario(settings);
         let mut notices: Vec<Notice> = note.into_iter().collect();
         let kinds = settings.enabled_kinds();
-        let own: Vec<EstimatorKind> = kinds.iter().copied().filter(|&k| computed_as(&s, k, &kinds) == k).collect();
+        let own = computed_kinds(&s, &kinds);
         let closed = closed_form_of(s.svme)
             .map(|f| {
                 (1..=CLOSED_POINTS)
@@ -387,6 +387,12 @@ fn with_copies(
 /// the same filter ([`same_filter`]), else `kind` itself.
 pub fn computed_as(s: &Scenario, kind: EstimatorKind, kinds: &[EstimatorKind]) -> EstimatorKind {
     kinds.iter().copied().take_while(|&k| k != kind).find(|&k| same_filter(k, kind, s)).unwrap_or(kind)
+}
+
+/// The estimators of `kinds` that a recompute computes, in order: those that are not the
+/// same filter as one listed before them ([`computed_as`]).
+pub fn computed_kinds(s: &Scenario, kinds: &[EstimatorKind]) -> Vec<EstimatorKind> {
+    kinds.iter().copied().filter(|&k| computed_as(s, k, kinds) == k).collect()
 }
 
 /// Results computed for another estimator, named `kind`.
