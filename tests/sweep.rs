@@ -432,3 +432,64 @@ fn the_cost_counts_a_reused_line_once() {
         same.y.values().iter().flat_map(|&y| xs.iter().map(move |&x| (x, y))).map(|(x, y)| samples(&same, x, y)).sum();
     assert!(close(same.cost(), direct + cells * CELL_COST, 1e-12));
 }
+
+/// Cells computed by lines along a σ_n, σ_am or q axis, several end points at a time
+/// (`exact_end_points`), are each cell's own end point, bit for bit: in either
+/// orientation, with σ_n = 0 or σ_am = 0 in some cells, q > 0 in some lanes only,
+/// whether run in parallel, serially or stepped.
+#[test]
+fn cells_computed_along_a_variance_axis_are_each_cells_own() {
+    let mut base = Scenario { sigma_n: 0.3, sigma_am: 1.5, rate_hz: 4.0, ..Scenario::default() };
+    base.estimators.q = 1e-3; // so that the bias-augmented filter has no information form
+    let noise = axis(SweepParam::Noise, 0.0, 2.0, AxisScale::Linear, 7);
+    let amp = axis(SweepParam::SigmaAm, 0.0, 30.0, AxisScale::Linear, 6);
+    let q = axis(SweepParam::Q, 0.0, 1e-2, AxisScale::Linear, 5);
+    let tn = axis(SweepParam::Tn, 10.0, 200.0, AxisScale::Log, 3);
+    let rate = axis(SweepParam::Rate, 0.5, 8.0, AxisScale::Log, 2);
+    let bases = [
+        base.clone(),
+        Scenario { svme: SvmeModel::Linear, ..base.clone() },
+        Scenario { svme: SvmeModel::GaussMarkov, ..base.clone() },
+    ];
+    let mut checked = 0;
+    for b in &bases {
+        for (x, y) in [(tn, noise), (noise, rate), (amp, noise), (rate, amp), (tn, q), (q, amp)] {
+            for kind in [EstimatorKind::Consider, EstimatorKind::Augmented, EstimatorKind::Kalman] {
+                for metric in [Metric::TotalRmsVel, Metric::SvmeRmsPos, Metric::MeanNees] {
+                    let sp = spec(b.clone(), x, y, metric, kind);
+                    let mut serial = SweepJob::new(sp.clone()).expect("valid");
+                    serial.run_all(false, |_| true);
+                    let mut stepped = SweepJob::new(sp.clone()).expect("valid");
+                    while !stepped.is_done() {
+                        stepped.step(5);
+                    }
+                    let runs = [sweep(sp.clone()).expect("valid"), serial.result(), stepped.result()];
+                    for (iy, &yv) in runs[0].ys.iter().enumerate() {
+                        for (ix, &xv) in runs[0].xs.iter().enumerate() {
+                            let s = sp.scenario_at(xv, yv);
+                            let want = match s.validate() {
+                                Ok(()) => exact_end_point(&s, kind).map_or(f64::NAN, |p| metric.of_point(&p)),
+                                Err(_) => f64::NAN,
+                            };
+                            // Where the bias-augmented filter has its information form
+                            // (q = 0), its cells come from there (checked against the
+                            // recursion in `augmented_cells_along_the_variances_…`).
+                            if kind == EstimatorKind::Augmented && applies(&s) {
+                                continue;
+                            }
+                            for r in &runs {
+                                let got = r.get(ix, iy);
+                                assert!(
+                                    got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                                    "{kind:?} {metric:?} at ({xv}, {yv}): {got} against {want}"
+                                );
+                            }
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 1500, "{checked}");
+}

@@ -22,6 +22,9 @@ use crate::estimate::filter::{
 use crate::estimate::fixed_sample::Gram;
 use crate::model::{SampleShapes, Scenario, SvmeModel};
 
+mod lanes;
+pub use lanes::exact_end_points;
+
 /// The error components after one sample. Sign convention: error = estimate − truth.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CurvePoint {
@@ -158,9 +161,10 @@ struct RecursiveState {
     /// Multiplier of every input (1; `1 + δ` in the monitor's second computation, so that
     /// rounding in this propagation shows there too).
     factor: f64,
-    /// A plain filter (its gain has no β part): the noise covariance's β row and column
-    /// stay exact zeros, so only its `[U, U̇]` block is propagated.
-    plain: bool,
+    /// The gain has no β part (the plain filters, and the consider filter, which models
+    /// the SVME but does not estimate it): the noise covariance's β row and column stay
+    /// exact zeros, so only its `[U, U̇]` block is propagated.
+    beta_free_gain: bool,
 }
 
 impl RecursiveState {
@@ -195,8 +199,8 @@ impl RecursiveState {
         if factor != 1.0 {
             (e, c, noise) = (e * factor, c * factor, noise * factor);
         }
-        let plain = crate::estimate::filter::model_of(d.kind, s).is_some_and(|m| !m.models_bias);
-        let st = Self { gm, e, c, noise, factor, plain };
+        let beta_free_gain = crate::estimate::filter::model_of(d.kind, s).is_some_and(|m| !m.estimates_bias);
+        let st = Self { gm, e, c, noise, factor, beta_free_gain };
         let pt = st.point(s, s.t_s(1), d.p1_filter);
         (st, pt)
     }
@@ -221,7 +225,7 @@ impl RecursiveState {
             self.e = af * self.e;
         }
         let r = ev.r_true * self.factor;
-        if self.plain && r > 0.0 {
+        if self.beta_free_gain && r > 0.0 {
             // The noise's β row and column are zero and the gain's β entry is 0: the
             // generic sandwich below adds only exact zeros to the `[U, U̇]` block (the sums
             // are nonzero when r > 0), so the block alone gives the same bits.
@@ -588,6 +592,47 @@ mod tests {
         calibrated.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.1 });
         out.push(calibrated);
         out
+    }
+
+    /// The claim behind propagating only the noise's `[U, U̇]` block for a gain without a
+    /// β part (the plain filters and the consider filter): event by event, the whole
+    /// sandwich gives the same bits, over scenarios of every kind (σ_am ≫ σ_n, σ ≈ 1e-150,
+    /// Gauss–Markov, calibrations, process noise) and the monitor's factor `1 + δ`.
+    #[test]
+    fn the_noise_block_alone_is_the_whole_sandwich() {
+        let mut cases = scenarios();
+        for s in scenarios() {
+            let mut noisy = s.clone();
+            noisy.estimators.q = 1e-3;
+            cases.push(noisy);
+            cases.push(Scenario { sigma_am: 1e6, sigma_n: 1e-3, ..s });
+        }
+        let mut blocks = 0;
+        for s in &cases {
+            for kind in EstimatorKind::ALL {
+                for factor in [1.0, 1.0 + PERTURBATION] {
+                    let Some(mut d) = DesignSteps::new(s, kind, CovarianceForm::SquareRoot, factor) else { continue };
+                    let (mut fast, _) = RecursiveState::start(s, &d.start, factor);
+                    let mut whole = RecursiveState { beta_free_gain: false, ..fast.clone() };
+                    if !fast.beta_free_gain {
+                        continue;
+                    }
+                    for ev in d.by_ref() {
+                        fast.advance(&ev);
+                        whole.advance(&ev);
+                        blocks += usize::from(ev.r_true > 0.0);
+                        for i in 0..2 {
+                            for j in 0..2 {
+                                let (x, y) = (fast.noise[(i, j)], whole.noise[(i, j)]);
+                                assert_eq!(x.to_bits(), y.to_bits(), "{kind:?} {s:?}");
+                            }
+                        }
+                        assert_eq!(fast.e.map(f64::to_bits), whole.e.map(f64::to_bits));
+                    }
+                }
+            }
+        }
+        assert!(blocks > 10_000, "{blocks}");
     }
 
     /// The claim behind reading the monitor's second design from the first: a scale-free

@@ -5,7 +5,7 @@
 //! amplitude (or process) and the white noise, position in `u` at the last sample,
 //! velocity in `u/s`. Grid values are stored row by row: `values[iy * nx + ix]`.
 
-use super::exact::{CurvePoint, exact_end_point};
+use super::exact::{CurvePoint, exact_end_point, exact_end_points};
 use super::information::{self, AugmentedGeometry};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
@@ -946,6 +946,13 @@ impl SweepJob {
     /// `progress` asked to stop.
     pub fn run_all(&mut self, parallel: bool, mut progress: impl FnMut(usize) -> bool) -> bool {
         let rows_per_batch = if parallel { 4 * threads() } else { 1 };
+        // Along a y axis of lanes a batch spans several groups of rows (which share the
+        // SVME's samples).
+        let rows_per_batch = if self.lane_axis() == Some(false) {
+            rows_per_batch.max(4 * crate::estimate::lane::LANES)
+        } else {
+            rows_per_batch
+        };
         while !self.is_done() {
             let first = self.cells_done();
             let last = (first + rows_per_batch * self.xs.len()).min(self.cells());
@@ -960,6 +967,9 @@ impl SweepJob {
     }
 
     fn cells_in(&self, range: std::ops::Range<usize>, parallel: bool) -> Vec<f64> {
+        if let Some(on_x) = self.lane_axis() {
+            return self.cells_in_lanes(range, on_x, parallel);
+        }
         #[cfg(not(target_arch = "wasm32"))]
         if parallel {
             use rayon::prelude::*;
@@ -968,6 +978,74 @@ impl SweepJob {
         }
         let _ = parallel;
         range.map(|i| self.cell(i)).collect()
+    }
+
+    /// The `σ_n`, `σ_am` or `q` axis (`Some(true)` for x) along which cells are computed
+    /// several at a time ([`exact_end_points`]): only where each cell is its own end point
+    /// (no reuse applies) and the metric is of that point alone.
+    fn lane_axis(&self) -> Option<bool> {
+        let metric = self.spec.metric;
+        let of_point = !metric.is_comparison() && metric.source_index().is_none();
+        if self.scaled.is_some() || self.info.is_some() || !of_point {
+            return None;
+        }
+        let sigma = |p: SweepParam| matches!(p, SweepParam::Noise | SweepParam::SigmaAm | SweepParam::Q);
+        if sigma(self.spec.x.param) {
+            Some(true)
+        } else if sigma(self.spec.y.param) {
+            Some(false)
+        } else {
+            None
+        }
+    }
+
+    /// [`SweepJob::cells_in`] by lines along the σ axis (`on_x`): the cells of each line
+    /// in `range` computed together, the same values as one by one.
+    fn cells_in_lanes(&self, range: std::ops::Range<usize>, on_x: bool, parallel: bool) -> Vec<f64> {
+        let nx = self.xs.len();
+        let first = range.start;
+        // Each line's cells in the range, in order along the σ axis.
+        let mut lines: Vec<Vec<usize>> = Vec::new();
+        if on_x {
+            for row in (first / nx)..range.end.div_ceil(nx) {
+                lines.push((row * nx..(row + 1) * nx).filter(|i| range.contains(i)).collect());
+            }
+        } else {
+            lines = (0..nx).map(|ix| range.clone().filter(|i| i % nx == ix).collect()).collect();
+        }
+        let line_values = |idx: &Vec<usize>| -> Vec<f64> {
+            let scenarios: Vec<Scenario> =
+                idx.iter().map(|&i| self.spec.scenario_at(self.xs[i % nx], self.ys[i / nx])).collect();
+            let valid: Vec<bool> = scenarios.iter().map(|s| s.validate().is_ok()).collect();
+            let ok: Vec<Scenario> = scenarios.iter().zip(&valid).filter(|(_, v)| **v).map(|(s, _)| s.clone()).collect();
+            let mut points = exact_end_points(&ok, self.spec.estimator).into_iter();
+            valid
+                .iter()
+                .map(|&v| match v {
+                    true => points.next().flatten().map_or(f64::NAN, |p| self.spec.metric.of_point(&p)),
+                    false => f64::NAN,
+                })
+                .collect()
+        };
+        #[cfg(not(target_arch = "wasm32"))]
+        let per_line: Vec<Vec<f64>> = if parallel {
+            use rayon::prelude::*;
+            lines.par_iter().map(line_values).collect()
+        } else {
+            lines.iter().map(line_values).collect()
+        };
+        #[cfg(target_arch = "wasm32")]
+        let per_line: Vec<Vec<f64>> = {
+            let _ = parallel;
+            lines.iter().map(line_values).collect()
+        };
+        let mut out = vec![f64::NAN; range.len()];
+        for (idx, values) in lines.iter().zip(per_line) {
+            for (&i, v) in idx.iter().zip(values) {
+                out[i - first] = v;
+            }
+        }
+        out
     }
 
     /// The grid (points not yet computed are `NaN`).

@@ -25,6 +25,8 @@ use super::EstimatorKind;
 use super::ud::Ud3;
 use crate::model::{SampleShapes, Scenario, SvmeModel};
 
+pub(crate) mod lanes;
+
 /// Symmetric 2 × 2 matrix `[[p11, p12], [p12, p22]]` (index 1 position, 2 velocity).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Sym2 {

@@ -7,6 +7,7 @@
 
 pub mod filter;
 pub mod fixed_sample;
+pub mod lane;
 pub mod multi;
 pub mod set;
 pub mod ud;
