@@ -63,6 +63,18 @@ fn sweeps(c: &mut Criterion) {
     // The design comparison: plain Kalman ÷ bias-augmented, RMS velocity.
     let comparison = SweepSpec { metric: Metric::AugmentedGainVel, ..sweep_workload(EstimatorKind::Augmented) };
     cases.push(("augmented_gain_vel".to_owned(), comparison));
+    // The browser's way: a few cells a frame (`SweepJob::step`, 4 at a time as the app's
+    // runner steps it), on one core.
+    let stepped = sweep_workload(EstimatorKind::Consider);
+    g.bench_function("consider, stepped 4 cells at a time", |b| {
+        b.iter(|| {
+            let mut job = SweepJob::new(stepped.clone()).expect("valid");
+            while !job.is_done() {
+                job.step(4);
+            }
+            std::hint::black_box(job.result())
+        })
+    });
     for (name, spec) in &cases {
         for (mode, parallel) in [("one core", false), ("all cores", true)] {
             g.bench_function(format!("{name}, {mode}"), |b| {
