@@ -981,12 +981,14 @@ impl SweepJob {
     }
 
     /// The `σ_n`, `σ_am` or `q` axis (`Some(true)` for x) along which cells are computed
-    /// several at a time ([`exact_end_points`]): only where each cell is its own end point
-    /// (no reuse applies) and the metric is of that point alone.
+    /// several at a time ([`exact_end_points`]): only for the filters it takes (the
+    /// SVME-modelling ones), where each cell is its own end point (no reuse applies) and
+    /// the metric is of that point alone.
     fn lane_axis(&self) -> Option<bool> {
         let metric = self.spec.metric;
         let of_point = !metric.is_comparison() && metric.source_index().is_none();
-        if self.scaled.is_some() || self.info.is_some() || !of_point {
+        let in_lanes = matches!(self.spec.estimator, EstimatorKind::Augmented | EstimatorKind::Consider);
+        if self.scaled.is_some() || self.info.is_some() || !of_point || !in_lanes {
             return None;
         }
         let sigma = |p: SweepParam| matches!(p, SweepParam::Noise | SweepParam::SigmaAm | SweepParam::Q);
@@ -1013,32 +1015,8 @@ impl SweepJob {
         } else {
             lines = (0..nx).map(|ix| range.clone().filter(|i| i % nx == ix).collect()).collect();
         }
-        let line_values = |idx: &Vec<usize>| -> Vec<f64> {
-            let scenarios: Vec<Scenario> =
-                idx.iter().map(|&i| self.spec.scenario_at(self.xs[i % nx], self.ys[i / nx])).collect();
-            let valid: Vec<bool> = scenarios.iter().map(|s| s.validate().is_ok()).collect();
-            let ok: Vec<Scenario> = scenarios.iter().zip(&valid).filter(|(_, v)| **v).map(|(s, _)| s.clone()).collect();
-            let mut points = exact_end_points(&ok, self.spec.estimator).into_iter();
-            valid
-                .iter()
-                .map(|&v| match v {
-                    true => points.next().flatten().map_or(f64::NAN, |p| self.spec.metric.of_point(&p)),
-                    false => f64::NAN,
-                })
-                .collect()
-        };
-        #[cfg(not(target_arch = "wasm32"))]
-        let per_line: Vec<Vec<f64>> = if parallel {
-            use rayon::prelude::*;
-            lines.par_iter().map(line_values).collect()
-        } else {
-            lines.iter().map(line_values).collect()
-        };
-        #[cfg(target_arch = "wasm32")]
-        let per_line: Vec<Vec<f64>> = {
-            let _ = parallel;
-            lines.iter().map(line_values).collect()
-        };
+        let line_ids: Vec<usize> = (0..lines.len()).collect();
+        let per_line = self.map_indices(&line_ids, parallel, |job, k| job.line_values(&lines[k]));
         let mut out = vec![f64::NAN; range.len()];
         for (idx, values) in lines.iter().zip(per_line) {
             for (&i, v) in idx.iter().zip(values) {
@@ -1046,6 +1024,24 @@ impl SweepJob {
             }
         }
         out
+    }
+
+    /// The values of the cells `idx` (in order along a σ axis), their end points computed
+    /// together ([`exact_end_points`]): the same values as [`SweepJob::cell`] one by one.
+    fn line_values(&self, idx: &[usize]) -> Vec<f64> {
+        let nx = self.xs.len();
+        let scenarios: Vec<Scenario> =
+            idx.iter().map(|&i| self.spec.scenario_at(self.xs[i % nx], self.ys[i / nx])).collect();
+        let valid: Vec<bool> = scenarios.iter().map(|s| s.validate().is_ok()).collect();
+        let ok: Vec<Scenario> = scenarios.into_iter().zip(&valid).filter(|(_, v)| **v).map(|(s, _)| s).collect();
+        let mut points = exact_end_points(&ok, self.spec.estimator).into_iter();
+        valid
+            .iter()
+            .map(|&v| match v {
+                true => points.next().flatten().map_or(f64::NAN, |p| self.spec.metric.of_point(&p)),
+                false => f64::NAN,
+            })
+            .collect()
     }
 
     /// The grid (points not yet computed are `NaN`).
