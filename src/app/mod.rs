@@ -9,6 +9,7 @@
 
 mod background;
 pub mod bench;
+mod coincide;
 pub mod controls;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod export;

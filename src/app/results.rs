@@ -3,6 +3,7 @@
 
 use web_time::Instant;
 
+use super::coincide::{self, Scale};
 use super::i18n::fill;
 use super::settings::Settings;
 use crate::analysis::closed_form::{self, ClosedForm};
@@ -41,6 +42,9 @@ pub struct Results {
     pub scenario: Scenario,
     /// Exact curves of each enabled estimator.
     pub curves: Vec<ErrorCurves>,
+    /// Per curve, the first earlier estimator whose curves it coincides with to rounding
+    /// ([`coincide`]): one hides the other on the screen.
+    pub same_as: Vec<Option<EstimatorKind>>,
     /// The paper's continuous curve (fixed sample), where a closed form exists.
     pub closed: Vec<(f64, ClosedForm)>,
     /// The highlighted run.
@@ -248,6 +252,8 @@ pub struct Partial {
     faded_tracks: Vec<Track>,
     /// The results of `own`, in order, so far.
     computed: Vec<KindResults>,
+    /// The [`coincide::scale`] of each of `computed`'s curves, taken beside it.
+    scales: Vec<Scale>,
 }
 
 impl Partial {
@@ -283,8 +289,9 @@ impl Partial {
             });
         }
         let computed = Vec::with_capacity(own.len());
+        let scales = Vec::with_capacity(own.len());
         let busy_ms = ms_since(start);
-        Self { busy_ms, s, notices, kinds, own, closed, shapes, track, faded_tracks, computed }
+        Self { busy_ms, s, notices, kinds, own, closed, shapes, track, faded_tracks, computed, scales }
     }
 
     /// Estimators computed so far and in all (copies not counted).
@@ -303,6 +310,7 @@ impl Partial {
         if let Some(&kind) = self.own.get(self.computed.len()) {
             let tracks = self.tracks();
             let r = kind_results(&self.s, kind, &tracks, &self.shapes);
+            self.scales.push(coincide::scale(&r.0.points));
             self.computed.push(r);
         }
         self.busy_ms += ms_since(start);
@@ -314,7 +322,10 @@ impl Partial {
         let rest = &self.own[self.computed.len()..];
         let tracks = self.tracks();
         let done = distinct_kind_results(&self.s, rest, &tracks, &self.shapes, cores);
-        self.computed.extend(done);
+        for (r, scale) in done {
+            self.computed.push(r);
+            self.scales.push(scale);
+        }
         self.busy_ms += ms_since(start);
     }
 
@@ -328,7 +339,18 @@ impl Partial {
             self.step();
         }
         let start = Instant::now();
-        let Self { busy_ms, s, notices, kinds, own, closed, track, faded_tracks, computed, .. } = self;
+        let Self { busy_ms, s, notices, kinds, own, closed, track, faded_tracks, computed, scales, .. } = self;
+        // Each curve's scale (a copy's is its original's) and what it is a copy of.
+        let from: Vec<EstimatorKind> = kinds.iter().map(|&k| computed_as(&s, k, &kinds)).collect();
+        let curve_scales: Vec<Scale> = from
+            .iter()
+            .map(|f| own.iter().position(|o| o == f).and_then(|i| scales.get(i)).copied().unwrap_or([f64::NAN; 6]))
+            .collect();
+        let copy_of: Vec<Option<usize>> = kinds
+            .iter()
+            .zip(&from)
+            .map(|(k, f)| (f != k).then(|| kinds.iter().position(|o| o == f)).flatten())
+            .collect();
         let mut curves = Vec::with_capacity(kinds.len());
         let mut conditioning = Vec::with_capacity(kinds.len());
         let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
@@ -339,9 +361,11 @@ impl Partial {
         }
         let estimates = per_kind.iter_mut().filter_map(Iterator::next).collect();
         let faded = faded_tracks.iter().map(|_| per_kind.iter_mut().filter_map(Iterator::next).collect()).collect();
+        let same_as = coincide::same_as(&curves, &curve_scales, &copy_of);
         Results {
             scenario: s,
             curves,
+            same_as,
             closed,
             track,
             estimates,
@@ -405,7 +429,8 @@ fn relabel((mut curves, mut cond, mut estimates): KindResults, kind: EstimatorKi
     (curves, cond, estimates)
 }
 
-/// [`kind_results`] of each of `kinds` (distinct filters), in their order. With
+/// [`kind_results`] of each of `kinds` (distinct filters), in their order, each with its
+/// curve's [`coincide::scale`]. With
 /// [`Cores::All`] and enough work, the estimators are shared out over the cores (each is
 /// computed whole on one thread, so the results are the same bits); the costliest (listed
 /// last) are taken first.
@@ -415,7 +440,13 @@ fn distinct_kind_results(
     tracks: &[&Track],
     shapes: &SampleShapes,
     cores: Cores,
-) -> Vec<KindResults> {
+) -> Vec<(KindResults, Scale)> {
+    // Each curve's scale is taken on the core that computed it, while it is recent.
+    let one = |k: EstimatorKind| {
+        let r = kind_results(s, k, tracks, shapes);
+        let scale = coincide::scale(&r.0.points);
+        (r, scale)
+    };
     #[cfg(not(target_arch = "wasm32"))]
     {
         use std::sync::atomic::{AtomicUsize, Ordering};
@@ -426,7 +457,7 @@ fn distinct_kind_results(
             let work = || {
                 let mut done = Vec::new();
                 while let Some(i) = kinds.len().checked_sub(1 + taken.fetch_add(1, Ordering::Relaxed)) {
-                    done.push((i, kind_results(s, kinds[i], tracks, shapes)));
+                    done.push((i, one(kinds[i])));
                 }
                 done
             };
@@ -446,7 +477,7 @@ fn distinct_kind_results(
         }
     }
     let _ = cores;
-    kinds.iter().map(|&k| kind_results(s, k, tracks, shapes)).collect()
+    kinds.iter().map(|&k| one(k)).collect()
 }
 
 /// One estimator's exact curves, their conditioning and its estimates along `tracks`
@@ -584,6 +615,34 @@ mod tests {
         };
         assert_eq!(values(&one), values(&all));
         assert_eq!(values(&one).len(), 6 * (1 + FADED_TRACKS));
+        assert_eq!(one.same_as, all.same_as);
+    }
+
+    /// Which curves coincide is what reading every pair in full gives, with copies among
+    /// the estimators (the Kalman filter at q = 0 is the growing-memory filter) and
+    /// without, whether the recompute is stepped or shared out over the cores.
+    #[test]
+    fn the_coinciding_curves_are_those_of_the_definition() {
+        use EstimatorKind::*;
+        for q in [0.0, 1e-3] {
+            let mut settings = Settings { enabled: crate::estimate::EstimatorSet::ALL, ..Settings::default() };
+            settings.scenario.rate_hz = 200.0;
+            settings.scenario.sigma_n = 0.3;
+            settings.scenario.estimators.q = q;
+            let copies = computed_kinds(&settings.scenario, &settings.enabled_kinds()).len() < 6;
+            assert_eq!(copies, q == 0.0);
+            let mut stepped = Partial::new(&settings);
+            while !stepped.is_done() {
+                stepped.step();
+            }
+            for r in [compute_on(&settings, Cores::All), compute_on(&settings, Cores::One), stepped.finish()] {
+                assert_eq!(r.same_as, coincide::by_definition(&r.curves), "q = {q}");
+                // The growing-memory filter is the fixed sample computed sample by sample.
+                assert_eq!(r.same_as[1], Some(FixedSample));
+                // At q = 0 the Kalman filter is a copy of it.
+                assert_eq!(r.same_as[3] == Some(FixedSample), q == 0.0, "q = {q}");
+            }
+        }
     }
 
     /// An estimator that is the same filter as one before it (the Kalman filter at q = 0,

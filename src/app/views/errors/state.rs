@@ -217,27 +217,6 @@ fn components(
     c
 }
 
-/// Whether two estimators' curves agree to rounding at every sample (relative 1e-7 of the
-/// largest value of each quantity): then one hides the other on screen.
-fn coincide(a: &[CurvePoint], b: &[CurvePoint]) -> bool {
-    if a.len() != b.len() || a.is_empty() {
-        return false;
-    }
-    let of = |p: &CurvePoint| {
-        let t = p.total_psin();
-        [p.en, p.v, p.e0, t.p11, t.p22, p.noise_psin.p11]
-    };
-    let mut scale = [0.0f64; 6];
-    for p in a {
-        for (s, v) in scale.iter_mut().zip(of(p)) {
-            *s = s.max(v.abs());
-        }
-    }
-    a.iter().zip(b).all(|(p, q)| {
-        of(p).iter().zip(of(q)).zip(scale).all(|((x, y), s)| (x - y).abs() <= 1e-7 * s + f64::MIN_POSITIVE)
-    })
-}
-
 /// `[min, max]` of the finite y values at x ≥ `x_from` (empty: `[+∞, −∞]`).
 pub fn range_after(points: &[PlotPoint], x_from: f64) -> [f64; 2] {
     points
@@ -276,11 +255,8 @@ pub fn error_series(settings: &Settings, results: &Results, mc: &McShown) -> Err
             c.markers = first.map(|line| style::marker_points(kind, line)).unwrap_or_default();
         }
     }
-    for j in 1..results.curves.len() {
-        let same = (0..j).find(|&i| coincide(&results.curves[i].points, &results.curves[j].points));
-        if let (Some(i), Some(e)) = (same, estimators.get_mut(j)) {
-            e.same_as = Some(results.curves[i].kind);
-        }
+    for (e, &same) in estimators.iter_mut().zip(&results.same_as) {
+        e.same_as = same;
     }
     let mut paper: [Vec<PlotPoint>; 4] = Default::default();
     for &(t, cf) in &results.closed {
