@@ -2,7 +2,7 @@
 //! cases, the same warm-up and the same median, so that the two can be compared in one
 //! session (issue 17: the browser within 1.5× of native).
 
-use super::results::{Cores, compute_on};
+use super::results::{Cores, Partial, compute_on};
 use super::settings::Settings;
 use crate::estimate::EstimatorSet;
 
@@ -53,16 +53,49 @@ pub fn median_ms(case: &BenchCase, warm_s: f64) -> f64 {
     times[times.len() / 2]
 }
 
+/// The recompute of `settings` stepped as the browser steps it between frames (the
+/// tracks, then [`Partial::step`] slices, then the results): the longest of those pieces
+/// and their number, median over `runs` recomputes. A frame of the browser waits for at
+/// most one piece.
+pub fn longest_slice_ms(settings: &Settings, runs: usize) -> (f64, usize) {
+    let since = |start: web_time::Instant| start.elapsed().as_secs_f64() * 1e3;
+    let mut longest: Vec<f64> = Vec::with_capacity(runs.max(1));
+    let mut pieces = 0;
+    for _ in 0..runs.max(1) {
+        let start = web_time::Instant::now();
+        let mut p = Partial::new(settings);
+        let mut worst = since(start);
+        pieces = 1;
+        while !p.is_done() {
+            let start = web_time::Instant::now();
+            p.step();
+            worst = worst.max(since(start));
+            pieces += 1;
+        }
+        let start = web_time::Instant::now();
+        std::hint::black_box(p.finish());
+        longest.push(worst.max(since(start)));
+        pieces += 1;
+    }
+    longest.sort_by(f64::total_cmp);
+    (longest.get(longest.len() / 2).copied().unwrap_or(f64::NAN), pieces)
+}
+
 /// Runs every case and returns the one-line report ("SVME Lab bench: full recompute at
-/// defaults, median 1.234 ms (31 runs); at 1 kHz × 60 s, median 123.4 ms (7 runs)") and
-/// the medians, ms.
+/// defaults, median 1.234 ms (31 runs); at 1 kHz × 60 s, median 123.4 ms (7 runs); …;
+/// stepped as in the browser, longest slice 4.5 ms of 80") and the medians, ms.
 pub fn run() -> (String, Vec<f64>) {
     let mut parts = Vec::new();
     let mut medians = Vec::new();
-    for (i, case) in cases().iter().enumerate() {
+    let cases = cases();
+    for (i, case) in cases.iter().enumerate() {
         let m = median_ms(case, if i == 0 { 1.0 } else { 0.0 });
         parts.push(format!("{}, median {m:.3} ms ({} runs)", case.name, case.runs));
         medians.push(m);
+    }
+    if let Some(fast) = cases.get(1) {
+        let (longest, pieces) = longest_slice_ms(&fast.settings, 3);
+        parts.push(format!("{} stepped as in the browser, longest slice {longest:.1} ms of {pieces}", fast.name));
     }
     (format!("SVME Lab bench: {}", parts.join("; ")), medians)
 }

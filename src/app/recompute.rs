@@ -1,6 +1,7 @@
 //! A recompute too large for a frame, done in the background: on a worker thread on
-//! native, one estimator a slice in the browser. Meanwhile the last results stay on
-//! screen, marked as updating, and every frame stays short.
+//! native, a few thousand samples of one estimator a slice in the browser
+//! ([`super::results::SLICE_POINTS`]). Meanwhile the last results stay on screen, marked
+//! as updating, and every frame stays short.
 
 use super::background::{Job, Runner};
 use super::results::{Cores, Partial, Results, computed_kinds, live_scenario};
@@ -55,7 +56,7 @@ impl RecomputeJob {
 impl Job for RecomputeJob {
     type Output = Results;
 
-    /// The tracks, then each estimator.
+    /// The tracks, then each estimator (an estimator takes one slice or more).
     fn total(&self) -> usize {
         1 + self.estimators
     }
@@ -112,13 +113,18 @@ mod tests {
         let mut stepped = RecomputeJob::new(&settings);
         // Six estimators, the Kalman filter at q = 0 a copy of the growing-memory one.
         assert_eq!(stepped.total(), 1 + 5);
+        // The first slice sets up, then one simulates each track, then each estimator
+        // (of fewer samples than a slice) takes one, and the fixed sample one more for
+        // each track it fits.
         let mut slices = 0;
         while !stepped.is_done() {
-            assert_eq!(stepped.done(), slices.min(stepped.total()));
+            assert!(stepped.done() <= stepped.total());
             stepped.step();
             slices += 1;
         }
-        assert_eq!(slices, stepped.total());
+        assert_eq!(stepped.done(), stepped.total());
+        let tracks = 1 + crate::app::results::FADED_TRACKS;
+        assert_eq!(slices, 1 + tracks + 5 + tracks);
         let mut whole = RecomputeJob::new(&settings);
         assert!(whole.run_all(&mut |_| true));
         for got in [stepped.output(), whole.output()] {

@@ -1,6 +1,8 @@
 //! Everything the views draw, computed from the settings when a parameter changes
 //! (never inside drawing code). No egui here.
 
+mod sliced;
+
 use web_time::Instant;
 
 use super::coincide::{self, Scale};
@@ -8,12 +10,13 @@ use super::i18n::fill;
 use super::settings::Settings;
 use crate::analysis::closed_form::{self, ClosedForm};
 use crate::analysis::conditioning::{Conditioning, conditioning};
-use crate::analysis::exact::{CurveStream, ErrorCurves, exact_curves_with};
+use crate::analysis::exact::{ErrorCurves, exact_curves_with};
 use crate::analysis::monte_carlo::McResult;
-use crate::estimate::filter::{FilterDesign, TrackRunner, same_filter};
+use crate::estimate::filter::{FilterDesign, same_filter};
 use crate::estimate::{EstimatorKind, fixed_sample};
 use crate::model::track::{Track, simulate_with};
 use crate::model::{SampleShapes, Scenario, SvmeModel};
+use sliced::KindInProgress;
 
 /// Most samples the live views compute; beyond it the rate is reduced, with a notice.
 pub const LIVE_MAX_SAMPLES: usize = 100_000;
@@ -224,8 +227,13 @@ pub fn compute_on(settings: &Settings, cores: Cores) -> Results {
     partial.finish()
 }
 
-/// What [`kind_results`] gives for one estimator.
-type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>);
+/// What [`kind_results`] gives for one estimator: its curves, their conditioning and its
+/// estimates along the tracks.
+pub type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>);
+
+/// Most points of an estimator that one [`Partial::step`] computes: about 1 ms of the
+/// costliest estimator in the browser, so that a slice never takes a frame.
+pub const SLICE_POINTS: usize = 4096;
 
 /// A recompute in progress: everything but the estimators is computed when it is made,
 /// then each distinct estimator is computed by a [`step`](Self::step) (or all of them by
@@ -248,12 +256,17 @@ pub struct Partial {
     closed: Vec<(f64, ClosedForm)>,
     /// The shape at every sample, for every design and track.
     shapes: SampleShapes,
-    track: Track,
-    faded_tracks: Vec<Track>,
+    /// The run of the highlighted track (the faded ones are the next runs).
+    first_run: u64,
+    /// The highlighted track, then the faded ones: simulated one a [`step`](Self::step),
+    /// before any estimator.
+    tracks: Vec<Track>,
     /// The results of `own`, in order, so far.
     computed: Vec<KindResults>,
     /// The [`coincide::scale`] of each of `computed`'s curves, taken beside it.
     scales: Vec<Scale>,
+    /// The next of `own`, part computed by [`step`](Self::step).
+    current: Option<KindInProgress>,
 }
 
 impl Partial {
@@ -275,10 +288,6 @@ impl Partial {
             })
             .unwrap_or_default();
         let shapes = SampleShapes::of(&s);
-        let track = simulate_with(&s, settings.highlighted_run, shapes.clone());
-        let faded_tracks: Vec<Track> = (1..=FADED_TRACKS as u64)
-            .map(|r| simulate_with(&s, settings.highlighted_run.wrapping_add(r), shapes.clone()))
-            .collect();
         if mc_steps(&s, settings) > APP_MAX_MC_STEPS {
             notices.push(Notice::McCapped {
                 runs: settings.mc_runs,
@@ -291,7 +300,9 @@ impl Partial {
         let computed = Vec::with_capacity(own.len());
         let scales = Vec::with_capacity(own.len());
         let busy_ms = ms_since(start);
-        Self { busy_ms, s, notices, kinds, own, closed, shapes, track, faded_tracks, computed, scales }
+        let first_run = settings.highlighted_run;
+        let tracks = Vec::with_capacity(1 + FADED_TRACKS);
+        Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, scales, current: None }
     }
 
     /// Estimators computed so far and in all (copies not counted).
@@ -299,25 +310,56 @@ impl Partial {
         (self.computed.len(), self.own.len())
     }
 
-    /// Whether every estimator is computed.
+    /// Whether every track is simulated and every estimator computed.
     pub fn is_done(&self) -> bool {
-        self.computed.len() == self.own.len()
+        self.tracks_done() && self.computed.len() == self.own.len()
     }
 
-    /// Computes the next estimator, on this thread.
+    fn tracks_done(&self) -> bool {
+        self.tracks.len() == 1 + FADED_TRACKS
+    }
+
+    /// Simulates the next track.
+    fn simulate_next(&mut self) {
+        let run = self.first_run.wrapping_add(self.tracks.len() as u64);
+        self.tracks.push(simulate_with(&self.s, run, self.shapes.clone()));
+    }
+
+    /// Simulates the next track or computes up to [`SLICE_POINTS`] more points of the
+    /// next estimator, on this thread.
     pub fn step(&mut self) {
+        self.step_points(SLICE_POINTS);
+    }
+
+    /// Simulates the next track or computes up to `max_points` more points of the next
+    /// estimator (an estimator of several sources whole), on this thread. The same
+    /// results for any `max_points`.
+    pub fn step_points(&mut self, max_points: usize) {
         let start = Instant::now();
-        if let Some(&kind) = self.own.get(self.computed.len()) {
-            let tracks = self.tracks();
-            let r = kind_results(&self.s, kind, &tracks, &self.shapes);
-            self.scales.push(coincide::scale(&r.0.points));
-            self.computed.push(r);
+        if !self.tracks_done() {
+            self.simulate_next();
+        } else if let Some(&kind) = self.own.get(self.computed.len()) {
+            let tracks: Vec<&Track> = self.tracks.iter().collect();
+            let done = if self.s.is_single_source() {
+                let k = self.current.get_or_insert_with(|| KindInProgress::new(&self.s, kind, &tracks, &self.shapes));
+                if k.advance(&tracks, max_points) { self.current.take().map(|k| k.finish(&tracks)) } else { None }
+            } else {
+                Some(kind_results(&self.s, kind, &tracks, &self.shapes))
+            };
+            if let Some(r) = done {
+                self.scales.push(coincide::scale(&r.0.points));
+                self.computed.push(r);
+            }
         }
         self.busy_ms += ms_since(start);
     }
 
     /// Computes every estimator left, on the given cores.
     pub fn run_all(&mut self, cores: Cores) {
+        // Tracks left and an estimator part computed by `step` are finished first.
+        while !self.tracks_done() || self.current.is_some() {
+            self.step_points(usize::MAX);
+        }
         let start = Instant::now();
         let rest = &self.own[self.computed.len()..];
         let tracks = self.tracks();
@@ -330,7 +372,7 @@ impl Partial {
     }
 
     fn tracks(&self) -> Vec<&Track> {
-        std::iter::once(&self.track).chain(&self.faded_tracks).collect()
+        self.tracks.iter().collect()
     }
 
     /// The results (every estimator computed first, on this thread, if some are left).
@@ -339,7 +381,11 @@ impl Partial {
             self.step();
         }
         let start = Instant::now();
-        let Self { busy_ms, s, notices, kinds, own, closed, track, faded_tracks, computed, scales, .. } = self;
+        let Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, scales, .. } = self;
+        // The loop above simulated every track; the highlighted one is the first.
+        let mut tracks = tracks.into_iter();
+        let track = tracks.next().unwrap_or_else(|| simulate_with(&s, first_run, shapes));
+        let faded_tracks: Vec<Track> = tracks.collect();
         // Each curve's scale (a copy's is its original's) and what it is a copy of.
         let from: Vec<EstimatorKind> = kinds.iter().map(|&k| computed_as(&s, k, &kinds)).collect();
         let curve_scales: Vec<Scale> = from
@@ -487,27 +533,15 @@ fn distinct_kind_results(
 /// and a recursive filter's events run every track as they are computed (nothing of the
 /// design is held). The same bits as [`exact_curves_with`], [`conditioning`] and
 /// [`estimate_tracks`] separately (`tests` below).
-pub fn kind_results(
-    s: &Scenario,
-    kind: EstimatorKind,
-    tracks: &[&Track],
-    shapes: &SampleShapes,
-) -> (ErrorCurves, Conditioning, Vec<TrackEstimates>) {
+pub fn kind_results(s: &Scenario, kind: EstimatorKind, tracks: &[&Track], shapes: &SampleShapes) -> KindResults {
     if !s.is_single_source() {
         let design = FilterDesign::new(s, kind);
         let curves = exact_curves_with(s, kind, design.as_ref());
         return (curves, conditioning(s, kind), estimate_tracks(kind, design.as_ref(), tracks));
     }
-    let mut stream = CurveStream::monitored(s, kind).with_shapes(shapes);
-    let streams = measurements(tracks);
-    // The fixed sample shows no events: its tracks are fitted below.
-    let mut runner = stream.shows_events().then(|| TrackRunner::new(s.dt_s(), s.n_samples(), &streams));
-    let (points, cond) = stream.collect_with(kind, &mut runner);
-    let estimates = match runner {
-        Some(r) => r.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect(),
-        None => estimate_tracks(kind, None, tracks),
-    };
-    (ErrorCurves { kind, points }, cond, estimates)
+    let mut k = KindInProgress::new(s, kind, tracks, shapes);
+    while !k.advance(tracks, usize::MAX) {}
+    k.finish(tracks)
 }
 
 /// The Monte Carlo of the enabled estimators when it is small enough for the frame
@@ -616,6 +650,70 @@ mod tests {
         assert_eq!(values(&one), values(&all));
         assert_eq!(values(&one).len(), 6 * (1 + FADED_TRACKS));
         assert_eq!(one.same_as, all.same_as);
+    }
+
+    /// A recompute stepped a few points at a time (the browser's), or part stepped and
+    /// then run to the end, gives the results of one pass: every estimator, a
+    /// calibration, several sources, and a track shorter than a slice.
+    #[test]
+    fn slices_of_any_size_give_the_results_of_one_pass() {
+        let mut base = Settings { enabled: crate::estimate::EstimatorSet::ALL, ..Settings::default() };
+        base.scenario.rate_hz = 20.0;
+        base.scenario.sigma_n = 0.3;
+        base.scenario.estimators.q = 1e-3;
+        let mut calibrated = base.clone();
+        calibrated.scenario.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.1 });
+        let mut short = base.clone();
+        short.scenario.t_max_s = 0.3;
+        let mut sources = base.clone();
+        let mut second = sources.scenario.sources()[0].clone();
+        second.name = "second".into();
+        second.sigma_am *= 0.5;
+        second.tn_s *= 0.7;
+        sources.scenario.extra_sources.push(second);
+        assert!(!sources.scenario.is_single_source());
+        let same = |a: &Results, b: &Results, what: &str| {
+            assert_eq!(a.curves.len(), b.curves.len(), "{what}");
+            for (x, y) in a.curves.iter().zip(&b.curves) {
+                assert_eq!((x.kind, &x.points), (y.kind, &y.points), "{what}");
+            }
+            for (x, y) in a.conditioning.iter().zip(&b.conditioning) {
+                assert_eq!((&x.t_s, &x.sensitivity, &x.summary), (&y.t_s, &y.sensitivity, &y.summary), "{what}");
+            }
+            let values = |r: &Results| -> Vec<(EstimatorKind, Vec<[f64; 2]>)> {
+                r.estimates.iter().chain(r.faded.iter().flatten()).map(|e| (e.kind, e.values.clone())).collect()
+            };
+            assert_eq!(values(a), values(b), "{what}");
+            assert_eq!(a.same_as, b.same_as, "{what}");
+        };
+        for (name, settings) in [("base", &base), ("calibrated", &calibrated), ("short", &short), ("sources", &sources)]
+        {
+            let want = compute_on(settings, Cores::One);
+            assert!(want.curves.iter().all(|c| !c.points.is_empty()), "{name}: every estimator has points");
+            for slice in [1, 7, 600, SLICE_POINTS] {
+                let mut p = Partial::new(settings);
+                let mut steps = 0;
+                while !p.is_done() {
+                    p.step_points(slice);
+                    steps += 1;
+                }
+                // A single-source estimator takes a slice per `slice` points (and one to
+                // see its end when they divide exactly).
+                if name != "sources" {
+                    let n = settings.scenario.n_samples() - 1;
+                    assert!(steps >= p.own.len() * n.div_ceil(slice), "{name}, slices of {slice}: {steps} steps");
+                }
+                same(&p.finish(), &want, &format!("{name}, slices of {slice}"));
+            }
+            // Three slices, then the rest on every core.
+            let mut p = Partial::new(settings);
+            for _ in 0..3 {
+                p.step_points(5);
+            }
+            p.run_all(Cores::All);
+            assert!(p.is_done());
+            same(&p.finish(), &want, &format!("{name}, part stepped"));
+        }
     }
 
     /// Which curves coincide is what reading every pair in full gives, with copies among

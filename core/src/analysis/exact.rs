@@ -537,30 +537,60 @@ impl CurveStream {
     /// Every remaining point, and the monitor over them (`kind`: the stream's estimator),
     /// each event of the filter applied to `runner` as it is computed
     /// ([`CurveStream::next_with`]): the loop of the app's recompute.
+    pub fn collect_with(
+        &mut self,
+        kind: EstimatorKind,
+        runner: &mut Option<TrackRunner<'_>>,
+    ) -> (Vec<CurvePoint>, Conditioning) {
+        let mut c = self.collection(kind);
+        self.collect_some(runner, &mut c, usize::MAX);
+        (c.points, c.cond)
+    }
+
+    /// An empty [`Collection`] sized for every point of the stream (`kind`: its estimator).
+    pub fn collection(&self, kind: EstimatorKind) -> Collection {
+        let n = self.len_points();
+        Collection { points: Vec::with_capacity(n), cond: Conditioning::with_capacity(&self.s, kind, n) }
+    }
+
+    /// [`collect_with`](Self::collect_with) a slice at a time: at most `max_points` more
+    /// points into `into`; true when the stream has ended. Slices of any size give the
+    /// same points as one call.
     ///
     /// Not generic and never inlined, so that the whole propagation is compiled here, in
     /// the core crate: the browser build compiles the UI crate for size, and a generic
     /// instantiated there ran the browser's recompute at 1.3 ms instead of 0.9 ms
     /// (158 against 110 ms at 1 kHz × 60 s; measured in one session).
     #[inline(never)]
-    pub fn collect_with(
+    pub fn collect_some(
         &mut self,
-        kind: EstimatorKind,
         runner: &mut Option<TrackRunner<'_>>,
-    ) -> (Vec<CurvePoint>, Conditioning) {
-        let n = self.len_points();
-        let mut points = Vec::with_capacity(n);
-        let mut cond = Conditioning::with_capacity(&self.s, kind, n);
-        while let Some(p) = self.next_with(&mut |ev| {
-            if let Some(r) = runner.as_mut() {
-                r.apply(ev);
-            }
-        }) {
-            cond.add(p.point.t_s, p.sensitivity);
-            points.push(p.point);
+        into: &mut Collection,
+        max_points: usize,
+    ) -> bool {
+        for _ in 0..max_points {
+            let Some(p) = self.next_with(&mut |ev| {
+                if let Some(r) = runner.as_mut() {
+                    r.apply(ev);
+                }
+            }) else {
+                return true;
+            };
+            into.cond.add(p.point.t_s, p.sensitivity);
+            into.points.push(p.point);
         }
-        (points, cond)
+        false
     }
+}
+
+/// The points of a [`CurveStream`] and their monitor, collected so far
+/// ([`CurveStream::collect_some`]).
+#[derive(Clone, Debug)]
+pub struct Collection {
+    /// The points so far.
+    pub points: Vec<CurvePoint>,
+    /// The conditioning monitor over them.
+    pub cond: Conditioning,
 }
 
 impl Iterator for CurveStream {
@@ -621,13 +651,17 @@ mod tests {
                         fast.advance(&ev);
                         whole.advance(&ev);
                         blocks += usize::from(ev.r_true > 0.0);
+                        // The same bits, or both NaN: at σ ≈ 1e-150 (below the inputs' range)
+                        // with q > 0 the errors overflow, and a NaN's sign is not specified
+                        // (it differs between the optimised and the test build).
+                        let same = |x: f64, y: f64| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan());
                         for i in 0..2 {
                             for j in 0..2 {
                                 let (x, y) = (fast.noise[(i, j)], whole.noise[(i, j)]);
-                                assert_eq!(x.to_bits(), y.to_bits(), "{kind:?} {s:?}");
+                                assert!(same(x, y), "{kind:?} {s:?}");
                             }
                         }
-                        assert_eq!(fast.e.map(f64::to_bits), whole.e.map(f64::to_bits));
+                        assert!(fast.e.iter().zip(whole.e.iter()).all(|(&x, &y)| same(x, y)), "{kind:?} {s:?}");
                     }
                 }
             }

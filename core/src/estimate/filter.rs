@@ -763,6 +763,35 @@ impl<'a> TrackRunner<'a> {
 
     /// The estimated `[U, U̇]` of every stream at every main sample from the second on.
     pub fn finish(self) -> Vec<Vec<[f64; 2]>> {
+        self.pause().finish()
+    }
+
+    /// Lets go of the streams and keeps the rest, to [`resume`](Self::resume) on the same
+    /// streams later (work sliced over frames, whose owner the runner cannot borrow from).
+    pub fn pause(self) -> PausedRunner {
+        let Self { streams: _, live, x, cal_next, out } = self;
+        PausedRunner { live, x, cal_next, out }
+    }
+
+    /// The runner `paused` again on `streams`: the same streams it was started with.
+    pub fn resume(paused: PausedRunner, streams: &[(&'a [f64], &'a [f64])]) -> Self {
+        let PausedRunner { live, x, cal_next, out } = paused;
+        Self { streams: streams.to_vec(), live, x, cal_next, out }
+    }
+}
+
+/// A [`TrackRunner`] without its streams ([`TrackRunner::pause`]).
+#[derive(Clone, Debug)]
+pub struct PausedRunner {
+    live: Vec<bool>,
+    x: Vec<Vector3<f64>>,
+    cal_next: Vec<usize>,
+    out: Vec<Vec<[f64; 2]>>,
+}
+
+impl PausedRunner {
+    /// [`TrackRunner::finish`] of the paused runner.
+    pub fn finish(self) -> Vec<Vec<[f64; 2]>> {
         self.out
     }
 }
