@@ -231,6 +231,9 @@ pub fn compute_on(settings: &Settings, cores: Cores) -> Results {
 /// estimates along the tracks.
 pub type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>);
 
+/// An estimator's results with its curve's [`coincide::scale`].
+type Computed = (KindResults, Scale);
+
 /// Most points of an estimator that one [`Partial::step`] computes: about 1 ms of the
 /// costliest estimator in the browser, so that a slice never takes a frame.
 pub const SLICE_POINTS: usize = 4096;
@@ -261,10 +264,9 @@ pub struct Partial {
     /// The highlighted track, then the faded ones: simulated one a [`step`](Self::step),
     /// before any estimator.
     tracks: Vec<Track>,
-    /// The results of `own`, in order, so far.
-    computed: Vec<KindResults>,
-    /// The [`coincide::scale`] of each of `computed`'s curves, taken beside it.
-    scales: Vec<Scale>,
+    /// The results of `own`, in order, so far, each with its curve's [`coincide::scale`]
+    /// (taken beside it).
+    computed: Vec<Computed>,
     /// The next of `own`, part computed by [`step`](Self::step).
     current: Option<KindInProgress>,
 }
@@ -298,11 +300,10 @@ impl Partial {
             });
         }
         let computed = Vec::with_capacity(own.len());
-        let scales = Vec::with_capacity(own.len());
         let busy_ms = ms_since(start);
         let first_run = settings.highlighted_run;
         let tracks = Vec::with_capacity(1 + FADED_TRACKS);
-        Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, scales, current: None }
+        Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, current: None }
     }
 
     /// Estimators computed so far and in all (copies not counted).
@@ -347,8 +348,8 @@ impl Partial {
                 Some(kind_results(&self.s, kind, &tracks, &self.shapes))
             };
             if let Some(r) = done {
-                self.scales.push(coincide::scale(&r.0.points));
-                self.computed.push(r);
+                let scale = coincide::scale(&r.0.points);
+                self.computed.push((r, scale));
             }
         }
         self.busy_ms += ms_since(start);
@@ -364,10 +365,7 @@ impl Partial {
         let rest = &self.own[self.computed.len()..];
         let tracks = self.tracks();
         let done = distinct_kind_results(&self.s, rest, &tracks, &self.shapes, cores);
-        for (r, scale) in done {
-            self.computed.push(r);
-            self.scales.push(scale);
-        }
+        self.computed.extend(done);
         self.busy_ms += ms_since(start);
     }
 
@@ -381,33 +379,26 @@ impl Partial {
             self.step();
         }
         let start = Instant::now();
-        let Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, scales, .. } = self;
+        let Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, .. } = self;
         // The loop above simulated every track; the highlighted one is the first.
         let mut tracks = tracks.into_iter();
         let track = tracks.next().unwrap_or_else(|| simulate_with(&s, first_run, shapes));
         let faded_tracks: Vec<Track> = tracks.collect();
-        // Each curve's scale (a copy's is its original's) and what it is a copy of.
-        let from: Vec<EstimatorKind> = kinds.iter().map(|&k| computed_as(&s, k, &kinds)).collect();
-        let curve_scales: Vec<Scale> = from
-            .iter()
-            .map(|f| own.iter().position(|o| o == f).and_then(|i| scales.get(i)).copied().unwrap_or([f64::NAN; 6]))
-            .collect();
-        let copy_of: Vec<Option<usize>> = kinds
-            .iter()
-            .zip(&from)
-            .map(|(k, f)| (f != k).then(|| kinds.iter().position(|o| o == f)).flatten())
-            .collect();
         let mut curves = Vec::with_capacity(kinds.len());
         let mut conditioning = Vec::with_capacity(kinds.len());
         let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
-        for (c, m, e) in with_copies(&s, &kinds, &own, computed) {
+        let mut scales = Vec::with_capacity(kinds.len());
+        let mut copy_of = Vec::with_capacity(kinds.len());
+        for (((c, m, e), scale), original) in with_copies(&s, &kinds, &own, computed) {
             curves.push(c);
             conditioning.push(m);
             per_kind.push(e.into_iter());
+            scales.push(scale);
+            copy_of.push(original);
         }
         let estimates = per_kind.iter_mut().filter_map(Iterator::next).collect();
         let faded = faded_tracks.iter().map(|_| per_kind.iter_mut().filter_map(Iterator::next).collect()).collect();
-        let same_as = coincide::same_as(&curves, &curve_scales, &copy_of);
+        let same_as = coincide::same_as(&curves, &scales, &copy_of);
         Results {
             scenario: s,
             curves,
@@ -428,28 +419,30 @@ fn ms_since(start: Instant) -> f64 {
 }
 
 /// The results of each of `kinds`, in their order, from those of `own` (the estimators of
-/// `kinds` that are computed, in order): an estimator that is the same filter as one before
-/// it is a copy of that one's results under its own name.
+/// `kinds` that are computed, in order, each with its curve's scale): an estimator that is
+/// the same filter as one before it is a copy of that one's results (and scale) under its
+/// own name, given with the original's place in `kinds`.
 fn with_copies(
     s: &Scenario,
     kinds: &[EstimatorKind],
     own: &[EstimatorKind],
-    computed: Vec<KindResults>,
-) -> Vec<KindResults> {
-    let mut computed: Vec<Option<KindResults>> = computed.into_iter().map(Some).collect();
+    computed: Vec<Computed>,
+) -> Vec<(Computed, Option<usize>)> {
+    let mut computed: Vec<Option<Computed>> = computed.into_iter().map(Some).collect();
     let index = |k: EstimatorKind| own.iter().position(|&o| o == k);
     // Copies first (their originals come earlier), then the originals are moved out.
-    let copies: Vec<Option<KindResults>> = kinds
+    let copies: Vec<Option<(Computed, Option<usize>)>> = kinds
         .iter()
         .map(|&k| {
             let from = computed_as(s, k, kinds);
-            (from != k).then(|| index(from).and_then(|i| computed[i].clone())).flatten().map(|r| relabel(r, k))
+            let copy = (from != k).then(|| index(from).and_then(|i| computed[i].clone())).flatten();
+            copy.map(|(r, scale)| ((relabel(r, k), scale), kinds.iter().position(|&o| o == from)))
         })
         .collect();
     kinds
         .iter()
         .zip(copies)
-        .filter_map(|(&k, copy)| copy.or_else(|| index(k).and_then(|i| computed[i].take())))
+        .filter_map(|(&k, copy)| copy.or_else(|| index(k).and_then(|i| computed[i].take()).map(|r| (r, None))))
         .collect()
 }
 
@@ -486,7 +479,7 @@ fn distinct_kind_results(
     tracks: &[&Track],
     shapes: &SampleShapes,
     cores: Cores,
-) -> Vec<(KindResults, Scale)> {
+) -> Vec<Computed> {
     // Each curve's scale is taken on the core that computed it, while it is recent.
     let one = |k: EstimatorKind| {
         let r = kind_results(s, k, tracks, shapes);

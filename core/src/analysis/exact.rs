@@ -534,28 +534,17 @@ impl CurveStream {
         }
     }
 
-    /// Every remaining point, and the monitor over them (`kind`: the stream's estimator),
-    /// each event of the filter applied to `runner` as it is computed
-    /// ([`CurveStream::next_with`]): the loop of the app's recompute.
-    pub fn collect_with(
-        &mut self,
-        kind: EstimatorKind,
-        runner: &mut Option<TrackRunner<'_>>,
-    ) -> (Vec<CurvePoint>, Conditioning) {
-        let mut c = self.collection(kind);
-        self.collect_some(runner, &mut c, usize::MAX);
-        (c.points, c.cond)
-    }
-
     /// An empty [`Collection`] sized for every point of the stream (`kind`: its estimator).
     pub fn collection(&self, kind: EstimatorKind) -> Collection {
         let n = self.len_points();
         Collection { points: Vec::with_capacity(n), cond: Conditioning::with_capacity(&self.s, kind, n) }
     }
 
-    /// [`collect_with`](Self::collect_with) a slice at a time: at most `max_points` more
-    /// points into `into`; true when the stream has ended. Slices of any size give the
-    /// same points as one call.
+    /// At most `max_points` more points and the monitor over them into `into` (see
+    /// [`collection`](Self::collection)), each event of the filter applied to `runner` as
+    /// it is computed ([`CurveStream::next_with`]): the loop of the app's recompute, a
+    /// slice at a time. True when the stream has ended; slices of any size give the same
+    /// points as one call.
     ///
     /// Not generic and never inlined, so that the whole propagation is compiled here, in
     /// the core crate: the browser build compiles the UI crate for size, and a generic

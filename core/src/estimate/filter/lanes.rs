@@ -20,19 +20,24 @@ struct UdLanes {
     d: [Lanes; 3],
 }
 
+/// One pivot `j` of [`Ud3::rank_one`] (its `d_new`, `s·b` and next `c`), lane by lane.
+#[inline(always)]
+fn pivot(c: Lanes, s: Lanes, dj: Lanes) -> (Lanes, Lanes, Lanes) {
+    let d_new = dj + c * s * s;
+    let pos = d_new.positive();
+    let b = Lanes::select(pos, c / d_new, Lanes::splat(0.0));
+    let c_next = Lanes::select(pos, c * dj / d_new, c);
+    (d_new, s * b, c_next)
+}
+
 impl UdLanes {
     /// [`Ud3::rank_one`].
     #[inline(always)]
     fn rank_one(&mut self, c: Lanes, a: [Lanes; 3]) {
-        let zero = Lanes::splat(0.0);
         let [mut a0, mut a1, a2] = a;
         // j = 2.
-        let (s, dj) = (a2, self.d[2]);
-        let d_new = dj + c * s * s;
-        let pos = d_new.positive();
-        let b = Lanes::select(pos, c / d_new, zero);
-        let c = Lanes::select(pos, c * dj / d_new, c);
-        let beta = s * b;
+        let s = a2;
+        let (d_new, beta, c) = pivot(c, s, self.d[2]);
         let u02 = self.u[1];
         a0 = a0 - s * u02;
         self.u[1] = u02 + beta * a0;
@@ -41,12 +46,8 @@ impl UdLanes {
         self.u[2] = u12 + beta * a1;
         self.d[2] = d_new;
         // j = 1.
-        let (s, dj) = (a1, self.d[1]);
-        let d_new = dj + c * s * s;
-        let pos = d_new.positive();
-        let b = Lanes::select(pos, c / d_new, zero);
-        let c = Lanes::select(pos, c * dj / d_new, c);
-        let beta = s * b;
+        let s = a1;
+        let (d_new, beta, c) = pivot(c, s, self.d[1]);
         let u01 = self.u[0];
         a0 = a0 - s * u01;
         self.u[0] = u01 + beta * a0;
