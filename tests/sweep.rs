@@ -459,9 +459,17 @@ fn cells_computed_along_a_variance_axis_are_each_cells_own() {
                     let sp = spec(b.clone(), x, y, metric, kind);
                     let mut serial = SweepJob::new(sp.clone()).expect("valid");
                     serial.run_all(false, |_| true);
+                    // Steps of 1, 4 and 7 cells: a lane group spans steps, and lines.
                     let mut stepped = SweepJob::new(sp.clone()).expect("valid");
-                    while !stepped.is_done() {
-                        stepped.step(5);
+                    for k in 0.. {
+                        if stepped.is_done() {
+                            break;
+                        }
+                        let (before, m) = (stepped.cells_done(), 1 + (k % 3) * 3);
+                        stepped.step(m);
+                        assert_eq!(stepped.cells_done(), (before + m).min(stepped.cells()));
+                        // Cells computed ahead of their turn are not shown before it.
+                        assert!(stepped.result().values[stepped.cells_done()..].iter().all(|v| v.is_nan()));
                     }
                     let runs = [sweep(sp.clone()).expect("valid"), serial.result(), stepped.result()];
                     for (iy, &yv) in runs[0].ys.iter().enumerate() {

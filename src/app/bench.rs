@@ -4,7 +4,7 @@
 
 use super::results::{Cores, Partial, compute_on};
 use super::settings::Settings;
-use crate::estimate::EstimatorSet;
+use crate::estimate::{EstimatorKind, EstimatorSet};
 
 /// One benchmark case: a full recompute of these settings.
 pub struct BenchCase {
@@ -81,9 +81,39 @@ pub fn longest_slice_ms(settings: &Settings, runs: usize) -> (f64, usize) {
     (longest.get(longest.len() / 2).copied().unwrap_or(f64::NAN), pieces)
 }
 
+/// The README's sweep (100 × 100 at 10 Hz, Tn 10…600 s, log, tracking time = Tn, × σ_n
+/// 0.01…10 u, log, total RMS velocity) for the consider filter, stepped as the browser
+/// steps it (`SweepJob::step`, 4 cells at a time as the app's runner does), on one core:
+/// the median of `runs`, ms. The consider filter's cells are each their own recursion.
+pub fn stepped_sweep_ms(runs: usize) -> f64 {
+    use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepSpec};
+    let spec = SweepSpec {
+        base: crate::model::Scenario::default(),
+        x: SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 100 },
+        y: SweepAxis { param: SweepParam::Noise, lo: 0.01, hi: 10.0, scale: AxisScale::Log, n: 100 },
+        metric: Metric::TotalRmsVel,
+        estimator: EstimatorKind::Consider,
+        t_max_follows_tn: true,
+    };
+    let mut times: Vec<f64> = (0..runs.max(1))
+        .filter_map(|_| {
+            let start = web_time::Instant::now();
+            let mut job = SweepJob::new(spec.clone()).ok()?;
+            while !job.is_done() {
+                job.step(4);
+            }
+            std::hint::black_box(job.result());
+            Some(start.elapsed().as_secs_f64() * 1e3)
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times.get(times.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
 /// Runs every case and returns the one-line report ("SVME Lab bench: full recompute at
 /// defaults, median 1.234 ms (31 runs); at 1 kHz × 60 s, median 123.4 ms (7 runs); …;
-/// stepped as in the browser, longest slice 4.5 ms of 80") and the medians, ms.
+/// stepped as in the browser, longest slice 4.5 ms of 80; consider sweep 100 × 100
+/// stepped as in the browser, 1234 ms (3 runs)") and the recompute medians, ms.
 pub fn run() -> (String, Vec<f64>) {
     let mut parts = Vec::new();
     let mut medians = Vec::new();
@@ -97,5 +127,10 @@ pub fn run() -> (String, Vec<f64>) {
         let (longest, pieces) = longest_slice_ms(&fast.settings, 3);
         parts.push(format!("{} stepped as in the browser, longest slice {longest:.1} ms of {pieces}", fast.name));
     }
+    let runs = 3;
+    parts.push(format!(
+        "consider sweep 100 × 100 stepped as in the browser, {:.0} ms ({runs} runs)",
+        stepped_sweep_ms(runs)
+    ));
     (format!("SVME Lab bench: {}", parts.join("; ")), medians)
 }

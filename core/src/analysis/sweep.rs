@@ -5,6 +5,8 @@
 //! amplitude (or process) and the white noise, position in `u` at the last sample,
 //! velocity in `u/s`. Grid values are stored row by row: `values[iy * nx + ix]`.
 
+use std::collections::BTreeMap;
+
 use super::exact::{CurvePoint, exact_end_point, exact_end_points};
 use super::information::{self, AugmentedGeometry};
 use crate::estimate::EstimatorKind;
@@ -784,6 +786,9 @@ pub struct SweepJob {
     /// The augmented filter's geometries by index along the other axis (`None` until
     /// computed; the inner `None` where the information form does not apply).
     geometries: Vec<Option<Option<AugmentedGeometry>>>,
+    /// Cells that [`SweepJob::step`] computed in lanes before their turn, by index: the
+    /// later cells of a lane group (along y, at most `4·LANES − 1` lines of the grid).
+    ahead: BTreeMap<usize, f64>,
 }
 
 impl SweepJob {
@@ -797,7 +802,7 @@ impl SweepJob {
         let lines = |on_x: bool| if on_x { ys.len() } else { xs.len() };
         let refs = vec![None; scaled.map_or(0, |a| lines(a.on_x))];
         let geometries = vec![None; info.map_or(0, |a| lines(a.on_x))];
-        Ok(Self { spec, xs, ys, values, scaled, refs, info, geometries })
+        Ok(Self { spec, xs, ys, values, scaled, refs, info, geometries, ahead: BTreeMap::new() })
     }
 
     /// Grid points in all.
@@ -932,19 +937,56 @@ impl SweepJob {
     }
 
     /// Computes up to `max_cells` more grid points on this thread.
+    ///
+    /// Along a σ axis that is computed in lanes (the SVME-modelling filters') a cell is
+    /// computed with the next cells of its line (the same values as one by one), and those
+    /// wait in `ahead` for their turn: the browser's sweep then costs what a parallel run's does on
+    /// one core.
     pub fn step(&mut self, max_cells: usize) {
         let end = (self.cells_done().saturating_add(max_cells)).min(self.cells());
+        let lanes = self.lane_axis();
         for i in self.cells_done()..end {
-            self.prepare(i..i + 1, false);
-            let v = self.cell(i);
-            self.values.push(v);
+            if let Some(v) = self.ahead.remove(&i) {
+                self.values.push(v);
+                continue;
+            }
+            let Some(on_x) = lanes else {
+                self.prepare(i..i + 1, false);
+                let v = self.cell(i);
+                self.values.push(v);
+                continue;
+            };
+            let group = self.lane_group(i, on_x);
+            let values = self.line_values(&group);
+            for (&j, v) in group.iter().zip(values) {
+                if j == i {
+                    self.values.push(v);
+                } else {
+                    self.ahead.insert(j, v);
+                }
+            }
         }
+    }
+
+    /// Cell `i` and the next cells of its line along the σ axis (`on_x`), up to four lane
+    /// groups (which then share the SVME's samples, as a batch of [`SweepJob::run_all`]
+    /// does): those not computed yet (a later line's cells of an earlier group are).
+    fn lane_group(&self, i: usize, on_x: bool) -> Vec<usize> {
+        let nx = self.xs.len();
+        let (stride, line_end) = if on_x { (1, (i / nx + 1) * nx) } else { (nx, self.cells()) };
+        (i..line_end)
+            .step_by(stride)
+            .filter(|j| *j == i || !self.ahead.contains_key(j))
+            .take(4 * crate::estimate::lane::LANES)
+            .collect()
     }
 
     /// Computes every remaining grid point (in parallel on native when `parallel`),
     /// calling `progress(cells_done)` after each batch of rows; returns `false` if
     /// `progress` asked to stop.
     pub fn run_all(&mut self, parallel: bool, mut progress: impl FnMut(usize) -> bool) -> bool {
+        // Cells stepped ahead are computed again with their batch: the same values.
+        self.ahead.clear();
         let rows_per_batch = if parallel { 4 * threads() } else { 1 };
         // Along a y axis of lanes a batch spans several groups of rows (which share the
         // SVME's samples).
