@@ -467,7 +467,8 @@ fn cells_computed_along_a_variance_axis_are_each_cells_own() {
                         }
                         let (before, m) = (stepped.cells_done(), 1 + (k % 3) * 3);
                         stepped.step(m);
-                        assert_eq!(stepped.cells_done(), (before + m).min(stepped.cells()));
+                        let done = stepped.cells_done();
+                        assert!(done > before && done <= (before + m).min(stepped.cells()), "{before} + {m} → {done}");
                         // Cells computed ahead of their turn are not shown before it.
                         assert!(stepped.result().values[stepped.cells_done()..].iter().all(|v| v.is_nan()));
                     }

@@ -185,15 +185,16 @@ elif [[ ! -d web/node_modules/playwright-core ]]; then
     fi
 fi
 
-# (e) #bench: the medians of 31 default full recomputes and of 7 at 1 kHz × 60 s, from the
+# (e) #bench: the medians of 31 default full recomputes and of 7 at 1 kHz × 60 s, and the
+# consider filter's sweep stepped as in the browser (its time and longest step), from the
 # title (`svme-lab bench` runs the same cases natively, for the ratio in README).
 if ((node_ok)); then
     if t=$(node web/bench.mjs "$base" 2>"$out/bench-console.log") \
-        && [[ "$t" =~ defaults,\ median\ ([0-9.]+)\ ms.*kHz[^\;]*median\ ([0-9.]+)\ ms.*sweep[^\;]*,\ ([0-9.]+)\ ms ]]; then
+        && [[ "$t" =~ defaults,\ median\ ([0-9.]+)\ ms.*kHz[^\;]*median\ ([0-9.]+)\ ms.*sweep[^\;]*browser,\ ([0-9.]+)\ ms[^\;]*step\ ([0-9.]+)\ ms ]]; then
         if grep -E 'panicked|SVME Lab stopped' "$out/bench-console.log"; then
             fail "(e) bench panicked ($out/bench-console.log)"
         else
-            pass "(e) bench: full recompute at defaults, median ${BASH_REMATCH[1]} ms; at 1 kHz × 60 s, median ${BASH_REMATCH[2]} ms; consider sweep 100 × 100 stepped, ${BASH_REMATCH[3]} ms in Chromium"
+            pass "(e) bench: full recompute at defaults, median ${BASH_REMATCH[1]} ms; at 1 kHz × 60 s, median ${BASH_REMATCH[2]} ms; consider sweep 100 × 100 stepped, ${BASH_REMATCH[3]} ms (longest step ${BASH_REMATCH[4]} ms) in Chromium"
         fi
     else
         fail "(e) bench: no result ('$t'; $out/bench-console.log)"

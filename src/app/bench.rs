@@ -84,8 +84,9 @@ pub fn longest_slice_ms(settings: &Settings, runs: usize) -> (f64, usize) {
 /// The README's sweep (100 × 100 at 10 Hz, Tn 10…600 s, log, tracking time = Tn, × σ_n
 /// 0.01…10 u, log, total RMS velocity) for the consider filter, stepped as the browser
 /// steps it (`SweepJob::step`, 4 cells at a time as the app's runner does), on one core:
-/// the median of `runs`, ms. The consider filter's cells are each their own recursion.
-pub fn stepped_sweep_ms(runs: usize) -> f64 {
+/// the median of `runs` whole sweeps and the longest step (what a browser frame may wait
+/// for), ms. The consider filter's cells are each their own recursion.
+pub fn stepped_sweep_ms(runs: usize) -> (f64, f64) {
     use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepSpec};
     let spec = SweepSpec {
         base: crate::model::Scenario::default(),
@@ -95,25 +96,30 @@ pub fn stepped_sweep_ms(runs: usize) -> f64 {
         estimator: EstimatorKind::Consider,
         t_max_follows_tn: true,
     };
+    let since = |start: web_time::Instant| start.elapsed().as_secs_f64() * 1e3;
+    let mut longest: f64 = 0.0;
     let mut times: Vec<f64> = (0..runs.max(1))
         .filter_map(|_| {
             let start = web_time::Instant::now();
             let mut job = SweepJob::new(spec.clone()).ok()?;
             while !job.is_done() {
+                let step = web_time::Instant::now();
                 job.step(4);
+                longest = longest.max(since(step));
             }
             std::hint::black_box(job.result());
-            Some(start.elapsed().as_secs_f64() * 1e3)
+            Some(since(start))
         })
         .collect();
     times.sort_by(f64::total_cmp);
-    times.get(times.len() / 2).copied().unwrap_or(f64::NAN)
+    (times.get(times.len() / 2).copied().unwrap_or(f64::NAN), longest)
 }
 
 /// Runs every case and returns the one-line report ("SVME Lab bench: full recompute at
 /// defaults, median 1.234 ms (31 runs); at 1 kHz × 60 s, median 123.4 ms (7 runs); …;
 /// stepped as in the browser, longest slice 4.5 ms of 80; consider sweep 100 × 100
-/// stepped as in the browser, 1234 ms (3 runs)") and the recompute medians, ms.
+/// stepped as in the browser, 1234 ms (3 runs), longest step 3.1 ms") and the recompute
+/// medians, ms.
 pub fn run() -> (String, Vec<f64>) {
     let mut parts = Vec::new();
     let mut medians = Vec::new();
@@ -128,9 +134,9 @@ pub fn run() -> (String, Vec<f64>) {
         parts.push(format!("{} stepped as in the browser, longest slice {longest:.1} ms of {pieces}", fast.name));
     }
     let runs = 3;
+    let (sweep_ms, longest_step_ms) = stepped_sweep_ms(runs);
     parts.push(format!(
-        "consider sweep 100 × 100 stepped as in the browser, {:.0} ms ({runs} runs)",
-        stepped_sweep_ms(runs)
+        "consider sweep 100 × 100 stepped as in the browser, {sweep_ms:.0} ms ({runs} runs), longest step {longest_step_ms:.1} ms"
     ));
     (format!("SVME Lab bench: {}", parts.join("; ")), medians)
 }

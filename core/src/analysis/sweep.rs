@@ -618,6 +618,13 @@ impl SweepSpec {
     }
 }
 
+/// The samples that one [`SweepJob::step`] propagates in lanes, over all its cells, before
+/// it stops: two lane groups of the README sweep's longest cells (6,001 samples; ~2 ms
+/// natively, about what its four cells took one by one before the lanes, so that a
+/// browser frame waits no longer). Where one group is longer, a step computes that one
+/// group (four cells in about 1.2 times one cell's time computed alone).
+const STEP_SAMPLES: usize = 2 * crate::estimate::lane::LANES * 6_001;
+
 /// What a cell costs beyond its samples, in samples propagated: the metric of an end point
 /// scaled from its line's (a few hundred nanoseconds).
 pub const CELL_COST: f64 = 4.0;
@@ -936,15 +943,17 @@ impl SweepJob {
         idx.iter().map(|&j| f(self, j)).collect()
     }
 
-    /// Computes up to `max_cells` more grid points on this thread.
+    /// Computes up to `max_cells` more grid points on this thread (at least one).
     ///
     /// Along a σ axis that is computed in lanes (the SVME-modelling filters') a cell is
     /// computed with the next cells of its line (the same values as one by one), and those
-    /// wait in `ahead` for their turn: the browser's sweep then costs what a parallel run's does on
-    /// one core.
+    /// wait in `ahead` for their turn: the browser's sweep then costs what a run on one
+    /// core does. A step stops before a lane group that would take it past
+    /// [`STEP_SAMPLES`], so that a browser frame never waits for many groups at once.
     pub fn step(&mut self, max_cells: usize) {
         let end = (self.cells_done().saturating_add(max_cells)).min(self.cells());
         let lanes = self.lane_axis();
+        let mut samples_left = STEP_SAMPLES;
         for i in self.cells_done()..end {
             if let Some(v) = self.ahead.remove(&i) {
                 self.values.push(v);
@@ -956,7 +965,17 @@ impl SweepJob {
                 self.values.push(v);
                 continue;
             };
-            let group = self.lane_group(i, on_x);
+            let nx = self.xs.len();
+            let samples = self.spec.scenario_at(self.xs[i % nx], self.ys[i / nx]).n_samples().max(1);
+            let group_samples = samples.saturating_mul(crate::estimate::lane::LANES);
+            if samples_left < STEP_SAMPLES && group_samples > samples_left {
+                return;
+            }
+            // Up to four groups (which then share the SVME's samples, as a batch of
+            // `run_all` does) while they stay within the step's samples; at least one.
+            let groups = (samples_left / group_samples).clamp(1, 4);
+            let group = self.lane_group(i, on_x, groups);
+            samples_left = samples_left.saturating_sub(group.len().saturating_mul(samples));
             let values = self.line_values(&group);
             for (&j, v) in group.iter().zip(values) {
                 if j == i {
@@ -968,16 +987,15 @@ impl SweepJob {
         }
     }
 
-    /// Cell `i` and the next cells of its line along the σ axis (`on_x`), up to four lane
-    /// groups (which then share the SVME's samples, as a batch of [`SweepJob::run_all`]
-    /// does): those not computed yet (a later line's cells of an earlier group are).
-    fn lane_group(&self, i: usize, on_x: bool) -> Vec<usize> {
+    /// Cell `i` and the next cells of its line along the σ axis (`on_x`) not computed yet
+    /// (a later line's cells of an earlier group are), `groups` lane groups of them at most.
+    fn lane_group(&self, i: usize, on_x: bool, groups: usize) -> Vec<usize> {
         let nx = self.xs.len();
         let (stride, line_end) = if on_x { (1, (i / nx + 1) * nx) } else { (nx, self.cells()) };
         (i..line_end)
             .step_by(stride)
             .filter(|j| *j == i || !self.ahead.contains_key(j))
-            .take(4 * crate::estimate::lane::LANES)
+            .take(groups * crate::estimate::lane::LANES)
             .collect()
     }
 
@@ -1109,4 +1127,48 @@ pub fn sweep(spec: SweepSpec) -> Result<SweepResult, SweepError> {
     let mut job = SweepJob::new(spec)?;
     job.run_all(true, |_| true);
     Ok(job.result())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A step in lanes takes four lane groups of short cells and one group of long ones,
+    /// consecutive along the σ axis, whichever axis that is, and stops before the next.
+    #[test]
+    fn a_step_takes_fewer_lane_groups_of_longer_cells() {
+        use crate::estimate::lane::LANES;
+        let noise = SweepAxis { param: SweepParam::Noise, lo: 0.1, hi: 1.0, scale: AxisScale::Linear, n: 20 };
+        let tn = SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 60.0, scale: AxisScale::Linear, n: 3 };
+        // 601 samples a cell: STEP_SAMPLES holds 19 groups of them; 60,001: not one.
+        for (rate_hz, want) in [(10.0, 4 * LANES), (1000.0, LANES)] {
+            let base = Scenario { rate_hz, tn_s: 60.0, t_max_s: 60.0, ..Scenario::default() };
+            for (x, y) in [(noise, tn), (tn, noise)] {
+                let spec = SweepSpec {
+                    base: base.clone(),
+                    x,
+                    y,
+                    metric: Metric::TotalRmsVel,
+                    estimator: EstimatorKind::Consider,
+                    t_max_follows_tn: false,
+                };
+                let mut job = SweepJob::new(spec.clone()).expect("valid");
+                let on_x = job.lane_axis().expect("a σ axis in lanes");
+                assert_eq!(on_x, x.param == SweepParam::Noise);
+                job.step(1);
+                // The first cell's group: itself, and the rest waiting for their turn.
+                let stride = if on_x { 1 } else { job.xs.len() };
+                let mut computed: Vec<usize> = job.ahead.keys().copied().collect();
+                computed.extend(0..job.cells_done());
+                computed.sort_unstable();
+                assert_eq!(computed, (0..want).map(|k| k * stride).collect::<Vec<_>>(), "{rate_hz} Hz, σ on x: {on_x}");
+                // A step of four cells: along x one group holds them; along y each starts
+                // its own group, and at 1 kHz the step stops before the second.
+                let mut job = SweepJob::new(spec).expect("valid");
+                job.step(4);
+                let long_along_y = rate_hz > 100.0 && !on_x;
+                assert_eq!(job.cells_done(), if long_along_y { 1 } else { 4 }, "{rate_hz} Hz, σ on x: {on_x}");
+            }
+        }
+    }
 }
