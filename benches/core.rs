@@ -3,7 +3,7 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use svme_lab::analysis::exact::exact_curves;
 use svme_lab::analysis::monte_carlo::McJob;
-use svme_lab::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepSpec};
+use svme_lab::analysis::sweep::{Metric, SweepJob, SweepSpec};
 use svme_lab::estimate::EstimatorKind;
 use svme_lab::model::{Scenario, SvmeModel};
 
@@ -39,33 +39,20 @@ fn monte_carlo(c: &mut Criterion) {
     g.finish();
 }
 
-/// The sweep: 100 × 100 grid, Tn 10…600 s (log, tracking time = Tn) × σ_n 0.01…10 u (log),
-/// 10 Hz, end-of-tracking total RMS velocity error.
-fn sweep_workload(estimator: EstimatorKind) -> SweepSpec {
-    let tn = SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 100 };
-    let noise = SweepAxis { param: SweepParam::Noise, lo: 0.01, hi: 10.0, scale: AxisScale::Log, n: 100 };
-    SweepSpec {
-        base: Scenario::default(),
-        x: tn,
-        y: noise,
-        metric: Metric::TotalRmsVel,
-        estimator,
-        t_max_follows_tn: true,
-    }
-}
-
+/// The sweep ([`SweepSpec::readme_case`]) for four estimators and the design
+/// comparison, on one core and all, and the consider filter stepped as in the browser.
 fn sweeps(c: &mut Criterion) {
     let mut g = c.benchmark_group("sweep 100x100, Tn 10..600 s x noise, 10 Hz");
     g.sample_size(10);
     let kinds =
         [EstimatorKind::FixedSample, EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider];
-    let mut cases: Vec<(String, SweepSpec)> = kinds.map(|k| (k.name().to_owned(), sweep_workload(k))).into();
+    let mut cases: Vec<(String, SweepSpec)> = kinds.map(|k| (k.name().to_owned(), SweepSpec::readme_case(k))).into();
     // The design comparison: plain Kalman ÷ bias-augmented, RMS velocity.
-    let comparison = SweepSpec { metric: Metric::AugmentedGainVel, ..sweep_workload(EstimatorKind::Augmented) };
+    let comparison = SweepSpec { metric: Metric::AugmentedGainVel, ..SweepSpec::readme_case(EstimatorKind::Augmented) };
     cases.push(("augmented_gain_vel".to_owned(), comparison));
     // The browser's way: a few cells a frame (`SweepJob::step`, 4 at a time as the app's
     // runner steps it), on one core.
-    let stepped = sweep_workload(EstimatorKind::Consider);
+    let stepped = SweepSpec::readme_case(EstimatorKind::Consider);
     g.bench_function("consider, stepped 4 cells at a time", |b| {
         b.iter(|| {
             let mut job = SweepJob::new(stepped.clone()).expect("valid");

@@ -81,21 +81,14 @@ pub fn longest_slice_ms(settings: &Settings, runs: usize) -> (f64, usize) {
     (longest.get(longest.len() / 2).copied().unwrap_or(f64::NAN), pieces)
 }
 
-/// The README's sweep (100 × 100 at 10 Hz, Tn 10…600 s, log, tracking time = Tn, × σ_n
-/// 0.01…10 u, log, total RMS velocity) for the consider filter, stepped as the browser
+/// The README's sweep ([`SweepSpec::readme_case`](crate::analysis::sweep::SweepSpec::readme_case))
+/// for the consider filter, stepped as the browser
 /// steps it (`SweepJob::step`, 4 cells at a time as the app's runner does), on one core:
 /// the median of `runs` whole sweeps and the longest step (what a browser frame may wait
 /// for), ms. The consider filter's cells are each their own recursion.
 pub fn stepped_sweep_ms(runs: usize) -> (f64, f64) {
-    use crate::analysis::sweep::{AxisScale, Metric, SweepAxis, SweepJob, SweepParam, SweepSpec};
-    let spec = SweepSpec {
-        base: crate::model::Scenario::default(),
-        x: SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 100 },
-        y: SweepAxis { param: SweepParam::Noise, lo: 0.01, hi: 10.0, scale: AxisScale::Log, n: 100 },
-        metric: Metric::TotalRmsVel,
-        estimator: EstimatorKind::Consider,
-        t_max_follows_tn: true,
-    };
+    use crate::analysis::sweep::{SweepJob, SweepSpec};
+    let spec = SweepSpec::readme_case(EstimatorKind::Consider);
     let since = |start: web_time::Instant| start.elapsed().as_secs_f64() * 1e3;
     let mut longest: f64 = 0.0;
     let mut times: Vec<f64> = (0..runs.max(1))

@@ -522,6 +522,20 @@ pub struct SweepSpec {
 }
 
 impl SweepSpec {
+    /// The README's performance case for `estimator` (`cargo bench --bench core -- sweep`,
+    /// `svme-lab bench`): 100 × 100 at 10 Hz, Tn 10…600 s (log, tracking time = Tn) × σ_n
+    /// 0.01…10 u (log), the end-of-tracking total RMS velocity error.
+    pub fn readme_case(estimator: EstimatorKind) -> Self {
+        Self {
+            base: Scenario::default(),
+            x: SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 600.0, scale: AxisScale::Log, n: 100 },
+            y: SweepAxis { param: SweepParam::Noise, lo: 0.01, hi: 10.0, scale: AxisScale::Log, n: 100 },
+            metric: Metric::TotalRmsVel,
+            estimator,
+            t_max_follows_tn: true,
+        }
+    }
+
     /// The scenario at axis values `(x, y)`.
     pub fn scenario_at(&self, x: f64, y: f64) -> Scenario {
         let mut s = self.base.clone();
