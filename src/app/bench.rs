@@ -20,7 +20,8 @@ pub struct BenchCase {
 
 /// The cases: the defaults (what every control change costs), and the edge of the live
 /// range, 1 kHz × 60 s (60,001 samples, all six estimators, σ_n = 0.3), on one core as
-/// in the browser; natively also the latter on every core, as the app computes it.
+/// in the browser; natively also the latter on every core (the app's background recompute
+/// takes every core but the frames' one, [`Cores::BesideFrames`]: on two cores, one).
 pub fn cases() -> Vec<BenchCase> {
     let mut fast = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
     fast.scenario.rate_hz = 1000.0;

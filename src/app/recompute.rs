@@ -84,7 +84,9 @@ impl Job for RecomputeJob {
             return false;
         }
         let total = self.total();
-        self.partial().run_all(Cores::All);
+        // The frames keep a core of their own: on two cores a recompute on both made a
+        // drag's frames wait (the longest 49–118 ms against 26–29 ms, at 1 kHz × 60 s).
+        self.partial().run_all(Cores::BesideFrames);
         progress(total)
     }
 

@@ -26,16 +26,61 @@ pub const SYNC_MC_STEPS: f64 = 400_000.0;
 pub const APP_MAX_MC_STEPS: f64 = 2.0e9;
 /// Faded Monte Carlo tracks drawn in the tracks view.
 pub const FADED_TRACKS: usize = 8;
+/// Most estimates held of a faded track: the tracks view draws no more points of a line, so
+/// a faded track is held thinned to them (at the sample cap, all of them in full would
+/// take ~770 bytes a sample, 40 % of the results).
+pub const FADED_POINTS: usize = 1500;
 /// Points of the paper's continuous curve.
 const CLOSED_POINTS: usize = 400;
 
-/// An estimator's estimates along one track: `[U, U̇]` from sample 1 on.
+/// An estimator's estimates along one track: `[U, U̇]` from sample 1 on, at every sample or
+/// (a faded track, [`FADED_POINTS`]) at every `every`-th.
 #[derive(Clone, Debug)]
 pub struct TrackEstimates {
     /// The estimator.
     pub kind: EstimatorKind,
-    /// `[U, U̇]` after each sample from the second.
+    /// `[U, U̇]` after samples 1, 1 + `every`, 1 + 2·`every`, …
     pub values: Vec<[f64; 2]>,
+    /// Samples from one value to the next: 1 unless thinned.
+    pub every: usize,
+}
+
+impl TrackEstimates {
+    /// Estimates after every sample from sample 1 on.
+    pub fn every_sample(kind: EstimatorKind, values: Vec<[f64; 2]>) -> Self {
+        Self { kind, values, every: 1 }
+    }
+
+    /// The sample index (0 = the first measurement) of `values[i]`.
+    pub fn sample_of(&self, i: usize) -> usize {
+        1 + i * self.every
+    }
+
+    /// The estimate after sample `k`, if it is held.
+    pub fn at_sample(&self, k: usize) -> Option<[f64; 2]> {
+        let i = k.checked_sub(1)?;
+        if i % self.every != 0 {
+            return None;
+        }
+        self.values.get(i / self.every).copied()
+    }
+
+    /// Keeps every `⌈n / max_points⌉`-th of the `n` values (the first among them), so that
+    /// at most `max_points` are left: the points the tracks view would draw of the whole.
+    pub fn thin_to(&mut self, max_points: usize) {
+        let stride = self.values.len().div_ceil(max_points.max(1)).max(1);
+        if stride == 1 {
+            return;
+        }
+        let mut i = 0;
+        self.values.retain(|_| {
+            let keep = i % stride == 0;
+            i += 1;
+            keep
+        });
+        self.values.shrink_to_fit();
+        self.every *= stride;
+    }
 }
 
 /// Results for the current settings.
@@ -54,7 +99,8 @@ pub struct Results {
     pub track: Track,
     /// Each enabled estimator on the highlighted run.
     pub estimates: Vec<TrackEstimates>,
-    /// Faded Monte Carlo tracks: position estimates of each enabled estimator.
+    /// Faded Monte Carlo tracks: the estimates of each enabled estimator, thinned to
+    /// [`FADED_POINTS`] (what the tracks view draws).
     pub faded: Vec<Vec<TrackEstimates>>,
     /// How much each enabled estimator's exact curve depends on rounding
     /// ([`crate::analysis::conditioning`]): the stretches it decides are shaded.
@@ -169,15 +215,17 @@ pub fn estimate_track(kind: EstimatorKind, design: Option<&FilterDesign>, tr: &T
         Some(d) => d.run(&tr.z, &tr.z_cal),
         None => fixed_sample::run(&tr.t_s, &tr.z),
     };
-    TrackEstimates { kind, values }
+    TrackEstimates::every_sample(kind, values)
 }
 
 /// [`estimate_track`] on several tracks, a recursive filter's gains read once for all.
 pub fn estimate_tracks(kind: EstimatorKind, design: Option<&FilterDesign>, tracks: &[&Track]) -> Vec<TrackEstimates> {
     match design {
-        Some(d) => {
-            d.run_many(&measurements(tracks)).into_iter().map(|values| TrackEstimates { kind, values }).collect()
-        }
+        Some(d) => d
+            .run_many(&measurements(tracks))
+            .into_iter()
+            .map(|values| TrackEstimates::every_sample(kind, values))
+            .collect(),
         None => tracks.iter().map(|t| estimate_track(kind, None, t)).collect(),
     }
 }
@@ -209,6 +257,21 @@ pub enum Cores {
     One,
     /// Every core, when the work pays for the threads ([`PARALLEL_MIN_STEPS`]; native only).
     All,
+    /// Every core but one, left to the frames ([`Cores::threads`]): the app's background
+    /// recompute, so that a drag's frames are not kept waiting for a core.
+    BesideFrames,
+}
+
+impl Cores {
+    /// Threads a recompute may use: 1, every core, or every core but one (at least 1).
+    pub fn threads(self) -> usize {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        match self {
+            Self::One => 1,
+            Self::All => cores,
+            Self::BesideFrames => cores.saturating_sub(1).max(1),
+        }
+    }
 }
 
 /// Fewest sample × estimator steps for which a recompute spreads its estimators over the
@@ -348,8 +411,7 @@ impl Partial {
                 Some(kind_results(&self.s, kind, &tracks, &self.shapes))
             };
             if let Some(r) = done {
-                let scale = coincide::scale(&r.0.points);
-                self.computed.push((r, scale));
+                self.computed.push(held(r));
             }
         }
         self.busy_ms += ms_since(start);
@@ -468,6 +530,16 @@ fn relabel((mut curves, mut cond, mut estimates): KindResults, kind: EstimatorKi
     (curves, cond, estimates)
 }
 
+/// An estimator's results as a recompute holds them, with its curve's [`coincide::scale`]:
+/// the faded tracks' estimates (all but the first track's) thinned to [`FADED_POINTS`].
+fn held(mut r: KindResults) -> Computed {
+    for faded in r.2.iter_mut().skip(1) {
+        faded.thin_to(FADED_POINTS);
+    }
+    let scale = coincide::scale(&r.0.points);
+    (r, scale)
+}
+
 /// [`kind_results`] of each of `kinds` (distinct filters), in their order, each with its
 /// curve's [`coincide::scale`]. With
 /// [`Cores::All`] and enough work, the estimators are shared out over the cores (each is
@@ -481,16 +553,12 @@ fn distinct_kind_results(
     cores: Cores,
 ) -> Vec<Computed> {
     // Each curve's scale is taken on the core that computed it, while it is recent.
-    let one = |k: EstimatorKind| {
-        let r = kind_results(s, k, tracks, shapes);
-        let scale = coincide::scale(&r.0.points);
-        (r, scale)
-    };
+    let one = |k: EstimatorKind| held(kind_results(s, k, tracks, shapes));
     #[cfg(not(target_arch = "wasm32"))]
     {
         use std::sync::atomic::{AtomicUsize, Ordering};
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(kinds.len());
-        if cores == Cores::All && threads > 1 && s.n_samples() * kinds.len() >= PARALLEL_MIN_STEPS {
+        let threads = cores.threads().min(kinds.len());
+        if threads > 1 && s.n_samples() * kinds.len() >= PARALLEL_MIN_STEPS {
             let taken = AtomicUsize::new(0);
             // Each thread returns what it computed, with the estimators' places in `kinds`.
             let work = || {
@@ -629,20 +697,31 @@ mod tests {
         settings.scenario.sigma_n = 0.3;
         assert!(settings.scenario.n_samples() * settings.enabled_kinds().len() >= PARALLEL_MIN_STEPS);
         let one = compute_on(&settings, Cores::One);
-        let all = compute_on(&settings, Cores::All);
-        assert_eq!(one.curves.len(), 6);
-        for (a, b) in one.curves.iter().zip(&all.curves) {
-            assert_eq!((a.kind, &a.points), (b.kind, &b.points));
+        for cores in [Cores::All, Cores::BesideFrames] {
+            let all = compute_on(&settings, cores);
+            assert_eq!(one.curves.len(), 6);
+            for (a, b) in one.curves.iter().zip(&all.curves) {
+                assert_eq!((a.kind, &a.points), (b.kind, &b.points));
+            }
+            for (a, b) in one.conditioning.iter().zip(&all.conditioning) {
+                assert_eq!((&a.t_s, &a.sensitivity, &a.summary), (&b.t_s, &b.sensitivity, &b.summary));
+            }
+            let values = |r: &Results| -> Vec<(EstimatorKind, Vec<[f64; 2]>)> {
+                r.estimates.iter().chain(r.faded.iter().flatten()).map(|e| (e.kind, e.values.clone())).collect()
+            };
+            assert_eq!(values(&one), values(&all));
+            assert_eq!(values(&one).len(), 6 * (1 + FADED_TRACKS));
+            assert_eq!(one.same_as, all.same_as);
         }
-        for (a, b) in one.conditioning.iter().zip(&all.conditioning) {
-            assert_eq!((&a.t_s, &a.sensitivity, &a.summary), (&b.t_s, &b.sensitivity, &b.summary));
-        }
-        let values = |r: &Results| -> Vec<(EstimatorKind, Vec<[f64; 2]>)> {
-            r.estimates.iter().chain(r.faded.iter().flatten()).map(|e| (e.kind, e.values.clone())).collect()
-        };
-        assert_eq!(values(&one), values(&all));
-        assert_eq!(values(&one).len(), 6 * (1 + FADED_TRACKS));
-        assert_eq!(one.same_as, all.same_as);
+    }
+
+    /// The background recompute leaves the frames a core: every core but one, never none.
+    #[test]
+    fn beside_the_frames_is_every_core_but_one() {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        assert_eq!(Cores::One.threads(), 1);
+        assert_eq!(Cores::All.threads(), cores);
+        assert_eq!(Cores::BesideFrames.threads(), if cores > 1 { cores - 1 } else { 1 });
     }
 
     /// A recompute stepped a few points at a time (the browser's), or part stepped and

@@ -46,7 +46,7 @@ pub(super) fn tracks(src: &Sources<'_>) -> Option<Figure> {
     let svme = rgb(style::svme_colour(false));
     fig.series.push(Series::line(t("truth + SVME"), svme, 2.0, Pattern::Dashed, pts(&ser.biased)));
     for (est, e) in res.estimates.iter().zip(&ser.estimates).filter(|(est, _)| !hidden.contains(&est.kind)) {
-        let Some(&[u, v]) = est.values.get(k - 1) else { continue };
+        let Some([u, v]) = est.at_sample(k) else { continue };
         let (kind, col) = (est.kind, style::colour(est.kind));
         let name = t(style::short(kind));
         if kind == EstimatorKind::FixedSample {

@@ -60,7 +60,7 @@ impl KindInProgress {
     pub fn finish(self, tracks: &[&Track]) -> KindResults {
         let Self { kind, runner, collected: Collection { points, cond }, mut fitted, .. } = self;
         let estimates = match runner {
-            Some(r) => r.finish().into_iter().map(|values| TrackEstimates { kind, values }).collect(),
+            Some(r) => r.finish().into_iter().map(|values| TrackEstimates::every_sample(kind, values)).collect(),
             None => {
                 // Any track not fitted yet (none when `advance` said so).
                 let rest = tracks.get(fitted.len()..).unwrap_or_default();

@@ -8,8 +8,8 @@ use crate::app::results::{Results, TrackEstimates};
 use crate::app::style;
 use crate::estimate::EstimatorKind;
 
-/// Most points of a plotted line.
-const MAX_LINE_POINTS: usize = 1500;
+/// Most points of a plotted line: the points the faded tracks are held at.
+const MAX_LINE_POINTS: usize = crate::app::results::FADED_POINTS;
 
 /// Every `stride(n)`-th of `n` points keeps a line under [`MAX_LINE_POINTS`].
 fn stride(n: usize) -> usize {
@@ -56,14 +56,18 @@ pub struct TrackSeries {
     pub faded: Vec<(EstimatorKind, Vec<PlotPoint>)>,
 }
 
-/// `[t, Û]` of an estimator's run (decimated), with each point's sample index.
+/// `[t, Û]` of an estimator's run (decimated), with each point's sample index. A faded
+/// track held thinned ([`TrackEstimates::thin_to`]) gives the points of its whole run.
 fn positions(t_s: &[f64], est: &TrackEstimates) -> (Vec<PlotPoint>, Vec<usize>) {
     let step = stride(est.values.len());
     est.values
         .iter()
         .enumerate()
         .step_by(step)
-        .filter_map(|(j, v)| Some((PlotPoint::new(*t_s.get(j + 1)?, v[0]), j + 1)))
+        .filter_map(|(i, v)| {
+            let k = est.sample_of(i);
+            Some((PlotPoint::new(*t_s.get(k)?, v[0]), k))
+        })
         .unzip()
 }
 
@@ -106,7 +110,10 @@ pub fn track_series(results: &Results) -> TrackSeries {
             .iter()
             .enumerate()
             .step_by(step)
-            .filter_map(|(j, v)| Some(PlotPoint::new(*tr.t_s.get(j + 1)?, v[0] - tr.truth.get(j + 1)?)))
+            .filter_map(|(i, v)| {
+                let k = est.sample_of(i);
+                Some(PlotPoint::new(*tr.t_s.get(k)?, v[0] - tr.truth.get(k)?))
+            })
             .collect();
         e.position_markers = style::marker_points(est.kind, &e.positions);
         e.error_markers = style::marker_points(est.kind, &e.errors);
@@ -159,5 +166,60 @@ impl TracksState {
             self.playing = false;
         }
         next
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::results::{FADED_POINTS, compute, estimate_track};
+    use crate::app::settings::Settings;
+    use crate::estimate::EstimatorSet;
+    use crate::estimate::filter::FilterDesign;
+    use crate::model::SampleShapes;
+    use crate::model::track::simulate_with;
+
+    /// A faded track is held thinned, yet the tracks view draws it as it would the whole
+    /// run: the same points as the estimates at every sample, computed again on the same
+    /// run; each value held is the whole run's at its sample. Tracks longer and shorter
+    /// than the line limit, every estimator (the Kalman filter at q = 0 a copy).
+    #[test]
+    fn faded_tracks_held_thinned_draw_their_whole_runs() {
+        for (rate_hz, t_max_s) in [(100.0, 60.0), (7.0, 60.0), (1000.0, 13.7)] {
+            let mut settings = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
+            settings.scenario.rate_hz = rate_hz;
+            settings.scenario.t_max_s = t_max_s;
+            settings.scenario.sigma_n = 0.3;
+            settings.highlighted_run = 5;
+            let results = compute(&settings);
+            let s = &results.scenario;
+            let n = results.track.t_s.len();
+            assert_eq!(n, s.n_samples());
+            let shapes = SampleShapes::of(s);
+            let series = track_series(&results);
+            assert_eq!(series.faded.len(), results.faded.iter().map(Vec::len).sum::<usize>());
+            let mut drawn = series.faded.iter();
+            for (f, faded) in results.faded.iter().enumerate() {
+                let track = simulate_with(s, 6 + f as u64, shapes.clone());
+                assert_eq!(track.t_s, results.track.t_s);
+                assert_eq!(faded.len(), results.curves.len());
+                for est in faded {
+                    let full = estimate_track(est.kind, FilterDesign::new(s, est.kind).as_ref(), &track);
+                    assert_eq!(full.values.len(), n - 1);
+                    assert!(est.values.len() <= FADED_POINTS, "{} held at {rate_hz} Hz", est.values.len());
+                    assert_eq!(est.every, (n - 1).div_ceil(FADED_POINTS));
+                    for k in 1..n {
+                        match est.at_sample(k) {
+                            Some(v) => assert_eq!(v, full.values[k - 1], "{:?} sample {k}", est.kind),
+                            None => assert_ne!((k - 1) % est.every, 0, "{:?} sample {k} dropped", est.kind),
+                        }
+                    }
+                    let (want, _) = positions(&results.track.t_s, &full);
+                    let (kind, got) = drawn.next().expect("a drawn line per estimator and track");
+                    assert_eq!(*kind, est.kind);
+                    assert_eq!(got, &want, "{:?} at {rate_hz} Hz", est.kind);
+                }
+            }
+        }
     }
 }

@@ -142,7 +142,7 @@ fn tracks_plot(ui: &mut Ui, at: &AtCursor<'_>, h: f32) {
                 .style(LineStyle::dashed_loose()),
         );
         for (est, e) in res.estimates.iter().zip(&ser.estimates).filter(|(est, _)| !hidden.contains(&est.kind)) {
-            estimate_line(pu, est.kind, est.values.get(k - 1).copied(), e, k, t_k);
+            estimate_line(pu, est.kind, est.at_sample(k), e, k, t_k);
         }
         pu.add(VLine::new("", t_k).color(style::ink(dark).gamma_multiply(0.5)));
     });
@@ -245,7 +245,7 @@ fn readout_ui(ui: &mut Ui, res: &Results, k: usize, compact: bool) {
             ui.end_row();
         }
         for (est, curves) in res.estimates.iter().zip(&res.curves) {
-            let Some(&[u, v]) = est.values.get(k - 1) else { continue };
+            let Some([u, v]) = est.at_sample(k) else { continue };
             let sd = curves.points.get(k - 1).map_or(0.0, |p| p.total_psin().p11.max(0.0).sqrt());
             ui.colored_label(style::colour(est.kind), t(style::short(est.kind)));
             if full {
