@@ -10,9 +10,16 @@ use crate::app::settings::Settings;
 use crate::app::style;
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
+use crate::model::{Scenario, SourceModel};
 
-/// Most points of a plotted line.
-const MAX_LINE_POINTS: usize = 3000;
+/// Fewest points of a plotted line (of a curve with more samples); fewer than twice as many
+/// are drawn ([`stride`]).
+const MIN_LINE_POINTS: usize = 1500;
+/// The most a sinusoidal source raises [`MIN_LINE_POINTS`] to.
+const MAX_LINE_POINTS: usize = 6000;
+/// Points a line gets per period `Tn` of a sinusoidal SVME source, at least (up to
+/// [`MAX_LINE_POINTS`]): its peaks are then drawn within ~0.6 % of their height.
+const POINTS_PER_PERIOD: f64 = 30.0;
 
 /// The three components of one quantity of one estimator.
 #[derive(Clone, Debug, Default)]
@@ -170,8 +177,25 @@ pub struct Unreliable {
     pub ratio: String,
 }
 
-fn stride(n: usize) -> usize {
-    n.div_ceil(MAX_LINE_POINTS).max(1)
+/// Points of each plotted line of `s`'s curves: [`MIN_LINE_POINTS`], or
+/// [`POINTS_PER_PERIOD`] per period of its shortest sinusoidal source where that is more
+/// (a short `Tn` over a long track), at most [`MAX_LINE_POINTS`]. A frame draws every
+/// point of some 70 lines at 1 kHz, so fewer points are a shorter frame.
+fn line_points(s: &Scenario) -> usize {
+    let periods = s
+        .sources()
+        .iter()
+        .filter(|src| matches!(src.model, SourceModel::Sine | SourceModel::SinePhase) && src.tn_s > 0.0)
+        .map(|src| s.t_max_s / src.tn_s)
+        .fold(0.0, f64::max);
+    // A float-to-integer cast saturates (and gives 0 for NaN): the clamp bounds either.
+    ((periods * POINTS_PER_PERIOD).ceil() as usize).clamp(MIN_LINE_POINTS, MAX_LINE_POINTS)
+}
+
+/// Every `stride(n, points)`-th of `n` points (and the last) gives a line of at least
+/// `points` points, and fewer than twice as many.
+fn stride(n: usize, points: usize) -> usize {
+    (n / points.max(1)).max(1)
 }
 
 fn rms(var: f64) -> f64 {
@@ -181,10 +205,10 @@ fn rms(var: f64) -> f64 {
 fn components(
     points: &[CurvePoint],
     sc: Scale,
-    sigma_am: f64,
+    (sigma_am, line_points): (f64, usize),
     pick: impl Fn(&CurvePoint) -> (f64, Sym2, Sym2, usize),
 ) -> Components {
-    let step = stride(points.len());
+    let step = stride(points.len(), line_points);
     let mut c = Components::default();
     let tail = if points.len() % step == 1 || step == 1 { None } else { points.last() };
     for p in points.iter().step_by(step).chain(tail) {
@@ -230,6 +254,7 @@ pub fn error_series(settings: &Settings, results: &Results, mc: &McShown) -> Err
     let sc = Scale::of(settings, results);
     let s = &results.scenario;
     let sig = s.sigma_am;
+    let lines = (sig, line_points(s));
     let estimators = results
         .curves
         .iter()
@@ -237,10 +262,10 @@ pub fn error_series(settings: &Settings, results: &Results, mc: &McShown) -> Err
             let pts = &c.points;
             EstimatorSeries {
                 kind: Some(c.kind),
-                pos0: components(pts, sc, sig, |p| (p.e0, p.svme_psi0, p.noise_psi0(), 0)),
-                posn: components(pts, sc, sig, |p| (p.en, p.svme_psin, p.noise_psin, 0)),
-                vel: components(pts, sc, sig, |p| (p.v, p.svme_psin, p.noise_psin, 1)),
-                cross: components(pts, sc, sig, |p| (0.0, p.svme_psi0, p.noise_psi0(), 2)),
+                pos0: components(pts, sc, lines, |p| (p.e0, p.svme_psi0, p.noise_psi0(), 0)),
+                posn: components(pts, sc, lines, |p| (p.en, p.svme_psin, p.noise_psin, 0)),
+                vel: components(pts, sc, lines, |p| (p.v, p.svme_psin, p.noise_psin, 1)),
+                cross: components(pts, sc, lines, |p| (0.0, p.svme_psi0, p.noise_psi0(), 2)),
                 same_as: None,
             }
         })
@@ -401,4 +426,82 @@ fn y_range(series: &ErrorSeries, settings: &Settings, q: Quantity) -> [f64; 2] {
     let lo = r[0].min(0.0);
     let span = (r[1] - lo).max(1e-12);
     [lo - 0.05 * span, r[1] + 0.08 * span]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::results::compute;
+    use crate::estimate::EstimatorSet;
+    use crate::model::{Source, SvmeModel};
+
+    /// 1,500 points, or 30 per period of the shortest sinusoidal source, at most 6,000.
+    #[test]
+    fn a_line_has_thirty_points_per_period_of_a_sine() {
+        let mut s = Scenario::default();
+        assert_eq!((s.tn_s, s.t_max_s), (60.0, 60.0));
+        assert_eq!(line_points(&s), 1500);
+        s.t_max_s = 100.0;
+        s.tn_s = 1.0;
+        assert_eq!(line_points(&s), 3000);
+        s.tn_s = 1.0 / 0.7;
+        assert_eq!(line_points(&s), 2100);
+        s.tn_s = 0.01;
+        assert_eq!(line_points(&s), 6000);
+        s.svme = SvmeModel::Linear;
+        assert_eq!(line_points(&s), 1500);
+        s.extra_sources.push(Source::new("b", SourceModel::Sine, 2.5, 0.5));
+        assert_eq!(line_points(&s), 1500);
+        s.extra_sources.push(Source::new("c", SourceModel::SinePhase, 1.25, 0.5));
+        assert_eq!(line_points(&s), 2400);
+    }
+
+    /// The drawn line of each estimator's SVME part keeps the curve's peaks: at every peak
+    /// of the curve (the largest value within a quarter period either side, one point per
+    /// sample, computed here from the curve's points) the line as drawn (straight between
+    /// its points) is within 1 % of it. A sine of period 1 s over 100 s at 1 kHz: 1,500
+    /// points a line would miss peaks by up to 2 %.
+    #[test]
+    fn the_drawn_lines_keep_the_peaks_of_a_short_period_sine() {
+        let mut settings = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
+        settings.scenario.rate_hz = 1000.0;
+        settings.scenario.t_max_s = 100.0;
+        settings.scenario.tn_s = 1.0;
+        settings.scenario.sigma_n = 0.3;
+        let results = compute(&settings);
+        let series = error_series(&settings, &results, &McShown::default());
+        let sc = Scale::of(&settings, &results);
+        let mut peaks = 0;
+        let mut kinds = 0;
+        for (curve, es) in results.curves.iter().zip(&series.estimators) {
+            // The consider filter's SVME part is a spike of ~30 ms every half period here,
+            // narrower than a line's stride: thinning by stride draws it low at any line
+            // size (README, issue 17 stop 23), so its peaks are not what this checks.
+            if curve.kind == EstimatorKind::Consider {
+                continue;
+            }
+            kinds += 1;
+            let line = &es.posn.svme;
+            assert!((3000..6000).contains(&line.len()), "{} points", line.len());
+            let full: Vec<(f64, f64)> =
+                curve.points.iter().map(|p| (p.t_s / sc.t, p.svme_psin.p11.max(0.0).sqrt() / sc.pos)).collect();
+            let t_end = full.last().map_or(0.0, |p| p.0);
+            let top = full.iter().filter(|p| p.0 >= 0.04 * t_end).map(|p| p.1).fold(0.0, f64::max);
+            // A peak of the sine: the largest value within a quarter period either side.
+            let quarter = (0.25 * settings.scenario.tn_s * settings.scenario.rate_hz) as usize;
+            for j in quarter..full.len().saturating_sub(quarter) {
+                let (x, y) = full[j];
+                if x < 0.04 * t_end || y < 0.25 * top || full[j - quarter..=j + quarter].iter().any(|p| p.1 > y) {
+                    continue;
+                }
+                let i = line.partition_point(|p| p.x < x).clamp(1, line.len() - 1);
+                let (a, b) = (line[i - 1], line[i]);
+                let drawn = if b.x > a.x { a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x) } else { a.y };
+                assert!(drawn >= 0.99 * y, "{:?}: the peak {y} at t = {x} s is drawn at {drawn}", curve.kind);
+                peaks += 1;
+            }
+        }
+        assert_eq!(kinds, 5);
+        assert!(peaks > 100, "{peaks} peaks checked");
+    }
 }
