@@ -68,7 +68,7 @@ impl TrackEstimates {
     /// Keeps every `⌈n / max_points⌉`-th of the `n` values (the first among them), so that
     /// at most `max_points` are left: the points the tracks view would draw of the whole.
     pub fn thin_to(&mut self, max_points: usize) {
-        let stride = self.values.len().div_ceil(max_points.max(1)).max(1);
+        let stride = line_stride(self.values.len(), max_points);
         if stride == 1 {
             return;
         }
@@ -81,6 +81,12 @@ impl TrackEstimates {
         self.values.shrink_to_fit();
         self.every *= stride;
     }
+}
+
+/// Every `line_stride(n, max)`-th of `n` points (the first among them) keeps at most `max`:
+/// the tracks view's lines, and the faded tracks held at the points those lines take.
+pub fn line_stride(n: usize, max_points: usize) -> usize {
+    n.div_ceil(max_points.max(1)).max(1)
 }
 
 /// Results for the current settings.

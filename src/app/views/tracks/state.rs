@@ -13,7 +13,7 @@ const MAX_LINE_POINTS: usize = crate::app::results::FADED_POINTS;
 
 /// Every `stride(n)`-th of `n` points keeps a line under [`MAX_LINE_POINTS`].
 fn stride(n: usize) -> usize {
-    n.div_ceil(MAX_LINE_POINTS).max(1)
+    crate::app::results::line_stride(n, MAX_LINE_POINTS)
 }
 
 /// One estimator on the highlighted run.
