@@ -273,6 +273,8 @@ fn a_streamed_design_gives_the_same_bits_as_a_held_one() {
     // A long track's gains are computed again block by block for every chunk of runs
     // (bounded memory); a short one's are held. Every output must add the same runs in
     // the same order either way: the same bits, on every path, across chunks and lanes.
+    // A held design's runs also read the sine from the sampled shapes, a streamed one's
+    // evaluate it at every sample.
     for s in long_scenarios() {
         assert!(s.n_samples() > 4096);
         for kind in EstimatorKind::ALL {
