@@ -41,6 +41,9 @@ fn recompute(c: &mut Criterion) {
 
 /// The app at 1440 × 900 with its own fonts, after its first frames.
 fn app_harness(settings: Settings) -> Harness<'static, SvmeApp> {
+    // As the app starts: its Monte Carlo's threads below the frames (once; later calls keep
+    // the pool).
+    svme_lab::app::priority::lower_rayon_pool();
     let mut h = Harness::builder()
         .with_size(egui::vec2(1440.0, 900.0))
         .with_context_setup(svme_lab::app::fonts::install)

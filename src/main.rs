@@ -17,6 +17,8 @@ fn main() {
 
 #[cfg(all(not(target_arch = "wasm32"), feature = "gui"))]
 fn open_app() {
+    // Before anything uses rayon: the Monte Carlo's and sweeps' threads below the frames.
+    svme_lab::app::priority::lower_rayon_pool();
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default().with_inner_size([1440.0, 900.0]).with_title("SVME Lab"),
         ..Default::default()

@@ -1,4 +1,5 @@
-//! Long work off the UI thread: a worker thread (all cores) on native, a slice per frame
+//! Long work off the UI thread: a worker thread (all cores, below the frames' priority:
+//! [`super::priority`]) on native, a slice per frame
 //! in the browser (no threads there). A result carries the generation of the settings it
 //! was started for, so the app can drop a stale one. Used for the Monte Carlo, sweeps and
 //! recomputes too large for a frame.
@@ -82,6 +83,8 @@ impl<J: Job> Runner<J> {
             let (tx, rx) = mpsc::channel();
             let (c, d) = (cancel.clone(), done.clone());
             let spawned = std::thread::Builder::new().name("background".into()).spawn(move || {
+                // Below the frames: a drag stays smooth while this runs.
+                super::priority::lower_this_thread();
                 let finished = job.run_all(&mut |n| {
                     d.store(n, Ordering::Relaxed);
                     !c.load(Ordering::Relaxed)

@@ -26,6 +26,8 @@ mod mc;
 pub mod messages;
 mod param;
 pub mod presets;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod priority;
 pub mod recompute;
 pub mod results;
 pub mod settings;
