@@ -14,7 +14,7 @@ use crate::analysis::exact::{ErrorCurves, exact_curves_with};
 use crate::analysis::monte_carlo::McResult;
 use crate::estimate::filter::{FilterDesign, same_filter};
 use crate::estimate::{EstimatorKind, fixed_sample};
-use crate::model::track::{Track, simulate_with};
+use crate::model::track::{Track, TrackShapes, simulate_with};
 use crate::model::{SampleShapes, Scenario, SvmeModel};
 use sliced::KindInProgress;
 
@@ -328,6 +328,8 @@ pub struct Partial {
     closed: Vec<(f64, ClosedForm)>,
     /// The shape at every sample, for every design and track.
     shapes: SampleShapes,
+    /// Every source's sinusoids at every sample, for the tracks.
+    track_shapes: TrackShapes,
     /// The run of the highlighted track (the faded ones are the next runs).
     first_run: u64,
     /// The highlighted track, then the faded ones: simulated one a [`step`](Self::step),
@@ -359,6 +361,7 @@ impl Partial {
             })
             .unwrap_or_default();
         let shapes = SampleShapes::of(&s);
+        let track_shapes = TrackShapes::with_first(&s, shapes.clone());
         if mc_steps(&s, settings) > APP_MAX_MC_STEPS {
             notices.push(Notice::McCapped {
                 runs: settings.mc_runs,
@@ -372,7 +375,20 @@ impl Partial {
         let busy_ms = ms_since(start);
         let first_run = settings.highlighted_run;
         let tracks = Vec::with_capacity(1 + FADED_TRACKS);
-        Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, current: None }
+        Self {
+            busy_ms,
+            s,
+            notices,
+            kinds,
+            own,
+            closed,
+            shapes,
+            track_shapes,
+            first_run,
+            tracks,
+            computed,
+            current: None,
+        }
     }
 
     /// Estimators computed so far and in all (copies not counted).
@@ -392,7 +408,7 @@ impl Partial {
     /// Simulates the next track.
     fn simulate_next(&mut self) {
         let run = self.first_run.wrapping_add(self.tracks.len() as u64);
-        self.tracks.push(simulate_with(&self.s, run, self.shapes.clone()));
+        self.tracks.push(simulate_with(&self.s, run, self.track_shapes.clone()));
     }
 
     /// Simulates the next track or computes up to [`SLICE_POINTS`] more points of the
@@ -447,10 +463,10 @@ impl Partial {
             self.step();
         }
         let start = Instant::now();
-        let Self { busy_ms, s, notices, kinds, own, closed, shapes, first_run, tracks, computed, .. } = self;
+        let Self { busy_ms, s, notices, kinds, own, closed, track_shapes, first_run, tracks, computed, .. } = self;
         // The loop above simulated every track; the highlighted one is the first.
         let mut tracks = tracks.into_iter();
-        let track = tracks.next().unwrap_or_else(|| simulate_with(&s, first_run, shapes));
+        let track = tracks.next().unwrap_or_else(|| simulate_with(&s, first_run, track_shapes));
         let faded_tracks: Vec<Track> = tracks.collect();
         let mut curves = Vec::with_capacity(kinds.len());
         let mut conditioning = Vec::with_capacity(kinds.len());
@@ -882,7 +898,7 @@ mod tests {
             let shapes = SampleShapes::of(s);
             let tracks: Vec<Track> = (0..3).map(|r| simulate(s, r)).collect();
             for (r, t) in tracks.iter().enumerate() {
-                let t2 = simulate_with(s, r as u64, shapes.clone());
+                let t2 = simulate_with(s, r as u64, TrackShapes::with_first(s, shapes.clone()));
                 assert_eq!((&t.z, &t.z_cal, &t.svme), (&t2.z, &t2.z_cal, &t2.svme));
             }
             let all: Vec<&Track> = tracks.iter().collect();

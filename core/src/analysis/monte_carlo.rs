@@ -16,8 +16,7 @@ use crate::estimate::fixed_sample;
 use crate::estimate::multi::{MultiDesign, MultiSteps};
 use crate::model::random::NormalStream;
 use crate::model::scenario::{MAX_RUN_SAMPLES, SizeCheck};
-use crate::model::svme::SampleShapes;
-use crate::model::track::{Measurement, TrackStream};
+use crate::model::track::{Measurement, TrackShapes, TrackStream};
 use crate::model::{Scenario, ScenarioError, SvmeModel};
 
 /// Runs per chunk: the unit of work between threads and between UI frames.
@@ -129,10 +128,10 @@ struct Prepared {
     /// The gains, held when the track is short enough ([`HOLD_EVENTS`]); a longer track's
     /// design is streamed again for every chunk of runs, block by block.
     held: Held,
-    /// The first source's shape at every main sample, for the runs whose tracks are
+    /// Every source's sinusoids at every main sample, for the runs whose tracks are
     /// simulated (not the plain kernel's: its table has the shape), held with the design
     /// (with [`HOLD_EVENTS`]): a sine evaluated once, not once a run (the same bits).
-    shapes: SampleShapes,
+    shapes: TrackShapes,
 }
 
 /// Events of a design held in memory at most (~31 MB of [`crate::estimate::filter::Event`]s);
@@ -272,11 +271,11 @@ impl McJob {
             plain_kernel,
             state_dim,
             held: Held::Nothing,
-            shapes: SampleShapes::default(),
+            shapes: TrackShapes::default(),
         };
         if events <= hold_events {
             if !plain_kernel {
-                prep.shapes = SampleShapes::of(s);
+                prep.shapes = TrackShapes::of(s);
             }
             prep.held = match FilterDesign::new(s, kind) {
                 None => Held::Nothing,
@@ -539,7 +538,7 @@ fn record_one(prep: &Prepared, sums: &mut Sums, k: usize, u: f64, v: f64, truth:
 /// The fixed sample on one run, by [`fixed_sample::Running`], the track streamed.
 fn fixed_sample_run(prep: &Prepared, run: u64, sums: &mut Sums) {
     let mut fit = fixed_sample::Running::default();
-    for m in TrackStream::new(&prep.s, run).with_shapes(prep.shapes.clone()) {
+    for m in TrackStream::new(&prep.s, run).with_track_shapes(prep.shapes.clone()) {
         let Measurement::Sample { k, t_s, truth, z, .. } = m else { continue };
         if let Some([u, v]) = fit.add(t_s, z) {
             record_one(prep, sums, k, u, v, truth);
@@ -560,7 +559,7 @@ struct FilterRun<'a> {
 impl<'a> FilterRun<'a> {
     /// The two-point start from the first two samples (reported at sample 1).
     fn start(prep: &'a Prepared, run: u64, sums: &mut Sums) -> Self {
-        let mut track = TrackStream::new(&prep.s, run).with_shapes(prep.shapes.clone());
+        let mut track = TrackStream::new(&prep.s, run).with_track_shapes(prep.shapes.clone());
         let mut z = [0.0; 2];
         let mut truth1 = 0.0;
         let mut got = 0;

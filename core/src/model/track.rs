@@ -11,6 +11,8 @@
 //! then the process's innovation at every event); the first source's stream is the
 //! scenario's, unchanged. A random-phase sine draws its sine then its cosine amplitude.
 
+use std::sync::Arc;
+
 use super::random::{NormalStream, source_seed};
 use super::source::{Component, Source};
 use super::{SampleShapes, Scenario, SourceModel, SvmeModel};
@@ -36,8 +38,9 @@ impl<'a> ExtraSource<'a> {
         Self { src, rng, amplitudes, b: amplitudes[0], t_prev: 0.0 }
     }
 
-    /// The source's error at `t_s` (called in time order).
-    fn value(&mut self, t_s: f64) -> f64 {
+    /// The source's error at `t_s`, main sample `sample` or a calibration (called in time
+    /// order), its components read from `tables` at a main sample where they are held.
+    fn value(&mut self, t_s: f64, sample: Option<usize>, tables: &ComponentTables) -> f64 {
         let src = self.src;
         if src.model == SourceModel::GaussMarkov {
             if t_s > self.t_prev {
@@ -47,7 +50,67 @@ impl<'a> ExtraSource<'a> {
             self.t_prev = t_s;
             return self.b;
         }
-        src.model.components().iter().zip(self.amplitudes).map(|(c, a)| a * c.shape(t_s, src.tn_s)).sum()
+        src.model
+            .components()
+            .iter()
+            .zip(self.amplitudes)
+            .zip(tables)
+            .map(|((c, a), table)| a * held_or(table, sample, || c.shape(t_s, src.tn_s)))
+            .sum()
+    }
+}
+
+/// One source's components at the main samples (`None`: not held).
+type ComponentTables = [Option<Arc<[f64]>>; 2];
+
+/// `table[k]` at main sample `k` where it is held, else `shape()`.
+#[inline(always)]
+fn held_or(table: &Option<Arc<[f64]>>, sample: Option<usize>, shape: impl FnOnce() -> f64) -> f64 {
+    match (table.as_deref(), sample) {
+        (Some(v), Some(k)) if k < v.len() => v[k],
+        _ => shape(),
+    }
+}
+
+/// Every sinusoid a track reads at its main samples, evaluated once for many runs of one
+/// scenario (the Monte Carlo's): the first source's shape ([`SampleShapes`]), the
+/// random-phase sine's cosine, and each further source's sine and cosine components. The
+/// same values as evaluating them ([`Component::shape`]): the same tracks, bit for bit. A
+/// linear or constant shape costs less than reading it, and is not held.
+#[derive(Clone, Debug, Default)]
+pub struct TrackShapes {
+    first: SampleShapes,
+    /// `cos(2πt/Tn)` of the first source when it is the random-phase sine.
+    first_cos: Option<Arc<[f64]>>,
+    /// Each further source's components, in `Scenario::extra_sources`' order.
+    extras: Arc<[ComponentTables]>,
+}
+
+impl TrackShapes {
+    /// The sinusoids of a valid scenario's main samples (`n_samples × 8` bytes for each).
+    pub fn of(s: &Scenario) -> Self {
+        Self::with_first(s, SampleShapes::of(s))
+    }
+
+    /// [`Self::of`] with the first source's shape already sampled (`first`, of `s`).
+    pub fn with_first(s: &Scenario, first: SampleShapes) -> Self {
+        let table = |c: Component, tn_s: f64| -> Option<Arc<[f64]>> {
+            matches!(c, Component::Sin | Component::Cos)
+                .then(|| (0..s.n_samples()).map(|k| c.shape(s.t_s(k), tn_s)).collect())
+        };
+        let first_cos = (s.first_model() == SourceModel::SinePhase).then(|| table(Component::Cos, s.tn_s)).flatten();
+        let extras = s
+            .extra_sources
+            .iter()
+            .map(|src| {
+                let mut t: ComponentTables = [None, None];
+                for (slot, &c) in t.iter_mut().zip(src.model.components()) {
+                    *slot = table(c, src.tn_s);
+                }
+                t
+            })
+            .collect();
+        Self { first, first_cos, extras }
     }
 }
 
@@ -112,7 +175,7 @@ pub struct TrackStream<'a> {
     extras: Vec<ExtraSource<'a>>,
     b: f64,
     t_prev: f64,
-    shapes: SampleShapes,
+    shapes: TrackShapes,
 }
 
 impl<'a> TrackStream<'a> {
@@ -139,13 +202,13 @@ impl<'a> TrackStream<'a> {
             extras,
             b: first,
             t_prev: 0.0,
-            shapes: SampleShapes::default(),
+            shapes: TrackShapes::default(),
         }
     }
 
-    /// The same run reading the first source's shape at the main samples from `shapes`
-    /// (of the same scenario) instead of evaluating it: the same measurements.
-    pub fn with_shapes(mut self, shapes: SampleShapes) -> Self {
+    /// The same run reading every sinusoid at the main samples from `shapes` (of the same
+    /// scenario) instead of evaluating it: the same measurements.
+    pub fn with_track_shapes(mut self, shapes: TrackShapes) -> Self {
         self.shapes = shapes;
         self
     }
@@ -167,16 +230,30 @@ impl<'a> TrackStream<'a> {
         let e = if self.gm {
             self.b
         } else if self.phase {
-            std::f64::consts::FRAC_1_SQRT_2
-                * (self.first * Component::Sin.shape(t_s, s.tn_s) + self.cos_amp * Component::Cos.shape(t_s, s.tn_s))
+            // `SampleShapes` holds the sine of a random-phase sine too (`svme` is Sine).
+            let sin = match sample {
+                Some(k) => self.shapes.first.at(s, k, t_s),
+                None => Component::Sin.shape(t_s, s.tn_s),
+            };
+            let cos = held_or(&self.shapes.first_cos, sample, || Component::Cos.shape(t_s, s.tn_s));
+            std::f64::consts::FRAC_1_SQRT_2 * (self.first * sin + self.cos_amp * cos)
         } else {
             let shape = match sample {
-                Some(k) => self.shapes.at(s, k, t_s),
+                Some(k) => self.shapes.first.at(s, k, t_s),
                 None => s.svme.shape(t_s, s.tn_s),
             };
             self.first * shape
         };
-        if self.extras.is_empty() { e } else { e + self.extras.iter_mut().map(|x| x.value(t_s)).sum::<f64>() }
+        if self.extras.is_empty() {
+            return e;
+        }
+        let tables = &self.shapes.extras;
+        e + self
+            .extras
+            .iter_mut()
+            .enumerate()
+            .map(|(j, x)| x.value(t_s, sample, tables.get(j).unwrap_or(&[None, None])))
+            .sum::<f64>()
     }
 }
 
@@ -207,13 +284,14 @@ impl Iterator for TrackStream<'_> {
 
 /// Simulates run `run` of the scenario's seed.
 pub fn simulate(s: &Scenario, run: u64) -> Track {
-    simulate_with(s, run, SampleShapes::default())
+    simulate_with(s, run, TrackShapes::default())
 }
 
-/// [`simulate`] reading the shape at the main samples from `shapes` (of the same scenario).
-pub fn simulate_with(s: &Scenario, run: u64, shapes: SampleShapes) -> Track {
+/// [`simulate`] reading the sinusoids at the main samples from `shapes` (of the same
+/// scenario): the same track.
+pub fn simulate_with(s: &Scenario, run: u64, shapes: TrackShapes) -> Track {
     let n = s.n_samples();
-    let mut stream = TrackStream::new(s, run).with_shapes(shapes);
+    let mut stream = TrackStream::new(s, run).with_track_shapes(shapes);
     let mut tr = Track {
         t_s: Vec::with_capacity(n),
         truth: Vec::with_capacity(n),
@@ -237,4 +315,49 @@ pub fn simulate_with(s: &Scenario, run: u64, shapes: SampleShapes) -> Track {
         }
     }
     tr
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::scenario::Calibration;
+
+    /// Tracks reading their sinusoids from [`TrackShapes`] are the tracks that evaluate
+    /// them, bit for bit: the first source plain or of random phase, further sources of
+    /// every model, calibrations between the samples (read by evaluation).
+    #[test]
+    fn held_sinusoids_give_the_evaluated_tracks_bits() {
+        let source = |name: &str, model, tn_s| Source { name: name.into(), model, tn_s, sigma_am: 0.7, modelled: true };
+        let base = Scenario { rate_hz: 7.0, tn_s: 13.0, t_max_s: 40.0, sigma_n: 0.2, ..Scenario::default() };
+        let mut phase = Scenario { random_phase: true, ..base.clone() };
+        phase.extra_sources = vec![
+            source("sine", SourceModel::Sine, 5.5),
+            source("phase", SourceModel::SinePhase, 9.0),
+            source("tilt", SourceModel::Linear, 30.0),
+            source("offset", SourceModel::Constant, 30.0),
+            source("drift", SourceModel::GaussMarkov, 11.0),
+        ];
+        let mut calibrated = phase.clone();
+        calibrated.estimators.calibration = Some(Calibration { rate_hz: 0.9, sigma: 0.2 });
+        let linear = Scenario { svme: SvmeModel::Linear, extra_sources: phase.extra_sources.clone(), ..base.clone() };
+        for s in [base, phase, calibrated, linear] {
+            assert!(s.validate().is_ok(), "{s:?}");
+            let shapes = TrackShapes::of(&s);
+            // What is held: the sinusoids, nothing else.
+            assert_eq!(shapes.first_cos.is_some(), s.first_model() == SourceModel::SinePhase);
+            for (tables, src) in shapes.extras.iter().zip(&s.extra_sources) {
+                let sinusoids = src.model.components().iter().filter(|c| matches!(c, Component::Sin | Component::Cos));
+                assert_eq!(tables.iter().filter(|t| t.is_some()).count(), sinusoids.count(), "{:?}", src.model);
+            }
+            for run in 0..3 {
+                let evaluated: Vec<Measurement> = TrackStream::new(&s, run).collect();
+                let held: Vec<Measurement> = TrackStream::new(&s, run).with_track_shapes(shapes.clone()).collect();
+                assert_eq!(evaluated.len(), held.len());
+                for (a, b) in evaluated.iter().zip(&held) {
+                    // Debug prints every f64 exactly (shortest round trip).
+                    assert_eq!(format!("{a:?}"), format!("{b:?}"));
+                }
+            }
+        }
+    }
 }

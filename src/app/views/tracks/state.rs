@@ -177,7 +177,7 @@ mod tests {
     use crate::estimate::EstimatorSet;
     use crate::estimate::filter::FilterDesign;
     use crate::model::SampleShapes;
-    use crate::model::track::simulate_with;
+    use crate::model::track::{TrackShapes, simulate_with};
 
     /// A faded track is held thinned, yet the tracks view draws it as it would the whole
     /// run: the same points as the estimates at every sample, computed again on the same
@@ -200,7 +200,7 @@ mod tests {
             assert_eq!(series.faded.len(), results.faded.iter().map(Vec::len).sum::<usize>());
             let mut drawn = series.faded.iter();
             for (f, faded) in results.faded.iter().enumerate() {
-                let track = simulate_with(s, 6 + f as u64, shapes.clone());
+                let track = simulate_with(s, 6 + f as u64, TrackShapes::with_first(s, shapes.clone()));
                 assert_eq!(track.t_s, results.track.t_s);
                 assert_eq!(faded.len(), results.curves.len());
                 for est in faded {
