@@ -10,8 +10,9 @@ use super::i18n::fill;
 use super::settings::Settings;
 use crate::analysis::closed_form::{self, ClosedForm};
 use crate::analysis::conditioning::{Conditioning, conditioning};
-use crate::analysis::exact::{ErrorCurves, exact_curves_with};
+use crate::analysis::exact::{ErrorCurves, sources_points_with};
 use crate::analysis::monte_carlo::McResult;
+use crate::analysis::sources::SourcesPoint;
 use crate::estimate::filter::{FilterDesign, same_filter};
 use crate::estimate::{EstimatorKind, fixed_sample};
 use crate::model::track::{Track, TrackShapes, simulate_with};
@@ -30,6 +31,9 @@ pub const FADED_TRACKS: usize = 8;
 /// a faded track is held thinned to them (at the sample cap, all of them in full would
 /// take ~770 bytes a sample, 40 % of the results).
 pub const FADED_POINTS: usize = 1500;
+/// Most per-source points held of a several-source curve ([`Results::sources`]): the error
+/// view's by-source lines draw no more (every [`line_stride`]-th, and the last).
+pub const SOURCE_POINTS: usize = 3000;
 /// Points of the paper's continuous curve.
 const CLOSED_POINTS: usize = 400;
 
@@ -108,6 +112,10 @@ pub struct Results {
     /// Faded Monte Carlo tracks: the estimates of each enabled estimator, thinned to
     /// [`FADED_POINTS`] (what the tracks view draws).
     pub faded: Vec<Vec<TrackEstimates>>,
+    /// Per curve of several sources, each source's part of it at every
+    /// [`line_stride`]`(n, SOURCE_POINTS)`-th point and the last (the by-source lines, taken
+    /// with the curve so that no frame computes them); empty for a single source.
+    pub sources: Vec<Vec<SourcesPoint>>,
     /// How much each enabled estimator's exact curve depends on rounding
     /// ([`crate::analysis::conditioning`]): the stretches it decides are shaded.
     pub conditioning: Vec<Conditioning>,
@@ -298,7 +306,7 @@ pub fn compute_on(settings: &Settings, cores: Cores) -> Results {
 
 /// What [`kind_results`] gives for one estimator: its curves, their conditioning and its
 /// estimates along the tracks.
-pub type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>);
+pub type KindResults = (ErrorCurves, Conditioning, Vec<TrackEstimates>, Vec<SourcesPoint>);
 
 /// An estimator's results with its curve's [`coincide::scale`].
 type Computed = (KindResults, Scale);
@@ -473,8 +481,10 @@ impl Partial {
         let mut per_kind: Vec<std::vec::IntoIter<TrackEstimates>> = Vec::with_capacity(kinds.len());
         let mut scales = Vec::with_capacity(kinds.len());
         let mut copy_of = Vec::with_capacity(kinds.len());
-        for (((c, m, e), scale), original) in with_copies(&s, &kinds, &own, computed) {
+        let mut sources = Vec::with_capacity(kinds.len());
+        for (((c, m, e, src), scale), original) in with_copies(&s, &kinds, &own, computed) {
             curves.push(c);
+            sources.push(src);
             conditioning.push(m);
             per_kind.push(e.into_iter());
             scales.push(scale);
@@ -491,6 +501,7 @@ impl Partial {
             track,
             estimates,
             faded,
+            sources,
             conditioning,
             compute_ms: busy_ms + ms_since(start),
             notices,
@@ -543,13 +554,13 @@ pub fn computed_kinds(s: &Scenario, kinds: &[EstimatorKind]) -> Vec<EstimatorKin
 }
 
 /// Results computed for another estimator, named `kind`.
-fn relabel((mut curves, mut cond, mut estimates): KindResults, kind: EstimatorKind) -> KindResults {
+fn relabel((mut curves, mut cond, mut estimates, sources): KindResults, kind: EstimatorKind) -> KindResults {
     curves.kind = kind;
     cond.summary.kind = kind;
     for e in &mut estimates {
         e.kind = kind;
     }
-    (curves, cond, estimates)
+    (curves, cond, estimates, sources)
 }
 
 /// An estimator's results as a recompute holds them, with its curve's [`coincide::scale`]:
@@ -614,13 +625,18 @@ fn distinct_kind_results(
 ///
 /// With a single error source this is one pass: the monitor's stream is the curve itself,
 /// and a recursive filter's events run every track as they are computed (nothing of the
-/// design is held). The same bits as [`exact_curves_with`], [`conditioning`] and
+/// design is held). The same bits as [`crate::analysis::exact::exact_curves_with`], [`conditioning`] and
 /// [`estimate_tracks`] separately (`tests` below).
 pub fn kind_results(s: &Scenario, kind: EstimatorKind, tracks: &[&Track], shapes: &SampleShapes) -> KindResults {
     if !s.is_single_source() {
         let design = FilterDesign::new(s, kind);
-        let curves = exact_curves_with(s, kind, design.as_ref());
-        return (curves, conditioning(s, kind), estimate_tracks(kind, design.as_ref(), tracks));
+        let all = sources_points_with(s, kind, design.as_ref()).unwrap_or_default();
+        let curves = ErrorCurves::of_sources(s, kind, &all);
+        let step = line_stride(all.len(), SOURCE_POINTS);
+        let last = all.len().saturating_sub(1);
+        let sources =
+            all.into_iter().enumerate().filter(|(i, _)| i % step == 0 || *i == last).map(|(_, p)| p).collect();
+        return (curves, conditioning(s, kind), estimate_tracks(kind, design.as_ref(), tracks), sources);
     }
     let mut k = KindInProgress::new(s, kind, tracks, shapes);
     while !k.advance(tracks, usize::MAX) {}
@@ -708,6 +724,7 @@ mod tests {
     use super::super::background::Job;
     use super::super::mc::McBatch;
     use super::*;
+    use crate::analysis::exact::exact_curves_with;
     use crate::model::Calibration;
     use crate::model::track::simulate;
 
@@ -894,6 +911,13 @@ mod tests {
             s.sigma_n = 0.0;
             cases.push(s);
         }
+        // Several sources: their curves are the sum of the per-source points.
+        let mut multi = Scenario { sigma_n: 0.3, rate_hz: 20.0, ..Scenario::default() };
+        multi.extra_sources = vec![
+            crate::model::Source::new("b", crate::model::SourceModel::GaussMarkov, 20.0, 0.5),
+            crate::model::Source::new("c", crate::model::SourceModel::Sine, 7.0, 0.3),
+        ];
+        cases.push(multi);
         for s in &cases {
             let shapes = SampleShapes::of(s);
             let tracks: Vec<Track> = (0..3).map(|r| simulate(s, r)).collect();
@@ -903,7 +927,22 @@ mod tests {
             }
             let all: Vec<&Track> = tracks.iter().collect();
             for kind in EstimatorKind::ALL {
-                let (c, m, e) = kind_results(s, kind, &all, &shapes);
+                let (c, m, e, src) = kind_results(s, kind, &all, &shapes);
+                // What the by-source lines read: each source's part at every stride-th
+                // point and the last, held for several sources only.
+                if s.is_single_source() {
+                    assert!(src.is_empty());
+                } else {
+                    let every = crate::analysis::sources::sources_curves(s, kind);
+                    let step = line_stride(every.len(), SOURCE_POINTS);
+                    let want: Vec<&SourcesPoint> = every
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| i % step == 0 || i + 1 == every.len())
+                        .map(|(_, p)| p)
+                        .collect();
+                    assert_eq!(src.iter().collect::<Vec<_>>(), want, "{kind:?}");
+                }
                 let design = FilterDesign::new(s, kind);
                 let c2 = exact_curves_with(s, kind, design.as_ref());
                 let m2 = conditioning(s, kind);

@@ -14,7 +14,7 @@
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 use super::conditioning::{Conditioning, Monitor};
-use super::sources::{SourcesStream, sources_curves_with};
+use super::sources::{SourcesPoint, SourcesStream, sources_curves_with};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{
     CovarianceForm, DesignStart, DesignSteps, Event, FilterDesign, Sym2, TrackRunner, mul3, sandwich3, two_point_gain,
@@ -80,19 +80,38 @@ pub fn exact_curves(s: &Scenario, kind: EstimatorKind) -> ErrorCurves {
 /// [`exact_curves`] of a recursive filter whose gains are already computed (`design`,
 /// from the same scenario), or of the fixed sample (`None`).
 pub fn exact_curves_with(s: &Scenario, kind: EstimatorKind, design: Option<&FilterDesign>) -> ErrorCurves {
-    if !s.is_single_source() {
-        let multi = design.and_then(|d| d.multi.as_deref());
-        let points = match multi {
-            Some(m) => sources_curves_with(s, kind, Some(m)),
-            None => SourcesStream::general(s, kind).collect(),
-        };
-        return ErrorCurves { kind, points: points.iter().map(|p| p.to_curve_point(s.sigma_am)).collect() };
+    if let Some(points) = sources_points_with(s, kind, design) {
+        return ErrorCurves::of_sources(s, kind, &points);
     }
     let points = match design {
         Some(d) => recursive_curves(s, &d.start(), d.events.iter().copied(), false),
         None => fixed_sample_curves(s, false),
     };
     ErrorCurves { kind, points }
+}
+
+/// A several-source scenario's per-source points of `kind`, one per sample from the
+/// second on, with `design` as in [`exact_curves_with`] (their sum is its curves:
+/// [`ErrorCurves::of_sources`]); `None` for a single source.
+pub fn sources_points_with(
+    s: &Scenario,
+    kind: EstimatorKind,
+    design: Option<&FilterDesign>,
+) -> Option<Vec<SourcesPoint>> {
+    if s.is_single_source() {
+        return None;
+    }
+    Some(match design.and_then(|d| d.multi.as_deref()) {
+        Some(m) => sources_curves_with(s, kind, Some(m)),
+        None => SourcesStream::general(s, kind).collect(),
+    })
+}
+
+impl ErrorCurves {
+    /// The curves of `kind` from its per-source points in `s` ([`sources_points_with`]).
+    pub fn of_sources(s: &Scenario, kind: EstimatorKind, points: &[SourcesPoint]) -> Self {
+        Self { kind, points: points.iter().map(|p| p.to_curve_point(s.sigma_am)).collect() }
+    }
 }
 
 /// The exact error components of `kind` at the end of tracking (the last sample) only,

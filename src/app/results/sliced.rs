@@ -68,6 +68,7 @@ impl KindInProgress {
                 fitted
             }
         };
-        (ErrorCurves { kind, points }, cond, estimates)
+        // A single source: its part is the curve's SVME part.
+        (ErrorCurves { kind, points }, cond, estimates, Vec::new())
     }
 }

@@ -1,15 +1,14 @@
 //! The error view's "by source" mode: each estimator's error from each error source alone
-//! (exact, [`crate::analysis::sources`]), built in the update step when the mode is on.
+//! (exact, [`crate::analysis::sources`]), built in the update step when the mode is on
+//! from the per-source points the recompute held (computing them there took 350 ms at
+//! 1 kHz × 60 s with three sources).
 
 use egui_plot::PlotPoint;
 
 use super::state::{Quantity, Scale};
-use crate::analysis::sources::{SourcesPoint, SourcesStream};
-use crate::app::results::Results;
+use crate::analysis::sources::SourcesPoint;
+use crate::app::results::{Results, SOURCE_POINTS, line_stride};
 use crate::estimate::EstimatorKind;
-
-/// Most points of a plotted line.
-const MAX_LINE_POINTS: usize = 3000;
 
 /// One source's curves of one estimator.
 #[derive(Clone, Debug, Default)]
@@ -53,32 +52,101 @@ fn push_point(lines: &mut [SourceLines], p: &SourcesPoint, sc: Scale) {
     }
 }
 
-/// The per-source curves of every estimator of the results (for their scenario).
+/// The per-source curves of every estimator of the results (for their scenario), read from
+/// what the recompute held: [`Results::sources`] for several sources, the curve's SVME part
+/// for one (then that is the one source's part). Every [`line_stride`]-th point and the
+/// last: the end of tracking is where the budget is read.
 pub fn source_series(results: &Results, sc: Scale) -> Vec<SourceSeries> {
     let s = &results.scenario;
     let names: Vec<String> = s.sources().into_iter().map(|src| src.name).collect();
-    let n_points = s.n_samples().saturating_sub(1);
-    let step = n_points.div_ceil(MAX_LINE_POINTS).max(1);
     results
         .curves
         .iter()
-        .map(|c| {
+        .enumerate()
+        .map(|(j, c)| {
             let mut lines: Vec<SourceLines> =
                 names.iter().map(|name| SourceLines { name: name.clone(), ..SourceLines::default() }).collect();
-            let mut last = None;
-            for (i, p) in SourcesStream::new(s, c.kind).enumerate() {
-                if i % step == 0 {
-                    push_point(&mut lines, &p, sc);
-                    last = None;
-                } else {
-                    last = Some(p);
+            if s.is_single_source() {
+                let step = line_stride(c.points.len(), SOURCE_POINTS);
+                let last = c.points.len().saturating_sub(1);
+                for (_, p) in c.points.iter().enumerate().filter(|(i, _)| i % step == 0 || *i == last) {
+                    let one = SourcesPoint { t_s: p.t_s, sources: vec![p.svme_psin], ..SourcesPoint::default() };
+                    push_point(&mut lines, &one, sc);
                 }
-            }
-            // The last sample always: the end of tracking is where the budget is read.
-            if let Some(p) = last {
-                push_point(&mut lines, &p, sc);
+            } else {
+                for p in results.sources.get(j).into_iter().flatten() {
+                    push_point(&mut lines, p, sc);
+                }
             }
             SourceSeries { kind: Some(c.kind), sources: lines }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::sources::SourcesStream;
+    use crate::app::results::compute;
+    use crate::app::settings::Settings;
+    use crate::estimate::EstimatorSet;
+    use crate::model::{Source, SourceModel};
+
+    /// The by-source lines read from the results are those of each estimator's per-source
+    /// stream computed here whole (`SourcesStream`, every 1-in-`⌈n/3000⌉` point and the
+    /// last), bit for bit: one source and several, tracks shorter and longer than a line.
+    #[test]
+    fn the_lines_held_are_the_per_source_streams() {
+        let mut cases = Vec::new();
+        for (rate_hz, t_max_s) in [(10.0, 60.0), (100.0, 60.0), (77.0, 91.0)] {
+            let mut settings = Settings { enabled: EstimatorSet::ALL, ..Settings::default() };
+            settings.scenario.rate_hz = rate_hz;
+            settings.scenario.t_max_s = t_max_s;
+            settings.scenario.sigma_n = 0.3;
+            cases.push(settings.clone());
+            settings.scenario.extra_sources = vec![
+                Source::new("drift", SourceModel::GaussMarkov, 20.0, 0.5),
+                Source::new("wobble", SourceModel::SinePhase, 9.0, 0.3),
+            ];
+            cases.push(settings);
+        }
+        for settings in &cases {
+            let results = compute(settings);
+            let s = &results.scenario;
+            let sc = Scale::of(settings, &results);
+            let got = source_series(&results, sc);
+            assert_eq!(got.len(), results.curves.len());
+            for (series, c) in got.iter().zip(&results.curves) {
+                let n_points = s.n_samples() - 1;
+                let step = n_points.div_ceil(3000).max(1);
+                let mut want: Vec<SourceLines> = series
+                    .sources
+                    .iter()
+                    .map(|l| SourceLines { name: l.name.clone(), ..SourceLines::default() })
+                    .collect();
+                let every: Vec<SourcesPoint> = SourcesStream::new(s, c.kind).collect();
+                assert_eq!(every.len(), n_points);
+                for (i, p) in every.iter().enumerate() {
+                    if i % step == 0 || i + 1 == n_points {
+                        push_point(&mut want, p, sc);
+                    }
+                }
+                assert_eq!(series.sources.len(), s.n_sources());
+                for (a, b) in series.sources.iter().zip(&want) {
+                    assert_eq!(a.name, b.name);
+                    for (la, lb) in a.lines.iter().zip(&b.lines) {
+                        assert!(la.len() <= 3001 && la.len() == lb.len(), "{} against {}", la.len(), lb.len());
+                        for (pa, pb) in la.iter().zip(lb) {
+                            assert_eq!(
+                                (pa.x.to_bits(), pa.y.to_bits()),
+                                (pb.x.to_bits(), pb.y.to_bits()),
+                                "{:?}",
+                                c.kind
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
