@@ -406,3 +406,42 @@ fn multi_source_square_root_form_keeps_large_ratios() {
         }
     }
 }
+
+/// The budget stepped a few points at a time (as the app spreads it over frames) is the
+/// budget computed directly from each estimator's point at the time and the totals of the
+/// scenario without each source (`budget_point`, `rows_of`), at the end, at a time
+/// between samples and at the second sample, for slices of any size; a time outside the track is refused by name.
+#[test]
+fn a_stepped_budget_is_the_direct_one() {
+    use svme_lab::analysis::budget::{BudgetSteps, budget_point, rows_of};
+    let s = four(0.3);
+    for t_s in [None, Some(11.3), Some(0.5)] {
+        let mut rows = Vec::new();
+        let mut t_at = s.t_s(s.n_samples() - 1);
+        for kind in EstimatorKind::ALL {
+            if let Some((p, without)) = budget_point(&s, kind, t_s) {
+                t_at = p.t_s;
+                rows.extend(rows_of(&s, kind, &p, &without));
+            }
+        }
+        for slice in [1, 7, 100, usize::MAX] {
+            let mut steps = BudgetSteps::new(&s, &EstimatorKind::ALL, t_s).expect("valid");
+            let mut calls = 0;
+            while !steps.step(slice) {
+                calls += 1;
+                assert!(calls < 1_000_000, "the steps end");
+            }
+            let (done, all) = steps.progress();
+            assert!(done <= all && steps.is_done());
+            let got = steps.finish();
+            // By their exact text: the total row's "without" is NaN, which no `==` equals.
+            assert_eq!(
+                format!("{:?}", (got.t_s, &got.rows)),
+                format!("{:?}", (t_at, &rows)),
+                "t = {t_s:?}, slices of {slice}"
+            );
+        }
+    }
+    let e = BudgetSteps::new(&s, &EstimatorKind::ALL, Some(-1.0)).expect_err("outside the track");
+    assert_eq!(e.field, "t");
+}

@@ -9,7 +9,7 @@
 //! `{name}.new.png` and `{name}.diff.png` beside the snapshot.
 //!
 //! Determinism: the pictures are taken once the app has no background work (Monte Carlo,
-//! sweep), its plots have fitted their data, and two renders some frames apart agree. The
+//! sweep, recompute, budget), its plots have fitted their data, and two renders some frames apart agree. The
 //! only text that depends on the machine, the timings ("computed in … ms · frame … ms" in
 //! the status bar, "… grid points in … ms" in the sweep view), is masked (magenta) together
 //! with what follows it on its row, which shifts with the timings' digit count.
@@ -70,7 +70,7 @@ fn harness(settings: &Settings, (width, height): (u32, u32)) -> Harness<'static,
 
 /// Is the app computing something that will change the picture?
 fn busy(app: &SvmeApp) -> bool {
-    app.mc.status == McStatus::Updating || app.sweep.is_running() || app.is_recomputing()
+    app.mc.status == McStatus::Updating || app.sweep.is_running() || app.is_recomputing() || app.budget.is_updating()
 }
 
 /// Does `label` read as `template` with its holes (`{name}`) filled in?

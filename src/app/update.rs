@@ -43,7 +43,12 @@ impl SvmeApp {
             View::Sweep => self.sweep.update(&self.settings, ctx),
             View::Plan => self.plan.update(&self.settings.radar),
             View::Paper => self.paper.update(&self.settings),
-            View::Budget => self.budget.update(&self.settings, &self.results),
+            View::Budget => {
+                self.budget.update(&self.settings, &self.results);
+                if self.budget.is_updating() {
+                    ctx.request_repaint();
+                }
+            }
         }
     }
 

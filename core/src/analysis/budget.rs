@@ -19,7 +19,7 @@
 use std::fmt::Write as _;
 
 use super::csv::write_number;
-use super::sources::{SourcesPoint, sources_at};
+use super::sources::{SourcesPoint, SourcesStream, is_after, sources_at};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
 use crate::model::scenario::number_text;
@@ -140,17 +140,139 @@ pub fn budget_point(s: &Scenario, kind: EstimatorKind, t_s: Option<f64>) -> Opti
 
 /// The budget of `kinds` for a valid scenario at `t_s` (`None`: the last sample).
 pub fn budget(s: &Scenario, kinds: &[EstimatorKind], t_s: Option<f64>) -> Result<Budget, ScenarioError> {
-    s.validate()?;
-    check_time(s, t_s)?;
-    let mut rows = Vec::new();
-    let mut t_at = s.t_s(s.n_samples() - 1);
-    for &kind in kinds {
-        if let Some((p, without)) = budget_point(s, kind, t_s) {
-            t_at = p.t_s;
-            rows.extend(rows_of(s, kind, &p, &without));
+    let mut steps = BudgetSteps::new(s, kinds, t_s)?;
+    while !steps.step(usize::MAX) {}
+    Ok(steps.finish())
+}
+
+/// A [`budget`] computed a few points at a time ([`BudgetSteps::step`]), so that an app
+/// can spread it over frames or run it beside them: for each estimator its per-source
+/// stream up to the time, then the stream of the scenario without each source up to the
+/// same sample ([`budget_point`]). The same numbers however it is stepped.
+#[derive(Debug)]
+pub struct BudgetSteps {
+    s: Scenario,
+    kinds: Vec<EstimatorKind>,
+    t_s: Option<f64>,
+    /// The estimator being computed (an index into `kinds`).
+    kind_index: usize,
+    /// The stream being computed: 0 the scenario's, `j + 1` the scenario without source `j`.
+    part: usize,
+    stream: Option<SourcesStream>,
+    /// The stream's last point not after its time.
+    last: Option<SourcesPoint>,
+    /// The estimator's point at the time (after its part 0).
+    point: Option<SourcesPoint>,
+    /// The totals without each source so far.
+    without: Vec<Sym2>,
+    rows: Vec<BudgetRow>,
+    t_at: f64,
+}
+
+impl BudgetSteps {
+    /// The budget of `kinds` for `s` at `t_s` (`None`: the last sample), nothing computed
+    /// yet; an invalid scenario or time is refused here, by name.
+    pub fn new(s: &Scenario, kinds: &[EstimatorKind], t_s: Option<f64>) -> Result<Self, ScenarioError> {
+        s.validate()?;
+        check_time(s, t_s)?;
+        Ok(Self {
+            s: s.clone(),
+            kinds: kinds.to_vec(),
+            t_s,
+            kind_index: 0,
+            part: 0,
+            stream: None,
+            last: None,
+            point: None,
+            without: Vec::new(),
+            rows: Vec::new(),
+            t_at: s.t_s(s.n_samples() - 1),
+        })
+    }
+
+    /// Points to compute in all, at most: every stream up to the last sample.
+    pub fn work_points(&self) -> usize {
+        self.kinds.len().saturating_mul(1 + self.s.n_sources()).saturating_mul(self.s.n_samples())
+    }
+
+    /// Streams finished so far and in all (at most: an estimator without a point at the
+    /// time skips its other streams).
+    pub fn progress(&self) -> (usize, usize) {
+        let per_kind = 1 + self.s.n_sources();
+        (self.kind_index * per_kind + self.part, self.kinds.len() * per_kind)
+    }
+
+    /// Whether every estimator is done.
+    pub fn is_done(&self) -> bool {
+        self.kind_index >= self.kinds.len()
+    }
+
+    /// Computes at most `max_points` more points (at least one while any are left); true
+    /// when the budget is complete.
+    pub fn step(&mut self, max_points: usize) -> bool {
+        let mut left = max_points.max(1);
+        while left > 0 && !self.is_done() {
+            let kind = self.kinds[self.kind_index];
+            let limit = if self.part == 0 { self.t_s } else { self.point.as_ref().map(|p| p.t_s) };
+            let stream = self.stream.get_or_insert_with(|| {
+                let target = if self.part == 0 { self.s.clone() } else { self.s.without_source(self.part - 1) };
+                SourcesStream::new(&target, kind)
+            });
+            let mut ended = false;
+            while left > 0 {
+                left -= 1;
+                match stream.next() {
+                    Some(q) if !is_after(q.t_s, limit) => self.last = Some(q),
+                    _ => {
+                        ended = true;
+                        break;
+                    }
+                }
+            }
+            if ended {
+                self.end_stream(kind);
+            }
+        }
+        self.is_done()
+    }
+
+    /// The current stream has reached its time: its point is kept, the next stream is due.
+    fn end_stream(&mut self, kind: EstimatorKind) {
+        self.stream = None;
+        let last = self.last.take();
+        if self.part == 0 {
+            match last {
+                // No sample at the time: the estimator has no rows.
+                None => self.next_kind(),
+                Some(p) => {
+                    self.point = Some(p);
+                    self.without.clear();
+                    self.part = 1;
+                }
+            }
+        } else {
+            self.without.push(last.map_or(Sym2::default(), |q| q.total()));
+            self.part += 1;
+        }
+        if self.part > self.s.n_sources() {
+            if let Some(p) = self.point.take() {
+                self.t_at = p.t_s;
+                self.rows.extend(rows_of(&self.s, kind, &p, &self.without));
+            }
+            self.next_kind();
         }
     }
-    Ok(Budget { t_s: t_at, rows })
+
+    fn next_kind(&mut self) {
+        self.kind_index += 1;
+        self.part = 0;
+        self.point = None;
+    }
+
+    /// The budget (complete once [`step`](Self::step) has said so).
+    pub fn finish(self) -> Budget {
+        Budget { t_s: self.t_at, rows: self.rows }
+    }
 }
 
 impl Budget {

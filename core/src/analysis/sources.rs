@@ -476,10 +476,16 @@ pub fn sources_curves(s: &Scenario, kind: EstimatorKind) -> Vec<SourcesPoint> {
 pub fn sources_at(s: &Scenario, kind: EstimatorKind, t_s: Option<f64>) -> Option<SourcesPoint> {
     let mut last = None;
     for p in SourcesStream::new(s, kind) {
-        if t_s.is_some_and(|t| p.t_s > t * (1.0 + 1e-12) + 1e-12) {
+        if is_after(p.t_s, t_s) {
             break;
         }
         last = Some(p);
     }
     last
+}
+
+/// Whether a point at `point_t_s` comes after the time `t_s` ([`sources_at`]; never for
+/// `None`, the last sample), with a tolerance of 1e-12 for a time typed in decimal.
+pub(crate) fn is_after(point_t_s: f64, t_s: Option<f64>) -> bool {
+    t_s.is_some_and(|t| point_t_s > t * (1.0 + 1e-12) + 1e-12)
 }

@@ -67,6 +67,11 @@ pub static UK: &[(&str, &str)] = &[
         "At t = {t} s: each part's share of the estimate's error variance. Independent sources add in variance, so the shares add up to 100 %.",
         "У момент t = {t} с: частка кожної складової в дисперсії похибки оцінки. Дисперсії незалежних джерел додаються, тож частки в сумі дають 100 %.",
     ),
+    (
+        "Updating…: the budget shown is of before the last change",
+        "Оновлення…: показано бюджет, обчислений до останньої зміни",
+    ),
+    ("Computing the budget…", "Обчислення бюджету…"),
     ("Position error variance", "Дисперсія похибки положення"),
     ("Velocity error variance", "Дисперсія похибки швидкості"),
     ("share of the position error variance (%)", "частка дисперсії похибки положення (%)"),

@@ -10,5 +10,5 @@ mod ui;
 
 pub(crate) use self::chart::row_label;
 pub use self::settings::BudgetSettings;
-pub use self::state::{BudgetState, Chart};
+pub use self::state::{BudgetState, Chart, cursor_time};
 pub use self::ui::ui;

@@ -23,6 +23,13 @@ pub fn ui(ui: &mut Ui, cx: &ViewCtx<'_>, state: &BudgetState, out: &mut Changes)
         ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {}", scenario_error(e)));
         return;
     }
+    if state.is_updating() {
+        ui.weak(if state.budget.is_some() {
+            t("Updating…: the budget shown is of before the last change")
+        } else {
+            t("Computing the budget…")
+        });
+    }
     let Some(budget) = &state.budget else { return };
     if state.position.bars.is_empty() {
         ui.weak(t("Choose at least one estimator for the budget."));
