@@ -93,6 +93,12 @@ pub fn line_stride(n: usize, max_points: usize) -> usize {
     n.div_ceil(max_points.max(1)).max(1)
 }
 
+/// Whether point `i` of `n` is on a line of at most `max_points` (and one more): every
+/// [`line_stride`]-th, and the last, where a budget is read.
+pub fn on_line(i: usize, n: usize, max_points: usize) -> bool {
+    i % line_stride(n, max_points) == 0 || i + 1 == n
+}
+
 /// Results for the current settings.
 #[derive(Clone, Debug)]
 pub struct Results {
@@ -334,9 +340,8 @@ pub struct Partial {
     /// Those computed (the others are copies of one of these), in order.
     own: Vec<EstimatorKind>,
     closed: Vec<(f64, ClosedForm)>,
-    /// The shape at every sample, for every design and track.
-    shapes: SampleShapes,
-    /// Every source's sinusoids at every sample, for the tracks.
+    /// Every source's sinusoids at every sample, for the tracks; its first source's shape
+    /// ([`TrackShapes::first`]) for every design too.
     track_shapes: TrackShapes,
     /// The run of the highlighted track (the faded ones are the next runs).
     first_run: u64,
@@ -368,8 +373,7 @@ impl Partial {
                     .collect()
             })
             .unwrap_or_default();
-        let shapes = SampleShapes::of(&s);
-        let track_shapes = TrackShapes::with_first(&s, shapes.clone());
+        let track_shapes = TrackShapes::of(&s);
         if mc_steps(&s, settings) > APP_MAX_MC_STEPS {
             notices.push(Notice::McCapped {
                 runs: settings.mc_runs,
@@ -383,20 +387,7 @@ impl Partial {
         let busy_ms = ms_since(start);
         let first_run = settings.highlighted_run;
         let tracks = Vec::with_capacity(1 + FADED_TRACKS);
-        Self {
-            busy_ms,
-            s,
-            notices,
-            kinds,
-            own,
-            closed,
-            shapes,
-            track_shapes,
-            first_run,
-            tracks,
-            computed,
-            current: None,
-        }
+        Self { busy_ms, s, notices, kinds, own, closed, track_shapes, first_run, tracks, computed, current: None }
     }
 
     /// Estimators computed so far and in all (copies not counted).
@@ -435,10 +426,12 @@ impl Partial {
         } else if let Some(&kind) = self.own.get(self.computed.len()) {
             let tracks: Vec<&Track> = self.tracks.iter().collect();
             let done = if self.s.is_single_source() {
-                let k = self.current.get_or_insert_with(|| KindInProgress::new(&self.s, kind, &tracks, &self.shapes));
+                let k = self
+                    .current
+                    .get_or_insert_with(|| KindInProgress::new(&self.s, kind, &tracks, self.track_shapes.first()));
                 if k.advance(&tracks, max_points) { self.current.take().map(|k| k.finish(&tracks)) } else { None }
             } else {
-                Some(kind_results(&self.s, kind, &tracks, &self.shapes))
+                Some(kind_results(&self.s, kind, &tracks, self.track_shapes.first()))
             };
             if let Some(r) = done {
                 self.computed.push(held(r));
@@ -456,7 +449,7 @@ impl Partial {
         let start = Instant::now();
         let rest = &self.own[self.computed.len()..];
         let tracks = self.tracks();
-        let done = distinct_kind_results(&self.s, rest, &tracks, &self.shapes, cores);
+        let done = distinct_kind_results(&self.s, rest, &tracks, self.track_shapes.first(), cores);
         self.computed.extend(done);
         self.busy_ms += ms_since(start);
     }
@@ -632,10 +625,9 @@ pub fn kind_results(s: &Scenario, kind: EstimatorKind, tracks: &[&Track], shapes
         let design = FilterDesign::new(s, kind);
         let all = sources_points_with(s, kind, design.as_ref()).unwrap_or_default();
         let curves = ErrorCurves::of_sources(s, kind, &all);
-        let step = line_stride(all.len(), SOURCE_POINTS);
-        let last = all.len().saturating_sub(1);
+        let n = all.len();
         let sources =
-            all.into_iter().enumerate().filter(|(i, _)| i % step == 0 || *i == last).map(|(_, p)| p).collect();
+            all.into_iter().enumerate().filter(|&(i, _)| on_line(i, n, SOURCE_POINTS)).map(|(_, p)| p).collect();
         return (curves, conditioning(s, kind), estimate_tracks(kind, design.as_ref(), tracks), sources);
     }
     let mut k = KindInProgress::new(s, kind, tracks, shapes);

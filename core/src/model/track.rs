@@ -92,6 +92,11 @@ impl TrackShapes {
         Self::with_first(s, SampleShapes::of(s))
     }
 
+    /// The first source's shape ([`SampleShapes`]).
+    pub fn first(&self) -> &SampleShapes {
+        &self.first
+    }
+
     /// [`Self::of`] with the first source's shape already sampled (`first`, of `s`).
     pub fn with_first(s: &Scenario, first: SampleShapes) -> Self {
         let table = |c: Component, tn_s: f64| -> Option<Arc<[f64]>> {

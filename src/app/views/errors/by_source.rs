@@ -7,7 +7,7 @@ use egui_plot::PlotPoint;
 
 use super::state::{Quantity, Scale};
 use crate::analysis::sources::SourcesPoint;
-use crate::app::results::{Results, SOURCE_POINTS, line_stride};
+use crate::app::results::{Results, SOURCE_POINTS, on_line};
 use crate::estimate::EstimatorKind;
 
 /// One source's curves of one estimator.
@@ -54,8 +54,8 @@ fn push_point(lines: &mut [SourceLines], p: &SourcesPoint, sc: Scale) {
 
 /// The per-source curves of every estimator of the results (for their scenario), read from
 /// what the recompute held: [`Results::sources`] for several sources, the curve's SVME part
-/// for one (then that is the one source's part). Every [`line_stride`]-th point and the
-/// last: the end of tracking is where the budget is read.
+/// for one (then that is the one source's part). The points [`on_line`]: the last among
+/// them, the end of tracking, is where the budget is read.
 pub fn source_series(results: &Results, sc: Scale) -> Vec<SourceSeries> {
     let s = &results.scenario;
     let names: Vec<String> = s.sources().into_iter().map(|src| src.name).collect();
@@ -67,9 +67,8 @@ pub fn source_series(results: &Results, sc: Scale) -> Vec<SourceSeries> {
             let mut lines: Vec<SourceLines> =
                 names.iter().map(|name| SourceLines { name: name.clone(), ..SourceLines::default() }).collect();
             if s.is_single_source() {
-                let step = line_stride(c.points.len(), SOURCE_POINTS);
-                let last = c.points.len().saturating_sub(1);
-                for (_, p) in c.points.iter().enumerate().filter(|(i, _)| i % step == 0 || *i == last) {
+                let n = c.points.len();
+                for (_, p) in c.points.iter().enumerate().filter(|&(i, _)| on_line(i, n, SOURCE_POINTS)) {
                     let one = SourcesPoint { t_s: p.t_s, sources: vec![p.svme_psin], ..SourcesPoint::default() };
                     push_point(&mut lines, &one, sc);
                 }
