@@ -50,6 +50,19 @@ function hashKeys(hash) {
   return m;
 }
 
+// Waits until the page has drawn two more frames (and at least 60 ms): a touch event sent
+// before it has been read by the app's frame, so on a slow machine the steps of a
+// gesture do not arrive in one frame (a press and release in one frame is a tap to
+// egui). A gesture's first move goes with its press, without a wait: egui reads a touch
+// that has not moved for 0.8 s as a long press (a context menu, not a drag), and a frame
+// can take that long here when the machine is busy.
+async function nextFrames(page) {
+  await Promise.all([
+    page.waitForTimeout(60),
+    page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())))),
+  ]);
+}
+
 // Screenshots until two in a row are the same (the app is idle), at most `tries`.
 async function settle(target, tries = 8) {
   let last = await target.screenshot();
@@ -209,10 +222,10 @@ try {
       const xa = r.x0 + 0.25 * (r.x1 - r.x0), xb = r.x0 + 0.6 * (r.x1 - r.x0);
       await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x: xa, y: r.y, id: 1 }] });
       for (let i = 1; i <= 4; i++) {
-        await page.waitForTimeout(60);
+        if (i > 1) await nextFrames(page);
         await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: xa + ((xb - xa) * i) / 4, y: r.y, id: 1 }] });
       }
-      await page.waitForTimeout(60);
+      await nextFrames(page);
       await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
       // The app publishes the new value into the fragment on its next frames.
       let after = before;
@@ -250,10 +263,10 @@ try {
         const pts = (f) => from.map((p, i) => ({ x: p[0] + (to[i][0] - p[0]) * f, y: p[1] + (to[i][1] - p[1]) * f, id: i + 1 }));
         await cdp2.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: pts(0) });
         for (let i = 1; i <= 6; i++) {
-          await page.waitForTimeout(60);
+          if (i > 1) await nextFrames(page);
           await cdp2.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: pts(i / 6) });
         }
-        await page.waitForTimeout(60);
+        await nextFrames(page);
         await cdp2.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
       };
       step = "(q) pan";
