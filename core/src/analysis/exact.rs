@@ -302,6 +302,10 @@ struct FixedState {
     w: Vector2<f64>,
     h_prev: Vector2<f64>,
     shapes: SampleShapes,
+    /// Points computed ahead for a stream read one at a time (a block of them, see
+    /// [`FixedState::points_into`]), and how many of them have been read.
+    ahead: Vec<CurvePoint>,
+    taken: usize,
 }
 
 impl FixedState {
@@ -317,7 +321,23 @@ impl FixedState {
             w: Vector2::zeros(),
             h_prev: Vector2::zeros(),
             shapes: SampleShapes::default(),
+            ahead: Vec::new(),
+            taken: 0,
         }
+    }
+
+    /// The next point, from a block computed ahead ([`Self::points_into`]).
+    fn next_point(&mut self, s: &Scenario) -> Option<CurvePoint> {
+        if self.taken == self.ahead.len() {
+            let mut ahead = std::mem::take(&mut self.ahead);
+            ahead.clear();
+            self.taken = 0;
+            while ahead.is_empty() && !self.points_into(s, &mut ahead, FIXED_BLOCK) {}
+            self.ahead = ahead;
+        }
+        let point = *self.ahead.get(self.taken)?;
+        self.taken += 1;
+        Some(point)
     }
 
     /// Adds the next sample; returns its index and time, `None` after the last.
@@ -361,10 +381,120 @@ impl FixedState {
     }
 }
 
+/// Samples a block of [`FixedState::points_into`].
+const FIXED_BLOCK: usize = 32;
+
+/// The running sums after each sample of a block ([`FixedState::points_into`]).
+#[derive(Clone, Copy)]
+struct FixedSums {
+    t: [f64; FIXED_BLOCK],
+    n: [f64; FIXED_BLOCK],
+    st: [f64; FIXED_BLOCK],
+    stt: [f64; FIXED_BLOCK],
+    r0: [f64; FIXED_BLOCK],
+    r1: [f64; FIXED_BLOCK],
+}
+
+impl FixedState {
+    /// The points of the next samples, at most `max_samples` of them, appended to `out`;
+    /// `true` once the samples are over. The same points, bit for bit, as [`Self::add`]
+    /// then [`Self::point`] sample by sample: the running sums go sample by sample, then
+    /// each point's arithmetic (independent of the other samples') a block at a time, in
+    /// loops the compiler turns into SIMD instructions.
+    fn points_into(&mut self, s: &Scenario, out: &mut Vec<CurvePoint>, max_samples: usize) -> bool {
+        let end = self.n.min(self.i.saturating_add(max_samples));
+        if self.gm {
+            // The Gauss–Markov sums are matrices: sample by sample.
+            while self.i < end {
+                if let Some((i, t)) = self.add(s)
+                    && i > 0
+                    && let Some(pt) = self.point(s, t)
+                {
+                    out.push(pt);
+                }
+            }
+            return self.i >= self.n;
+        }
+        let (var_n, design_r, var_am) = (s.sigma_n * s.sigma_n, s.design_r(), s.sigma_am * s.sigma_am);
+        let mut b = FixedSums {
+            t: [0.0; FIXED_BLOCK],
+            n: [0.0; FIXED_BLOCK],
+            st: [0.0; FIXED_BLOCK],
+            stt: [0.0; FIXED_BLOCK],
+            r0: [0.0; FIXED_BLOCK],
+            r1: [0.0; FIXED_BLOCK],
+        };
+        while self.i < end {
+            let first = self.i;
+            let m = (end - first).min(FIXED_BLOCK);
+            for j in 0..m {
+                if let Some((_, t)) = self.add(s) {
+                    b.t[j] = t;
+                    (b.n[j], b.st[j], b.stt[j]) = self.gram.sums();
+                    (b.r0[j], b.r1[j]) = (self.rhs[0], self.rhs[1]);
+                }
+            }
+            // The first sample has no estimate, nor any sample before two distinct times
+            // (a zero determinant: `Self::point`'s `None`).
+            let has_point = |j: usize| first + j > 0 && b.n[j] * b.stt[j] - b.st[j] * b.st[j] != 0.0;
+            let from = out.len();
+            if m == FIXED_BLOCK && (0..m).all(has_point) {
+                // Written in place: the block's points are the next ones.
+                out.resize(from + FIXED_BLOCK, CurvePoint::default());
+                if let Ok(into) = <&mut [CurvePoint; FIXED_BLOCK]>::try_from(&mut out[from..]) {
+                    fixed_points(&b, var_n, design_r, var_am, into);
+                }
+            } else {
+                let mut pts = [CurvePoint::default(); FIXED_BLOCK];
+                fixed_points(&b, var_n, design_r, var_am, &mut pts);
+                out.extend((0..m).filter(|&j| has_point(j)).map(|j| pts[j]));
+            }
+        }
+        self.i >= self.n
+    }
+}
+
+/// The fixed sample's points from a block of running sums ([`FixedState::point`] for a
+/// shape model, the same operations in the same order, nalgebra's 2 × 2 forms written out).
+#[inline(never)]
+fn fixed_points(b: &FixedSums, var_n: f64, design_r: f64, var_am: f64, pts: &mut [CurvePoint; FIXED_BLOCK]) {
+    for (j, pt) in pts.iter_mut().enumerate() {
+        let (t, n, st, stt) = (b.t[j], b.n[j], b.st[j], b.stt[j]);
+        // `(HᵀH)⁻¹` as nalgebra's `try_inverse` computes it.
+        let det = n * stt - st * st;
+        let (i00, i01, i10, i11) = (stt / det, -st / det, -st / det, n / det);
+        // `to_now·inv·to_nowᵀ` with `to_now = [[1, t], [0, 1]]`, each sum over k in order.
+        let (m00, m01) = (1.0 * i00 + t * i10, 1.0 * i01 + t * i11);
+        let (m10, m11) = (0.0 * i00 + 1.0 * i10, 0.0 * i01 + 1.0 * i11);
+        let (n00, n01) = (m00 * 1.0 + m01 * t, m00 * 0.0 + m01 * 1.0);
+        let (n10, n11) = (m10 * 1.0 + m11 * t, m10 * 0.0 + m11 * 1.0);
+        let sym = |k: f64| Sym2 { p11: (n00 * k).max(0.0), p12: 0.5 * (n01 * k + n10 * k), p22: (n11 * k).max(0.0) };
+        let theta0 = i00 * b.r0[j] + i01 * b.r1[j];
+        let theta1 = i10 * b.r0[j] + i11 * b.r1[j];
+        // `finish` of `(en, v)`.
+        let (en, v) = (theta0 + theta1 * t, theta1);
+        let e0 = en - v * t;
+        *pt = CurvePoint {
+            t_s: t,
+            e0,
+            v,
+            en,
+            svme_psi0: Sym2::outer(e0, v).scaled(var_am),
+            svme_psin: Sym2::outer(en, v).scaled(var_am),
+            noise_psin: sym(var_n),
+            reported_psin: sym(design_r),
+        };
+    }
+}
+
 fn fixed_sample_curves(s: &Scenario, last_only: bool) -> Vec<CurvePoint> {
     let mut st = FixedState::new(s);
     let n = st.n;
     let mut out = Vec::with_capacity(if last_only { 1 } else { n.saturating_sub(1) });
+    if !last_only {
+        st.points_into(s, &mut out, usize::MAX);
+        return out;
+    }
     while let Some((i, t)) = st.add(s) {
         if i == 0 || (last_only && i + 1 < n) {
             continue;
@@ -515,15 +645,7 @@ impl CurveStream {
                 });
                 Some(StreamPoint { point, sensitivity })
             }
-            StreamKind::Fixed(st) => loop {
-                let (i, t) = st.add(s)?;
-                if i == 0 {
-                    continue;
-                }
-                if let Some(point) = st.point(s, t) {
-                    return Some(StreamPoint { point, sensitivity: 0.0 });
-                }
-            },
+            StreamKind::Fixed(st) => Some(StreamPoint { point: st.next_point(s)?, sensitivity: 0.0 }),
             StreamKind::Recursive { steps, state, first, shadow } => {
                 if let Some(point) = first.take() {
                     let sensitivity = shadow.as_mut().map_or(0.0, |sh| sh.monitor.sensitivity(s, &point, &sh.first));
@@ -576,6 +698,23 @@ impl CurveStream {
         into: &mut Collection,
         max_points: usize,
     ) -> bool {
+        if let StreamKind::Fixed(st) = &mut self.inner {
+            let from = into.points.len();
+            // Points already computed ahead for `next` come first.
+            let ahead = &st.ahead[st.taken..];
+            let early = ahead.len().min(max_points);
+            into.points.extend_from_slice(&ahead[..early]);
+            st.taken += early;
+            let done = if early < max_points {
+                st.points_into(&self.s, &mut into.points, max_points - early)
+            } else {
+                st.taken == st.ahead.len() && st.i >= st.n
+            };
+            for p in &into.points[from..] {
+                into.cond.add(p.t_s, 0.0);
+            }
+            return done;
+        }
         for _ in 0..max_points {
             let Some(p) = self.next_with(&mut |ev| {
                 if let Some(r) = runner.as_mut() {
@@ -630,6 +769,60 @@ mod tests {
         calibrated.estimators.calibration = Some(Calibration { rate_hz: 0.5, sigma: 0.1 });
         out.push(calibrated);
         out
+    }
+
+    /// The fixed sample's points a block at a time (`FixedState::points_into`, as the whole
+    /// curve, the stream read one at a time and the app's slices compute them) are the
+    /// sample-by-sample points bit for bit, over the scenarios above, odd sample counts,
+    /// 2 and 3 samples, a huge epoch and a tiny σ_n, whatever the number of samples asked
+    /// for at a time, and when reading one at a time and in slices are mixed.
+    #[test]
+    fn the_fixed_samples_block_points_are_its_sample_by_sample_points() {
+        let mut cases = scenarios();
+        cases.push(Scenario { rate_hz: 1000.0, t_max_s: 7.919, tn_s: 0.37, ..Scenario::default() });
+        cases.push(Scenario { rate_hz: 1.0, t_max_s: 1.0, ..Scenario::default() });
+        cases.push(Scenario { rate_hz: 1.0, t_max_s: 2.0, ..Scenario::default() });
+        cases.push(Scenario { rate_hz: 0.3, t_max_s: 1e6, tn_s: 5e5, sigma_n: 3e-7, ..Scenario::default() });
+        for s in cases {
+            let mut one = FixedState::new(&s);
+            let mut want = Vec::new();
+            while let Some((i, t)) = one.add(&s) {
+                if i > 0
+                    && let Some(p) = one.point(&s, t)
+                {
+                    want.push(p);
+                }
+            }
+            let bits = |p: &CurvePoint| {
+                let sym = |m: &Sym2| [m.p11, m.p12, m.p22].map(f64::to_bits);
+                (
+                    [p.t_s, p.e0, p.v, p.en].map(f64::to_bits),
+                    [sym(&p.svme_psi0), sym(&p.svme_psin), sym(&p.noise_psin), sym(&p.reported_psin)],
+                )
+            };
+            let whole = fixed_sample_curves(&s, false);
+            assert_eq!(whole.len(), want.len(), "{s:?}");
+            for (k, (a, b)) in whole.iter().zip(&want).enumerate() {
+                assert_eq!(bits(a), bits(b), "point {k} of {s:?}");
+            }
+            let streamed: Vec<CurvePoint> = CurveStream::new(&s, EstimatorKind::FixedSample).map(|p| p.point).collect();
+            assert_eq!(streamed.len(), want.len(), "{s:?}");
+            assert!(streamed.iter().zip(&want).all(|(a, b)| bits(a) == bits(b)), "read one at a time, {s:?}");
+            for step in [1, 5, 31, 32, 33, 1000] {
+                let mut stream = CurveStream::new(&s, EstimatorKind::FixedSample);
+                let mut into = stream.collection(EstimatorKind::FixedSample);
+                // Some points read one at a time first (computed a block ahead), then slices.
+                for _ in 0..step.min(40) {
+                    if let Some(p) = stream.next() {
+                        into.cond.add(p.point.t_s, p.sensitivity);
+                        into.points.push(p.point);
+                    }
+                }
+                while !stream.collect_some(&mut None, &mut into, step) {}
+                assert_eq!(into.points.len(), want.len(), "step {step}");
+                assert!(into.points.iter().zip(&want).all(|(a, b)| bits(a) == bits(b)), "step {step}, {s:?}");
+            }
+        }
     }
 
     /// The claim behind propagating only the noise's `[U, U̇]` block for a gain without a

@@ -23,6 +23,11 @@ impl Gram {
         self.stt += t_s * t_s;
     }
 
+    /// The sums `(n, Σt, Σt²)` of the samples so far.
+    pub fn sums(&self) -> (f64, f64, f64) {
+        (self.n, self.st, self.stt)
+    }
+
     /// `HᵀH` for the samples so far.
     pub fn matrix(&self) -> Matrix2<f64> {
         Matrix2::new(self.n, self.st, self.st, self.stt)
