@@ -152,10 +152,11 @@ fi
 
 # (g) cross-target bits: Monte Carlo streams, statistics, exact curves, closed forms and
 # a sweep hashed in the browser (#selftest) and natively (svme-lab digest).
-# The native binary `cargo test` just built, when it is newer than the sources (no
-# rebuild: `cargo run` would recompile egui without the dev-dependencies' features).
+# The native binary `cargo test` just built, when it is newer than the sources, the
+# core's included (no rebuild: `cargo run` would recompile egui without the
+# dev-dependencies' features).
 bin=target/debug/svme-lab
-if [[ -x "$bin" && -z "$(find src Cargo.toml Cargo.lock -newer "$bin" -print -quit)" ]]; then
+if [[ -x "$bin" && -z "$(find src core Cargo.toml Cargo.lock -newer "$bin" -print -quit)" ]]; then
     digest_cmd=("$bin" digest)
 else
     digest_cmd=(cargo run --quiet --no-default-features -- digest)

@@ -38,6 +38,9 @@ pub fn reference_text() -> String {
     for kind in [EstimatorKind::MemoryLimited, EstimatorKind::Augmented] {
         text.push_str(&csv::curves_csv(&exact_curves(&gm, kind), 25));
     }
+    // The fixed sample of a shape model: its points are computed a block at a time in
+    // SIMD lanes (since issue 17, stop 25), so the browser's lanes are checked too.
+    text.push_str(&csv::curves_csv(&exact_curves(&sine, EstimatorKind::FixedSample), 25));
     text.push_str(&csv::closed_form_csv(&sine, closed_form::sine_corrected, 60));
     let spec = SweepSpec {
         base: sine,
