@@ -50,12 +50,12 @@ function hashKeys(hash) {
   return m;
 }
 
-// Waits until the page has drawn two more frames (and at least 60 ms): a touch event sent
-// before it has been read by the app's frame, so on a slow machine the steps of a
-// gesture do not arrive in one frame (a press and release in one frame is a tap to
-// egui). A gesture's first move goes with its press, without a wait: egui reads a touch
-// that has not moved for 0.8 s as a long press (a context menu, not a drag), and a frame
-// can take that long here when the machine is busy.
+// Waits until the page has drawn two more frames (and at least 60 ms), so that the app
+// has read the touch events sent so far. Then a slow machine cannot deliver a whole
+// gesture in one frame (egui reads a press and release in one frame as a tap). A
+// gesture's first move is sent with its press, without this wait: egui reads a touch
+// that has not moved for 0.8 s as a long press (a context menu, not a drag), and a busy
+// machine can take that long for a frame.
 async function nextFrames(page) {
   await Promise.all([
     page.waitForTimeout(60),

@@ -490,20 +490,19 @@ fn fixed_points(b: &FixedSums, var_n: f64, design_r: f64, var_am: f64, pts: &mut
 fn fixed_sample_curves(s: &Scenario, last_only: bool) -> Vec<CurvePoint> {
     let mut st = FixedState::new(s);
     let n = st.n;
-    let mut out = Vec::with_capacity(if last_only { 1 } else { n.saturating_sub(1) });
     if !last_only {
+        let mut out = Vec::with_capacity(n.saturating_sub(1));
         st.points_into(s, &mut out, usize::MAX);
         return out;
     }
+    // The last point alone: the sums of every sample, one point.
+    let mut last = None;
     while let Some((i, t)) = st.add(s) {
-        if i == 0 || (last_only && i + 1 < n) {
-            continue;
-        }
-        if let Some(pt) = st.point(s, t) {
-            out.push(pt);
+        if i + 1 == n {
+            last = st.point(s, t);
         }
     }
-    out
+    last.into_iter().collect()
 }
 
 /// Exact curves computed one sample at a time, in constant memory: an iterator over the
