@@ -37,17 +37,37 @@ pub fn is_reliable(sensitivity: f64) -> bool {
     sensitivity <= SENSITIVITY_LIMIT
 }
 
-/// Largest change between two covariances, each entry against `√(Eᵢᵢ·Eⱼⱼ)` of the scale `e`.
-fn cov_change(e: [f64; 2], a: &Sym2, b: &Sym2) -> f64 {
-    let (s1, s2) = (e[0].sqrt(), e[1].sqrt());
-    let mut worst: f64 = 0.0;
-    for (d, scale) in [(b.p11 - a.p11, e[0]), (b.p22 - a.p22, e[1]), (b.p12 - a.p12, s1 * s2)] {
-        if scale > 0.0 && scale.is_finite() {
-            let r = d.abs() / scale;
-            worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
+/// Number of relative changes a point's sensitivity takes the largest of: three entries
+/// of each of four covariances and the two entries of the signed response, padded to
+/// whole SIMD pairs.
+const TERMS: usize = 16;
+
+/// The largest of the relative changes `|numᵢ| / denᵢ` whose scale `denᵢ` is positive and
+/// finite (a NaN ratio counts as infinite), 0 when there is none. Branch-free and reduced
+/// as a tree, so that the compiler computes it in SIMD pairs (`divpd`, `maxpd`) with a
+/// short dependency chain (the term-by-term maximum was a chain of 14). The terms are
+/// non-negative and never NaN, so their maximum does not depend on the order it is taken
+/// in: the same result as term by term.
+fn largest_change(num: &[f64; TERMS], den: &[f64; TERMS]) -> f64 {
+    let mut w: [f64; TERMS] = std::array::from_fn(|i| {
+        let r = num[i].abs() / den[i];
+        let counts = den[i] > 0.0 && den[i].is_finite();
+        if !counts {
+            0.0
+        } else if r.is_nan() {
+            f64::INFINITY
+        } else {
+            r
+        }
+    });
+    let mut len = TERMS;
+    while len > 1 {
+        len /= 2;
+        for i in 0..len {
+            w[i] = if w[i + len] > w[i] { w[i + len] } else { w[i] };
         }
     }
-    worst
+    w[0]
 }
 
 fn diag(p: &Sym2) -> [f64; 2] {
@@ -78,20 +98,37 @@ impl Monitor {
         self.t_prev_s = a.t_s;
         let t = a.total_psin();
         let total_scale = if s.sigma_n > 0.0 { diag(&t) } else { self.svme };
-        let mut worst = cov_change(total_scale, &t, &b.total_psin())
-            .max(cov_change(self.svme, &a.svme_psin, &b.svme_psin))
-            .max(cov_change(diag(&a.noise_psin), &a.noise_psin, &b.noise_psin))
-            .max(cov_change(diag(&a.reported_psin), &a.reported_psin, &b.reported_psin));
-        // The signed response of a single shape source (several sources give RMS values only).
+        // Each covariance's entries against `√(Eᵢᵢ·Eⱼⱼ)` of its scale `E`: the total at the
+        // current time, the SVME part against its envelope, the noise part and the
+        // reported covariance against their own diagonals.
+        let pairs = [
+            (total_scale, t, b.total_psin()),
+            (self.svme, a.svme_psin, b.svme_psin),
+            (diag(&a.noise_psin), a.noise_psin, b.noise_psin),
+            (diag(&a.reported_psin), a.reported_psin, b.reported_psin),
+        ];
+        let scales: [f64; 8] = std::array::from_fn(|i| pairs[i / 2].0[i % 2]);
+        let roots: [f64; 8] = std::array::from_fn(|i| scales[i].sqrt());
+        let mut num = [0.0; TERMS];
+        let mut den = [0.0; TERMS];
+        for (c, (e, x, y)) in pairs.iter().enumerate() {
+            num[3 * c] = y.p11 - x.p11;
+            num[3 * c + 1] = y.p22 - x.p22;
+            num[3 * c + 2] = y.p12 - x.p12;
+            den[3 * c] = e[0];
+            den[3 * c + 1] = e[1];
+            den[3 * c + 2] = roots[2 * c] * roots[2 * c + 1];
+        }
+        // The signed response of a single shape source (several sources give RMS values
+        // only), against the SVME envelope's square roots.
         if s.svme.is_shape() && s.is_single_source() {
             let sigma = s.sigma_am;
-            for (d, var) in [(b.en - a.en, self.svme[0]), (b.v - a.v, self.svme[1])] {
-                if var > 0.0 && var.is_finite() {
-                    let r = (d * sigma).abs() / var.sqrt();
-                    worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
-                }
-            }
+            num[12] = (b.en - a.en) * sigma;
+            num[13] = (b.v - a.v) * sigma;
+            den[12] = roots[2];
+            den[13] = roots[3];
         }
+        let worst = largest_change(&num, &den);
         (worst / PERTURBATION).min(f64::MAX)
     }
 }
@@ -335,13 +372,123 @@ pub fn short_number(x: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::short_number;
+    use super::{Monitor, PERTURBATION};
+    use crate::analysis::exact::{CurvePoint, CurveStream};
+    use crate::estimate::EstimatorKind;
+    use crate::estimate::filter::Sym2;
+    use crate::model::{Scenario, Source, SourceModel, SvmeModel};
+
+    /// The sensitivity as it was computed one term at a time (until issue 17, stop 26):
+    /// the oracle of [`Monitor::sensitivity`]'s branch-free form.
+    fn term_by_term(m: &mut Monitor, s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
+        fn cov_change(e: [f64; 2], a: &Sym2, b: &Sym2) -> f64 {
+            let (s1, s2) = (e[0].sqrt(), e[1].sqrt());
+            let mut worst: f64 = 0.0;
+            for (d, scale) in [(b.p11 - a.p11, e[0]), (b.p22 - a.p22, e[1]), (b.p12 - a.p12, s1 * s2)] {
+                if scale > 0.0 && scale.is_finite() {
+                    let r = d.abs() / scale;
+                    worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
+                }
+            }
+            worst
+        }
+        let diag = |p: &Sym2| [p.p11, p.p22];
+        let decay = if m.t_prev_s > 0.0 && a.t_s > m.t_prev_s { (m.t_prev_s / a.t_s).powi(4) } else { 1.0 };
+        m.svme = [(m.svme[0] * decay).max(a.svme_psin.p11), (m.svme[1] * decay).max(a.svme_psin.p22)];
+        m.t_prev_s = a.t_s;
+        let t = a.total_psin();
+        let total_scale = if s.sigma_n > 0.0 { diag(&t) } else { m.svme };
+        let mut worst = cov_change(total_scale, &t, &b.total_psin())
+            .max(cov_change(m.svme, &a.svme_psin, &b.svme_psin))
+            .max(cov_change(diag(&a.noise_psin), &a.noise_psin, &b.noise_psin))
+            .max(cov_change(diag(&a.reported_psin), &a.reported_psin, &b.reported_psin));
+        if s.svme.is_shape() && s.is_single_source() {
+            let sigma = s.sigma_am;
+            for (d, var) in [(b.en - a.en, m.svme[0]), (b.v - a.v, m.svme[1])] {
+                if var > 0.0 && var.is_finite() {
+                    let r = (d * sigma).abs() / var.sqrt();
+                    worst = worst.max(if r.is_nan() { f64::INFINITY } else { r });
+                }
+            }
+        }
+        (worst / PERTURBATION).min(f64::MAX)
+    }
+
+    /// The branch-free sensitivity is the term-by-term one bit for bit: along the monitored
+    /// curves of every estimator in scenarios of every kind (shape and Gauss–Markov SVME,
+    /// σ_n = 0, σ_am ≫ σ_n, two sources), and on points whose entries are zeros, negative,
+    /// subnormal, huge, infinite or NaN.
+    #[test]
+    fn the_branch_free_sensitivity_is_the_term_by_term_one() {
+        let base = Scenario { rate_hz: 5.0, t_max_s: 40.0, tn_s: 30.0, sigma_n: 0.4, ..Scenario::default() };
+        let mut cases: Vec<Scenario> =
+            [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov, SvmeModel::Constant]
+                .into_iter()
+                .map(|svme| Scenario { svme, ..base.clone() })
+                .collect();
+        cases.push(Scenario { sigma_n: 0.0, ..base.clone() });
+        cases.push(Scenario { sigma_am: 1e7, sigma_n: 1e-3, ..base.clone() });
+        let mut two = base.clone();
+        two.extra_sources.push(Source {
+            name: "b".to_owned(),
+            model: SourceModel::Sine,
+            tn_s: 7.0,
+            sigma_am: 0.5,
+            modelled: true,
+        });
+        cases.push(two);
+        let mut compared = 0;
+        for s in &cases {
+            for kind in EstimatorKind::ALL {
+                let a: Vec<CurvePoint> = CurveStream::new(s, kind).map(|p| p.point).collect();
+                let mut shifted = s.clone();
+                shifted.sigma_n *= 1.0 + 1e-9;
+                shifted.sigma_am *= 1.0 - 3e-10;
+                let b: Vec<CurvePoint> = CurveStream::new(&shifted, kind).map(|p| p.point).collect();
+                let (mut m1, mut m2) = (Monitor::default(), Monitor::default());
+                for (pa, pb) in a.iter().zip(&b) {
+                    let (x, y) = (m1.sensitivity(s, pa, pb), term_by_term(&mut m2, s, pa, pb));
+                    assert_eq!(x.to_bits(), y.to_bits(), "{kind:?} {s:?} at {}: {x} vs {y}", pa.t_s);
+                    compared += 1;
+                }
+            }
+        }
+        // Entries of every kind, in pseudo-random combinations (a fixed LCG).
+        let specials =
+            [0.0, -0.0, 1.0, -2.5, 1e-310, -1e-310, 1e300, f64::MAX, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 3e-5];
+        let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut pick = || {
+            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            let i = (state >> 33) as usize;
+            if i % 3 == 0 { specials[(i / 3) % specials.len()] } else { ((i % 20_000) as f64 - 9_000.0) * 1.37e-3 }
+        };
+        let sym = |pick: &mut dyn FnMut() -> f64| Sym2 { p11: pick(), p12: pick(), p22: pick() };
+        for s in [&cases[0], &cases[2], &cases[4], &cases[6]] {
+            let mut m1 = Monitor::default();
+            let mut m2 = Monitor::default();
+            for k in 0..20_000 {
+                let point = |pick: &mut dyn FnMut() -> f64| CurvePoint {
+                    t_s: 0.1 * (k + 1) as f64,
+                    e0: pick(),
+                    v: pick(),
+                    en: pick(),
+                    svme_psi0: sym(pick),
+                    svme_psin: sym(pick),
+                    noise_psin: sym(pick),
+                    reported_psin: sym(pick),
+                };
+                let (pa, pb) = (point(&mut pick), point(&mut pick));
+                let (x, y) = (m1.sensitivity(s, &pa, &pb), term_by_term(&mut m2, s, &pa, &pb));
+                assert_eq!(x.to_bits(), y.to_bits(), "{pa:?} {pb:?}: {x} vs {y}");
+                compared += 1;
+            }
+        }
+        assert!(compared > 80_000, "{compared}");
+    }
 
     #[test]
     fn the_fixed_sample_end_sensitivity_is_its_monitored_streams() {
         use super::end_sensitivity;
-        use crate::analysis::exact::CurveStream;
-        use crate::estimate::EstimatorKind;
-        use crate::model::{Scenario, Source, SourceModel, SvmeModel};
         let mut two = Scenario { sigma_n: 0.2, ..Scenario::default() };
         two.extra_sources.push(Source {
             name: "b".to_owned(),

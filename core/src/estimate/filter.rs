@@ -330,6 +330,9 @@ pub struct DesignSteps {
     cal: Option<CalClock>,
     frozen_gain: Option<Vector3<f64>>,
     shapes: SampleShapes,
+    /// The last `(Δt, transition)` computed: steps between samples repeat a few values of
+    /// `Δt` (`k/rate − (k−1)/rate` to within ulps), and a Gauss–Markov transition is an `exp`.
+    last_transition: (f64, f64),
     /// The design's start (after the second sample).
     pub start: DesignStart,
 }
@@ -425,6 +428,7 @@ impl DesignSteps {
             cal,
             frozen_gain: None,
             shapes: SampleShapes::default(),
+            last_transition: (f64::NAN, f64::NAN),
             start: DesignStart { kind, n_samples: n, dt_s: dt, h01: [h0, h1], rho01, p1_filter: Sym2::default() },
         };
         steps.start.p1_filter = steps.p_filter();
@@ -475,12 +479,31 @@ impl DesignSteps {
         }
     }
 
-    /// One predict–update step of the covariance with measurement row `h` (state order
+    /// The SVME state's transition over `dt_s` ([`SvmeModel::transition`]), computed once
+    /// for a step and its event, and again only when `dt_s` changes: the same bits.
+    fn transition(&mut self, dt_s: f64) -> f64 {
+        let (dt_last, phi_last) = self.last_transition;
+        if dt_s == dt_last {
+            return phi_last;
+        }
+        let phi = self.s.svme.transition(dt_s, self.s.tn_s);
+        self.last_transition = (dt_s, phi);
+        phi
+    }
+
+    /// One predict–update step of the covariance over `dt_s` (the SVME state's transition
+    /// `phi_bias` over it, [`SvmeModel::transition`]) with measurement row `h` (state order
     /// `[U, U̇, β]`) and variance `r_hat` (in units of the design's `r`); returns the gain.
-    fn step(&mut self, dt_s: f64, h: Vector3<f64>, r_hat: f64, fixed_gain: Option<Vector3<f64>>) -> Vector3<f64> {
+    fn step(
+        &mut self,
+        dt_s: f64,
+        phi_bias: f64,
+        h: Vector3<f64>,
+        r_hat: f64,
+        fixed_gain: Option<Vector3<f64>>,
+    ) -> Vector3<f64> {
         let s = &self.s;
         let m = self.m;
-        let phi_bias = s.svme.transition(dt_s, s.tn_s);
         let gm_var = if m.models_bias && s.svme == SvmeModel::GaussMarkov {
             self.var_am_hat * (1.0 - phi_bias * phi_bias)
         } else {
@@ -575,9 +598,9 @@ impl Iterator for DesignSteps {
             let h = Vector3::new(0.0, 0.0, self.s.svme.shape(tc, self.s.tn_s));
             let dt_s = tc - self.t_prev;
             let r_hat = self.cal_r_hat;
-            let gain = self.step(dt_s, h, r_hat, None);
+            let phi_bias = self.transition(dt_s);
+            let gain = self.step(dt_s, phi_bias, h, r_hat, None);
             self.t_prev = tc;
-            let phi_bias = self.s.svme.transition(dt_s, self.s.tn_s);
             return Some(Event {
                 t_s: tc,
                 dt_s,
@@ -599,9 +622,10 @@ impl Iterator for DesignSteps {
             _ => None,
         };
         let dt_s = t_k - self.t_prev;
-        let phi_bias = s.svme.transition(dt_s, s.tn_s);
+        let phi_bias = self.transition(dt_s);
+        let s = &self.s;
         let r_true = s.sigma_n * s.sigma_n;
-        let gain = self.step(dt_s, h, 1.0, fixed);
+        let gain = self.step(dt_s, phi_bias, h, 1.0, fixed);
         if self.m.freeze_at == Some(k) {
             self.frozen_gain = Some(gain);
         }
