@@ -273,7 +273,7 @@ impl RecursiveState {
     /// of `(I − K·hᵀ)·Φ` and the products the generic form computes, without its terms
     /// that multiply by an exact zero (`K_β = 0`, `Φ`'s zeros). Those add `±0` to sums
     /// that are nonzero, so the same bits (`tests::the_noise_block_alone_is_the_whole_sandwich`)
-    /// in about a third of the operations.
+    /// in about half the operations.
     #[inline(always)]
     fn advance_beta_free_shape(&mut self, ev: &Event) {
         let (g0, g1) = (ev.gain[0], ev.gain[1]);
