@@ -272,10 +272,24 @@ try {
       step = "(q) pan";
       let t1 = Date.now();
       const p0 = decode(shot3);
-      await touches([[220, 520]], [[140, 560]]);
-      const p1 = decode(await settle(page));
-      const panned = inPlot(p0, p1);
-      (panned > 0.02 ? pass : fail)(`(q) a one-finger drag on the plot pans it: ${(100 * panned).toFixed(1)} % of the plot changed (want > 2 %; ${secs(t1)})`);
+      // Under the heaviest load seen (issue 17, stop 26: Chromium's 1 kHz bench at 346 ms
+      // against ~100), a first drag once changed nothing, for a cause not found. So a drag
+      // that pans nothing is tried once more, and said; a pan that never works still fails.
+      let p1 = null;
+      let panned = 0;
+      let tries = 0;
+      while (tries < 2 && panned <= 0.02) {
+        tries += 1;
+        await touches([[220, 520]], [[140, 560]]);
+        const shot = await settle(page);
+        p1 = decode(shot);
+        panned = inPlot(p0, p1);
+        if (tries === 1 && panned <= 0.02) {
+          await writeFile(join(out, "phone-pan-first.png"), shot);
+          console.log(`note (q): the first drag changed ${(100 * panned).toFixed(1)} % of the plot (phone-pan-first.png); once more`);
+        }
+      }
+      (panned > 0.02 ? pass : fail)(`(q) a one-finger drag on the plot pans it: ${(100 * panned).toFixed(1)} % of the plot changed (want > 2 %; ${tries === 1 ? "first drag" : "second drag"}; ${secs(t1)})`);
       step = "(r) pinch";
       t1 = Date.now();
       await touches([[190, 520], [250, 520]], [[90, 520], [350, 520]]);
