@@ -44,8 +44,8 @@ const TERMS: usize = 16;
 
 /// The largest of the relative changes `|numᵢ| / denᵢ` whose scale `denᵢ` is positive and
 /// finite (a NaN ratio counts as infinite), 0 when there is none. Branch-free and reduced
-/// as a tree, so that the compiler computes it in SIMD pairs (`divpd`, `maxpd`) with a
-/// short dependency chain (the term-by-term maximum was a chain of 14). The terms are
+/// as a tree (`maxpd`), for a short dependency chain: the term-by-term maximum was a chain
+/// of 14. (LLVM keeps the divisions scalar here.) The terms are
 /// non-negative and never NaN, so their maximum does not depend on the order it is taken
 /// in: the same result as term by term.
 fn largest_change(num: &[f64; TERMS], den: &[f64; TERMS]) -> f64 {

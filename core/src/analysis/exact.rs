@@ -233,7 +233,7 @@ impl RecursiveState {
     /// (no cancellation), so the plain form is accurate here.
     #[inline(always)]
     fn advance(&mut self, ev: &Event) {
-        if self.beta_free_gain && !self.gm {
+        if self.beta_free_gain && !self.gm && ev.r_true * self.factor > 0.0 {
             self.advance_beta_free_shape(ev);
             return;
         }
@@ -269,7 +269,8 @@ impl RecursiveState {
     }
 
     /// [`advance`](Self::advance) for a gain without a β part and a shape model (the plain
-    /// filters and the consider filter, the linear, sine and constant SVME): the entries
+    /// filters and the consider filter, the linear, sine and constant SVME) with measurement
+    /// noise (`r > 0`; at σ_n = 0 the generic form's sums may be zeros of either sign): the entries
     /// of `(I − K·hᵀ)·Φ` and the products the generic form computes, without its terms
     /// that multiply by an exact zero (`K_β = 0`, `Φ`'s zeros). Those add `±0` to sums
     /// that are nonzero, so the same bits (`tests::the_noise_block_alone_is_the_whole_sandwich`)
@@ -290,19 +291,12 @@ impl RecursiveState {
         let r = ev.r_true * self.factor;
         let n = &self.noise;
         let (n00, n01, n10, n11) = (n[(0, 0)], n[(0, 1)], n[(1, 0)], n[(1, 1)]);
-        if r > 0.0 {
-            let (m00, m01) = (f00 * n00 + f01 * n10, f00 * n01 + f01 * n11);
-            let (m10, m11) = (f10 * n00 + f11 * n10, f10 * n01 + f11 * n11);
-            self.noise[(0, 0)] = (m00 * f00 + m01 * f01) + g0 * g0 * r;
-            self.noise[(0, 1)] = (m00 * f10 + m01 * f11) + g0 * g1 * r;
-            self.noise[(1, 0)] = (m10 * f00 + m11 * f01) + g1 * g0 * r;
-            self.noise[(1, 1)] = (m10 * f10 + m11 * f11) + g1 * g1 * r;
-        } else {
-            // σ_n = 0: the generic sandwich, whose sums may be exact zeros of either sign.
-            let f = Matrix3::new(1.0, dt, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, phi);
-            let af = mul3(&(Matrix3::identity() - ev.gain * ev.h.transpose()), &f);
-            self.noise = sandwich3(&af, &self.noise) + ev.gain * ev.gain.transpose() * r;
-        }
+        let (m00, m01) = (f00 * n00 + f01 * n10, f00 * n01 + f01 * n11);
+        let (m10, m11) = (f10 * n00 + f11 * n10, f10 * n01 + f11 * n11);
+        self.noise[(0, 0)] = (m00 * f00 + m01 * f01) + g0 * g0 * r;
+        self.noise[(0, 1)] = (m00 * f10 + m01 * f11) + g0 * g1 * r;
+        self.noise[(1, 0)] = (m10 * f00 + m11 * f01) + g1 * g0 * r;
+        self.noise[(1, 1)] = (m10 * f10 + m11 * f11) + g1 * g1 * r;
     }
 }
 
