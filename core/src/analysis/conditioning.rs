@@ -85,19 +85,153 @@ fn diag(p: &Sym2) -> [f64; 2] {
 pub struct Monitor {
     t_prev_s: f64,
     svme: [f64; 2],
+    /// The largest sensitivity returned so far along the curve.
+    worst: f64,
+}
+
+/// A screening bound and the counting scales it is compared with must lie in
+/// `[SCREEN_LO, SCREEN_HI]` ([`Monitor::all_within`]): then every product of the
+/// comparison is a normal number (no overflow, no underflow), within a few ulps of its
+/// true value.
+const SCREEN_LO: f64 = 1e-60;
+const SCREEN_HI: f64 = 1e60;
+
+/// One point's relative changes before their divisions: the changes `num` and the eight
+/// scales (the two diagonal entries of each of the four covariances' scales).
+/// `num[3c]`, `num[3c + 1]` are measured against `scales[2c]`, `scales[2c + 1]`, and
+/// `num[3c + 2]` against `√scales[2c]·√scales[2c + 1]`; `num[12]`, `num[13]` (the signed
+/// response, when `response`) against `√scales[2]`, `√scales[3]`, the SVME envelope's
+/// square roots.
+struct Terms {
+    num: [f64; TERMS],
+    scales: [f64; 8],
+    response: bool,
+}
+
+impl Terms {
+    /// The sensitivity: the largest relative change, divided by the perturbation.
+    fn exact(&self) -> f64 {
+        let roots: [f64; 8] = std::array::from_fn(|i| self.scales[i].sqrt());
+        let mut den = [0.0; TERMS];
+        for c in 0..4 {
+            den[3 * c] = self.scales[2 * c];
+            den[3 * c + 1] = self.scales[2 * c + 1];
+            den[3 * c + 2] = roots[2 * c] * roots[2 * c + 1];
+        }
+        if self.response {
+            den[12] = roots[2];
+            den[13] = roots[3];
+        }
+        let worst = largest_change(&self.num, &den);
+        (worst / PERTURBATION).min(f64::MAX)
+    }
+}
+
+/// How [`Monitor::all_within`] takes a scale `e`: `(inside, zero)`, whether it lies in
+/// `[SCREEN_LO, SCREEN_HI]`, and whether it is zero (a change against a zero scale is no
+/// change). A scale that is neither leaves the point undecided. Plain comparisons: a
+/// test for "positive and finite" compiles to integer bit tests here, several times slower.
+#[inline(always)]
+// The non-short-circuit `&` on purpose: with `RangeInclusive::contains` here and in
+// `all_within`, the monitored stream was 20–40 % slower (measured).
+#[allow(clippy::manual_range_contains)]
+fn screen_scale(e: f64) -> (bool, bool) {
+    ((e >= SCREEN_LO) & (e <= SCREEN_HI), e == 0.0)
+}
+
+/// One covariance's changes `y − x` (the same differences as [`Monitor::terms`]) all at
+/// most `c` relative to the scale `e` where they count: `|Δ₁₁| ≤ c·e₁`, `|Δ₂₂| ≤ c·e₂`,
+/// `Δ₁₂² ≤ c²·e₁·e₂`; false where a scale is neither zero nor in range.
+#[inline(always)]
+fn cov_within(c: f64, c2: f64, e: [f64; 2], x: &Sym2, y: &Sym2) -> bool {
+    let ((in1, zero1), (in2, zero2)) = (screen_scale(e[0]), screen_scale(e[1]));
+    let (d11, d22, d12) = (y.p11 - x.p11, y.p22 - x.p22, y.p12 - x.p12);
+    (zero1 | (in1 & (d11.abs() <= c * e[0])))
+        & (zero2 | (in2 & (d22.abs() <= c * e[1])))
+        & (zero1 | zero2 | (in1 & in2 & (d12 * d12 <= c2 * (e[0] * e[1]))))
 }
 
 impl Monitor {
     /// The sensitivity of point `a` given the same point `b` of the filter designed at
     /// `r·(1 + PERTURBATION)`: the largest relative change over the total covariance at the
     /// current time, its SVME and noise parts, the SVME response and the reported
-    /// covariance, divided by the perturbation.
+    /// covariance, divided by the perturbation. Always the exact value.
+    pub fn exact_sensitivity(&mut self, s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
+        self.advance_envelope(a);
+        let x = self.terms(s, a, b).exact();
+        self.worst = self.worst.max(x);
+        x
+    }
+
+    /// The sensitivity of point `a` ([`Monitor::exact_sensitivity`]) where it can matter;
+    /// elsewhere a bound of it. A point whose sensitivity is at most the largest one
+    /// returned so far and at most [`SENSITIVITY_LIMIT`] neither raises the curve's largest
+    /// sensitivity nor is unreliable. Such a point is found by comparing products
+    /// instead of dividing ([`Monitor::all_within`]), and the smaller of those two values
+    /// is returned for it: an upper bound of its sensitivity. So a [`ConditioningSummary`]
+    /// and every point's [`is_reliable`] are those of the exact values.
     pub fn sensitivity(&mut self, s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
+        self.advance_envelope(a);
+        let bound = self.worst.min(SENSITIVITY_LIMIT);
+        // The margin (1e-9 relative) is far wider than the products' rounding, so a
+        // screened point's exact value is below `bound`, never equal to it.
+        if bound > 0.0 && self.all_within(s, a, b, bound * PERTURBATION * (1.0 - 1e-9)) {
+            return bound;
+        }
+        let x = self.terms(s, a, b).exact();
+        self.worst = self.worst.max(x);
+        x
+    }
+
+    /// The SVME envelope at point `a`.
+    #[inline(always)]
+    fn advance_envelope(&mut self, a: &CurvePoint) {
         let decay = if self.t_prev_s > 0.0 && a.t_s > self.t_prev_s { (self.t_prev_s / a.t_s).powi(4) } else { 1.0 };
         self.svme = [(self.svme[0] * decay).max(a.svme_psin.p11), (self.svme[1] * decay).max(a.svme_psin.p22)];
         self.t_prev_s = a.t_s;
+    }
+
+    /// The total covariance of `a` and its scale.
+    #[inline(always)]
+    fn total(&self, s: &Scenario, a: &CurvePoint) -> (Sym2, [f64; 2]) {
         let t = a.total_psin();
-        let total_scale = if s.sigma_n > 0.0 { diag(&t) } else { self.svme };
+        let scale = if s.sigma_n > 0.0 { diag(&t) } else { self.svme };
+        (t, scale)
+    }
+
+    /// True when every relative change of `b` against `a` that counts (its scale
+    /// nonzero) is at most `c`, decided without a division or a square root: `|n| ≤ c·e`
+    /// on the diagonals, `n² ≤ c²·e₁·e₂` off them and `n² ≤ c²·e` for the response, with
+    /// the same changes and scales as [`Monitor::terms`]. Undecided (false) where `c` or a
+    /// nonzero scale lies outside `[SCREEN_LO, SCREEN_HI]` (negative, tiny, huge, infinite
+    /// or NaN), or a change is NaN: the exact value decides those points. Without
+    /// branches, and direct from the points' fields (gathered into the arrays of [`Terms`]
+    /// first, the screen cost more than it saved).
+    #[inline(always)]
+    #[allow(clippy::manual_range_contains)]
+    fn all_within(&self, s: &Scenario, a: &CurvePoint, b: &CurvePoint, c: f64) -> bool {
+        if !((c >= SCREEN_LO) & (c <= SCREEN_HI)) {
+            return false;
+        }
+        let c2 = c * c;
+        let (t, total_scale) = self.total(s, a);
+        let mut all = cov_within(c, c2, total_scale, &t, &b.total_psin())
+            & cov_within(c, c2, self.svme, &a.svme_psin, &b.svme_psin)
+            & cov_within(c, c2, diag(&a.noise_psin), &a.noise_psin, &b.noise_psin)
+            & cov_within(c, c2, diag(&a.reported_psin), &a.reported_psin, &b.reported_psin);
+        if s.svme.is_shape() && s.is_single_source() {
+            let sigma = s.sigma_am;
+            let (n1, n2) = ((b.en - a.en) * sigma, (b.v - a.v) * sigma);
+            let ((in1, zero1), (in2, zero2)) = (screen_scale(self.svme[0]), screen_scale(self.svme[1]));
+            all &= (zero1 | (in1 & (n1 * n1 <= c2 * self.svme[0]))) & (zero2 | (in2 & (n2 * n2 <= c2 * self.svme[1])));
+        }
+        all
+    }
+
+    /// Point `a`'s changes and scales (after [`Monitor::advance_envelope`]).
+    #[inline(always)]
+    fn terms(&self, s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> Terms {
+        let (t, total_scale) = self.total(s, a);
         // Each covariance's entries against `√(Eᵢᵢ·Eⱼⱼ)` of its scale `E`: the total at the
         // current time, the SVME part against its envelope, the noise part and the
         // reported covariance against their own diagonals.
@@ -108,28 +242,21 @@ impl Monitor {
             (diag(&a.reported_psin), a.reported_psin, b.reported_psin),
         ];
         let scales: [f64; 8] = std::array::from_fn(|i| pairs[i / 2].0[i % 2]);
-        let roots: [f64; 8] = std::array::from_fn(|i| scales[i].sqrt());
         let mut num = [0.0; TERMS];
-        let mut den = [0.0; TERMS];
-        for (c, (e, x, y)) in pairs.iter().enumerate() {
+        for (c, (_, x, y)) in pairs.iter().enumerate() {
             num[3 * c] = y.p11 - x.p11;
             num[3 * c + 1] = y.p22 - x.p22;
             num[3 * c + 2] = y.p12 - x.p12;
-            den[3 * c] = e[0];
-            den[3 * c + 1] = e[1];
-            den[3 * c + 2] = roots[2 * c] * roots[2 * c + 1];
         }
         // The signed response of a single shape source (several sources give RMS values
         // only), against the SVME envelope's square roots.
-        if s.svme.is_shape() && s.is_single_source() {
+        let response = s.svme.is_shape() && s.is_single_source();
+        if response {
             let sigma = s.sigma_am;
             num[12] = (b.en - a.en) * sigma;
             num[13] = (b.v - a.v) * sigma;
-            den[12] = roots[2];
-            den[13] = roots[3];
         }
-        let worst = largest_change(&num, &den);
-        (worst / PERTURBATION).min(f64::MAX)
+        Terms { num, scales, response }
     }
 }
 
@@ -240,7 +367,8 @@ impl ConditioningSummary {
 pub struct Conditioning {
     /// Time of each point, s (the same times as [`super::exact::exact_curves`]).
     pub t_s: Vec<f64>,
-    /// Sensitivity of each point.
+    /// Sensitivity of each point: exact where it matters, an upper bound of it at a point
+    /// that is reliable and not a new largest ([`Monitor::sensitivity`]).
     pub sensitivity: Vec<f64>,
     /// The summary.
     pub summary: ConditioningSummary,
@@ -298,7 +426,9 @@ pub fn conditioning(s: &Scenario, kind: EstimatorKind) -> Conditioning {
 }
 
 /// The sensitivity of the last point of the curve of `kind` (the end of tracking), for a
-/// valid scenario: what a sweep cell's value depends on.
+/// valid scenario: what a sweep cell's value depends on. Exact when the point is
+/// unreliable or the largest of its curve, else an upper bound within the limit
+/// ([`Monitor::sensitivity`]), so its [`is_reliable`] is the exact value's.
 pub fn end_sensitivity(s: &Scenario, kind: EstimatorKind) -> f64 {
     // The fixed sample's weights do not depend on any ratio: every point's sensitivity is
     // 0 (see the module's docs), so there is no curve to compute.
@@ -372,7 +502,7 @@ pub fn short_number(x: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::short_number;
-    use super::{Monitor, PERTURBATION};
+    use super::{ConditioningSummary, Monitor, PERTURBATION, SENSITIVITY_LIMIT, is_reliable};
     use crate::analysis::exact::{CurvePoint, CurveStream};
     use crate::estimate::EstimatorKind;
     use crate::estimate::filter::Sym2;
@@ -447,7 +577,7 @@ mod tests {
                 let b: Vec<CurvePoint> = CurveStream::new(&shifted, kind).map(|p| p.point).collect();
                 let (mut m1, mut m2) = (Monitor::default(), Monitor::default());
                 for (pa, pb) in a.iter().zip(&b) {
-                    let (x, y) = (m1.sensitivity(s, pa, pb), term_by_term(&mut m2, s, pa, pb));
+                    let (x, y) = (m1.exact_sensitivity(s, pa, pb), term_by_term(&mut m2, s, pa, pb));
                     assert_eq!(x.to_bits(), y.to_bits(), "{kind:?} {s:?} at {}: {x} vs {y}", pa.t_s);
                     compared += 1;
                 }
@@ -478,12 +608,152 @@ mod tests {
                     reported_psin: sym(pick),
                 };
                 let (pa, pb) = (point(&mut pick), point(&mut pick));
-                let (x, y) = (m1.sensitivity(s, &pa, &pb), term_by_term(&mut m2, s, &pa, &pb));
+                let (x, y) = (m1.exact_sensitivity(s, &pa, &pb), term_by_term(&mut m2, s, &pa, &pb));
                 assert_eq!(x.to_bits(), y.to_bits(), "{pa:?} {pb:?}: {x} vs {y}");
                 compared += 1;
             }
         }
         assert!(compared > 80_000, "{compared}");
+    }
+
+    /// One pair of points through both monitors: the screened value is the exact one or
+    /// an upper bound of it that is neither above the limit nor a new largest, so the
+    /// reliability flag is the exact value's. Returns both values.
+    fn screened_agrees(
+        s: &Scenario,
+        exact: &mut Monitor,
+        screened: &mut Monitor,
+        a: &CurvePoint,
+        b: &CurvePoint,
+    ) -> (f64, f64) {
+        let worst_before = exact.worst;
+        let (x, y) = (exact.exact_sensitivity(s, a, b), screened.sensitivity(s, a, b));
+        assert!(!x.is_nan() && !y.is_nan(), "{a:?} {b:?}");
+        assert_eq!(is_reliable(x), is_reliable(y), "{x} vs {y} at {}", a.t_s);
+        assert_eq!(exact.worst.to_bits(), screened.worst.to_bits(), "at {}", a.t_s);
+        if x.to_bits() != y.to_bits() {
+            assert!(x < y && y <= SENSITIVITY_LIMIT && y <= worst_before, "{x} vs {y} (largest before {worst_before})");
+        }
+        (x, y)
+    }
+
+    /// The screened sensitivity, which the streams use, against the exact one point by
+    /// point (see [`screened_agrees`]), and the summaries of the two, along the monitored
+    /// curves of every estimator in scenarios of every kind; it screens most points of
+    /// the well-conditioned curves (else it would save nothing).
+    #[test]
+    fn screened_points_give_the_exact_flags_and_summary() {
+        let base = Scenario { rate_hz: 5.0, t_max_s: 40.0, tn_s: 30.0, sigma_n: 0.4, ..Scenario::default() };
+        let mut cases: Vec<Scenario> =
+            [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov, SvmeModel::Constant]
+                .into_iter()
+                .map(|svme| Scenario { svme, ..base.clone() })
+                .collect();
+        cases.push(Scenario { rate_hz: 100.0, t_max_s: 60.0, tn_s: 60.0, ..base.clone() });
+        cases.push(Scenario { sigma_n: 0.0, ..base.clone() });
+        cases.push(Scenario { sigma_am: 0.0, ..base.clone() });
+        cases.push(Scenario { sigma_am: 1e7, sigma_n: 1e-3, ..base.clone() });
+        cases.push(Scenario { sigma_n: 1e-150, sigma_am: 1e-148, ..base.clone() });
+        let mut two = base.clone();
+        two.extra_sources.push(Source {
+            name: "b".to_owned(),
+            model: SourceModel::Sine,
+            tn_s: 7.0,
+            sigma_am: 0.5,
+            modelled: true,
+        });
+        cases.push(two);
+        let (mut points, mut screened) = (0, 0);
+        for (i, s) in cases.iter().enumerate() {
+            for kind in EstimatorKind::ALL {
+                let a: Vec<CurvePoint> = CurveStream::new(s, kind).map(|p| p.point).collect();
+                let mut shifted = s.clone();
+                shifted.sigma_n *= 1.0 + PERTURBATION;
+                shifted.sigma_am *= 1.0 - 0.3 * PERTURBATION;
+                let b: Vec<CurvePoint> = CurveStream::new(&shifted, kind).map(|p| p.point).collect();
+                let (mut m1, mut m2) = (Monitor::default(), Monitor::default());
+                let (mut sum1, mut sum2) = (ConditioningSummary::new(s, kind), ConditioningSummary::new(s, kind));
+                let mut here = 0;
+                for (pa, pb) in a.iter().zip(&b) {
+                    let (x, y) = screened_agrees(s, &mut m1, &mut m2, pa, pb);
+                    here += usize::from(x.to_bits() != y.to_bits());
+                    sum1.add(pa.t_s, x);
+                    sum2.add(pa.t_s, y);
+                }
+                assert_eq!(sum1, sum2, "{kind:?} {s:?}");
+                // The first five cases are well conditioned (σ_n > 0, σ_am ~ σ_n).
+                if i < 5 && kind != EstimatorKind::FixedSample {
+                    points += a.len();
+                    screened += here;
+                }
+            }
+        }
+        assert!(screened * 10 > points * 9, "{screened} of {points} points screened");
+    }
+
+    /// Points made to straddle the screening bound, one term at a time (the off-diagonal
+    /// entries, the response, the diagonal ones), just below and just above the largest
+    /// sensitivity so far and the limit: [`screened_agrees`] holds for each (none at or
+    /// above the bound is screened), and at ordinary scales every point more than 1e-8
+    /// below it is screened. The same points with every covariance times 1e-200 or 1e200,
+    /// or after a largest sensitivity of 1e-95 (whose products would underflow or
+    /// overflow), are all decided exactly.
+    #[test]
+    fn points_at_the_screening_bound_are_decided_exactly() {
+        let s = Scenario { sigma_n: 0.4, sigma_am: 0.7, ..Scenario::default() };
+        type Nudge = fn(&mut CurvePoint, f64);
+        let nudges: [(&str, Nudge); 8] = [
+            ("noise p12", |p, r| p.noise_psin.p12 += r * p.noise_psin.p11.sqrt() * p.noise_psin.p22.sqrt()),
+            ("svme p12", |p, r| p.svme_psin.p12 += r * p.svme_psin.p11.sqrt() * p.svme_psin.p22.sqrt()),
+            ("reported p12", |p, r| p.reported_psin.p12 += r * p.reported_psin.p11.sqrt() * p.reported_psin.p22.sqrt()),
+            ("response en", |p, r| p.en += r * p.svme_psin.p11.sqrt() / 0.7),
+            ("response v", |p, r| p.v += r * p.svme_psin.p22.sqrt() / 0.7),
+            ("noise p11", |p, r| p.noise_psin.p11 += r * p.noise_psin.p11),
+            ("reported p22", |p, r| p.reported_psin.p22 += r * p.reported_psin.p22),
+            ("svme p22", |p, r| p.svme_psin.p22 += r * p.svme_psin.p22),
+        ];
+        let factors =
+            [0.5, 1.0 - 1e-6, 1.0 - 1e-8, 1.0 - 1e-9, 1.0 - 1e-10, 1.0, 1.0 + 1e-10, 1.0 + 1e-9, 1.0 + 1e-6, 1.5];
+        let mut screened = 0;
+        for k in [1.0, 1e-200, 1e200, 1e-55] {
+            let sym = |p11: f64, p22: f64| Sym2 { p11: p11 * k, p12: 0.0, p22: p22 * k };
+            let base = CurvePoint {
+                t_s: 1.0,
+                e0: 0.3 * k.sqrt(),
+                v: -0.2 * k.sqrt(),
+                en: 0.0,
+                svme_psi0: sym(1.0, 1.0),
+                svme_psin: sym(4.0, 2.0),
+                noise_psin: sym(3.0, 1.5),
+                reported_psin: sym(2.5, 1.25),
+            };
+            // Largest sensitivities so far below the limit (the bound is that largest) and above it.
+            for primed in [2.0, 0.01, 100.0, 1e-95] {
+                for (name, nudge) in &nudges {
+                    for f in factors {
+                        let (mut m1, mut m2) = (Monitor::default(), Monitor::default());
+                        let mut b0 = base;
+                        nudges[0].1(&mut b0, primed * PERTURBATION);
+                        screened_agrees(&s, &mut m1, &mut m2, &base, &b0);
+                        let bound = m1.worst.min(SENSITIVITY_LIMIT);
+                        let a = CurvePoint { t_s: 1.1, ..base };
+                        let mut b = a;
+                        nudge(&mut b, f * bound * PERTURBATION);
+                        // (The nudged entry is rounded, so `x` is near `f·bound`, not at it.)
+                        let (x, y) = screened_agrees(&s, &mut m1, &mut m2, &a, &b);
+                        // Only ordinary scales and bounds are screened.
+                        let ordinary = (k == 1.0 || k == 1e-55) && primed > 1e-90;
+                        if x.to_bits() != y.to_bits() {
+                            assert!(ordinary, "{name} ×{f} screened at scale {k}, bound {bound}: exact {x}");
+                            screened += 1;
+                        } else if ordinary {
+                            assert!(x >= bound * (1.0 - 1e-8), "{name} ×{f} not screened: exact {x}, bound {bound}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(screened >= 3 * 8 * 2, "{screened}");
     }
 
     #[test]

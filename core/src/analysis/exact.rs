@@ -590,6 +590,8 @@ pub struct StreamPoint {
     pub point: CurvePoint,
     /// Relative sensitivity of the point to a relative change of the filter's design
     /// variance (see [`super::conditioning`]); 0 when not monitored or not applicable.
+    /// Exact where it matters; at a point that is reliable and not a new largest along
+    /// the curve, an upper bound of it ([`Monitor::sensitivity`](super::conditioning::Monitor::sensitivity)).
     pub sensitivity: f64,
 }
 
