@@ -76,13 +76,7 @@ impl TrackEstimates {
         if stride == 1 {
             return;
         }
-        let mut i = 0;
-        self.values.retain(|_| {
-            let keep = i % stride == 0;
-            i += 1;
-            keep
-        });
-        self.values.shrink_to_fit();
+        self.values = self.values.iter().step_by(stride).copied().collect();
         self.every *= stride;
     }
 }
@@ -557,7 +551,8 @@ fn relabel((mut curves, mut cond, mut estimates, sources): KindResults, kind: Es
 }
 
 /// An estimator's results as a recompute holds them, with its curve's [`coincide::scale`]:
-/// the faded tracks' estimates (all but the first track's) thinned to [`FADED_POINTS`].
+/// the faded tracks' estimates (all but the first track's) thinned to [`FADED_POINTS`]
+/// (a recursive filter's runner kept only those already: then nothing changes here).
 fn held(mut r: KindResults) -> Computed {
     for faded in r.2.iter_mut().skip(1) {
         faded.thin_to(FADED_POINTS);
@@ -910,6 +905,8 @@ mod tests {
             crate::model::Source::new("c", crate::model::SourceModel::Sine, 7.0, 0.3),
         ];
         cases.push(multi);
+        // More samples than the faded tracks keep (3,300 estimates, every third kept).
+        cases.push(Scenario { sigma_n: 0.3, rate_hz: 55.0, ..Scenario::default() });
         for s in &cases {
             let shapes = SampleShapes::of(s);
             let tracks: Vec<Track> = (0..3).map(|r| simulate(s, r)).collect();
@@ -944,8 +941,14 @@ mod tests {
                 assert_eq!(m.sensitivity, m2.sensitivity);
                 assert_eq!(m.summary, m2.summary);
                 assert_eq!(e.len(), e2.len());
-                for (a, b) in e.iter().zip(&e2) {
-                    assert_eq!(a.values, b.values, "{kind:?}");
+                // As the recompute holds them (`held`): the faded tracks thinned.
+                for (i, (a, b)) in e.iter().zip(&e2).enumerate() {
+                    let (mut a, mut b) = (a.clone(), b.clone());
+                    if i > 0 {
+                        a.thin_to(FADED_POINTS);
+                        b.thin_to(FADED_POINTS);
+                    }
+                    assert_eq!((&a.values, a.every), (&b.values, b.every), "{kind:?} track {i}");
                 }
             }
         }

@@ -725,14 +725,35 @@ pub struct TrackRunner<'a> {
     live: Vec<bool>,
     x: Vec<Vector3<f64>>,
     cal_next: Vec<usize>,
+    /// Per stream, keep every `keep_every`-th estimate (the first among them).
+    keep_every: Vec<usize>,
+    /// Per stream, the estimates still to drop before the next one kept.
+    skip: Vec<usize>,
     out: Vec<Vec<[f64; 2]>>,
 }
 
 impl<'a> TrackRunner<'a> {
     /// The two-point start of every stream (sample interval `dt_s`, `n_samples` main samples).
     pub fn new(dt_s: f64, n_samples: usize, streams: &[(&'a [f64], &'a [f64])]) -> Self {
-        let mut out: Vec<Vec<[f64; 2]>> =
-            streams.iter().map(|_| Vec::with_capacity(n_samples.saturating_sub(1))).collect();
+        Self::keeping_every(dt_s, n_samples, streams, &vec![1; streams.len()])
+    }
+
+    /// [`TrackRunner::new`] keeping, of stream `i`'s estimates, only every
+    /// `keep_every[i]`-th (the first among them, values 0, k, 2k, … of the estimates
+    /// at every sample): the others are computed but not stored. A stride of 0 counts as 1.
+    pub fn keeping_every(
+        dt_s: f64,
+        n_samples: usize,
+        streams: &[(&'a [f64], &'a [f64])],
+        keep_every: &[usize],
+    ) -> Self {
+        let keep_every: Vec<usize> =
+            (0..streams.len()).map(|i| keep_every.get(i).copied().unwrap_or(1).max(1)).collect();
+        let mut out: Vec<Vec<[f64; 2]>> = streams
+            .iter()
+            .zip(&keep_every)
+            .map(|((z, _), &k)| Vec::with_capacity(z.len().min(n_samples).saturating_sub(1).div_ceil(k)))
+            .collect();
         let live: Vec<bool> = streams.iter().map(|(z, _)| z.len() >= 2).collect();
         let x = streams
             .iter()
@@ -747,7 +768,8 @@ impl<'a> TrackRunner<'a> {
                 x
             })
             .collect();
-        Self { streams: streams.to_vec(), live, x, cal_next: vec![0; streams.len()], out }
+        let skip = keep_every.iter().map(|k| k - 1).collect();
+        Self { streams: streams.to_vec(), live, x, cal_next: vec![0; streams.len()], keep_every, skip, out }
     }
 
     /// Applies the next event to every stream.
@@ -757,14 +779,20 @@ impl<'a> TrackRunner<'a> {
         match ev.sample {
             // A main sample: one pass over the streams, no per-stream indexing.
             Some(k) => {
-                for ((((z, _), live), x), out) in streams.zip(&mut self.out) {
+                let kept = self.out.iter_mut().zip(&mut self.skip).zip(&self.keep_every);
+                for ((((z, _), live), x), ((out, skip), &every)) in streams.zip(kept) {
                     if !*live {
                         continue;
                     }
                     match z.get(k) {
                         Some(&zk) => {
                             *x = ev.update(x, zk);
-                            out.push([x[0], x[1]]);
+                            if *skip == 0 {
+                                out.push([x[0], x[1]]);
+                                *skip = every - 1;
+                            } else {
+                                *skip -= 1;
+                            }
                         }
                         None => *live = false,
                     }
@@ -785,7 +813,8 @@ impl<'a> TrackRunner<'a> {
         }
     }
 
-    /// The estimated `[U, U̇]` of every stream at every main sample from the second on.
+    /// The estimated `[U, U̇]` of every stream at every main sample from the second on
+    /// (of those [kept](Self::keeping_every)).
     pub fn finish(self) -> Vec<Vec<[f64; 2]>> {
         self.pause().finish()
     }
@@ -793,14 +822,14 @@ impl<'a> TrackRunner<'a> {
     /// Lets go of the streams and keeps the rest, to [`resume`](Self::resume) on the same
     /// streams later (work sliced over frames, whose owner the runner cannot borrow from).
     pub fn pause(self) -> PausedRunner {
-        let Self { streams: _, live, x, cal_next, out } = self;
-        PausedRunner { live, x, cal_next, out }
+        let Self { streams: _, live, x, cal_next, keep_every, skip, out } = self;
+        PausedRunner { live, x, cal_next, keep_every, skip, out }
     }
 
     /// The runner `paused` again on `streams`: the same streams it was started with.
     pub fn resume(paused: PausedRunner, streams: &[(&'a [f64], &'a [f64])]) -> Self {
-        let PausedRunner { live, x, cal_next, out } = paused;
-        Self { streams: streams.to_vec(), live, x, cal_next, out }
+        let PausedRunner { live, x, cal_next, keep_every, skip, out } = paused;
+        Self { streams: streams.to_vec(), live, x, cal_next, keep_every, skip, out }
     }
 }
 
@@ -810,6 +839,8 @@ pub struct PausedRunner {
     live: Vec<bool>,
     x: Vec<Vector3<f64>>,
     cal_next: Vec<usize>,
+    keep_every: Vec<usize>,
+    skip: Vec<usize>,
     out: Vec<Vec<[f64; 2]>>,
 }
 
@@ -865,6 +896,40 @@ mod tests {
                 assert_eq!(got, &want, "{kind:?}");
             }
             assert!(got[1].len() == 29 && got[3].is_empty() && got[0].len() + 1 == s.n_samples());
+        }
+    }
+
+    /// A runner keeping every k-th estimate of a stream keeps exactly the estimates
+    /// 0, k, 2k, … of the runner that keeps them all, whatever each stream's stride
+    /// (0 and 1 keep all), over streams that end early, lose their calibrations, have one
+    /// sample or are longer than the filter.
+    #[test]
+    fn a_runner_keeping_every_kth_estimate_keeps_the_full_runners_kth() {
+        let mut s = Scenario { rate_hz: 4.0, t_max_s: 20.0, sigma_n: 0.5, ..Scenario::default() };
+        s.estimators.calibration = Some(Calibration { rate_hz: 0.6, sigma: 0.2 });
+        let long = simulate(&Scenario { t_max_s: 30.0, ..s.clone() }, 9);
+        for kind in [EstimatorKind::Kalman, EstimatorKind::Augmented] {
+            let design = FilterDesign::new(&s, kind).expect("recursive");
+            let tracks: Vec<_> = (0..4).map(|r| simulate(&s, r)).collect();
+            let streams: Vec<(&[f64], &[f64])> = vec![
+                (&tracks[0].z, &tracks[0].z_cal),
+                (&tracks[1].z[..30], &tracks[1].z_cal),
+                (&tracks[2].z, &tracks[2].z_cal[..tracks[2].z_cal.len().min(3)]),
+                (&tracks[3].z[..1], &tracks[3].z_cal),
+                (&long.z, &long.z_cal),
+            ];
+            let full = design.run_many(&streams);
+            for strides in [[1, 2, 3, 7, 1000], [0, 5, 1, 29, 4], [80, 80, 80, 80, 80]] {
+                let mut runner = TrackRunner::keeping_every(s.dt_s(), s.n_samples(), &streams, &strides);
+                for ev in &design.events {
+                    runner.apply(ev);
+                }
+                let kept = runner.finish();
+                for (i, (got, all)) in kept.iter().zip(&full).enumerate() {
+                    let want: Vec<[f64; 2]> = all.iter().step_by(strides[i].max(1)).copied().collect();
+                    assert_eq!(got, &want, "{kind:?} stream {i} every {}", strides[i]);
+                }
+            }
         }
     }
 }

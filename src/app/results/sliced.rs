@@ -3,7 +3,7 @@
 //! estimator (~35 ms for the costliest at 1 kHz × 60 s). Slices of any size give the same
 //! bits as one pass ([`super::kind_results`] is this run to the end).
 
-use super::{KindResults, TrackEstimates, estimate_track, measurements};
+use super::{FADED_POINTS, KindResults, TrackEstimates, estimate_track, line_stride, measurements};
 use crate::analysis::exact::{Collection, CurveStream, ErrorCurves};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::{PausedRunner, TrackRunner};
@@ -18,6 +18,11 @@ pub struct KindInProgress {
     /// The tracks run through the events as they are computed; `None` for the fixed
     /// sample, which shows no events (its tracks are fitted at the end).
     runner: Option<PausedRunner>,
+    /// Per track, the runner keeps every `keep_every`-th estimate: 1 for the highlighted
+    /// (first) track, and for the faded ones the stride of their thinning to
+    /// [`FADED_POINTS`] (what `TrackEstimates::thin_to` would leave of them), so that the
+    /// estimates nobody draws are never stored.
+    keep_every: Vec<usize>,
     collected: Collection,
     /// Every point is computed.
     points_done: bool,
@@ -30,10 +35,16 @@ impl KindInProgress {
     /// `shapes` the scenario's [`SampleShapes`].
     pub fn new(s: &Scenario, kind: EstimatorKind, tracks: &[&Track], shapes: &SampleShapes) -> Self {
         let stream = CurveStream::monitored(s, kind).with_shapes(shapes);
+        let streams = measurements(tracks);
+        let n = s.n_samples();
+        // The tracks are the scenario's, whole: each gives an estimate at every sample
+        // from the second on, `n − 1` of them, which `thin_to` would thin by this stride.
+        let faded = line_stride(n.saturating_sub(1), FADED_POINTS);
+        let keep_every: Vec<usize> = (0..streams.len()).map(|i| if i == 0 { 1 } else { faded }).collect();
         let runner =
-            stream.shows_events().then(|| TrackRunner::new(s.dt_s(), s.n_samples(), &measurements(tracks)).pause());
+            stream.shows_events().then(|| TrackRunner::keeping_every(s.dt_s(), n, &streams, &keep_every).pause());
         let collected = stream.collection(kind);
-        Self { kind, stream, runner, collected, points_done: false, fitted: Vec::new() }
+        Self { kind, stream, runner, keep_every, collected, points_done: false, fitted: Vec::new() }
     }
 
     /// Computes at most `max_points` more points, or (the fixed sample, once its points
@@ -58,9 +69,14 @@ impl KindInProgress {
 
     /// The results, once [`advance`](Self::advance) has said everything is computed.
     pub fn finish(self, tracks: &[&Track]) -> KindResults {
-        let Self { kind, runner, collected: Collection { points, cond }, mut fitted, .. } = self;
+        let Self { kind, runner, keep_every, collected: Collection { points, cond }, mut fitted, .. } = self;
         let estimates = match runner {
-            Some(r) => r.finish().into_iter().map(|values| TrackEstimates::every_sample(kind, values)).collect(),
+            Some(r) => r
+                .finish()
+                .into_iter()
+                .zip(keep_every)
+                .map(|(values, every)| TrackEstimates { kind, values, every })
+                .collect(),
             None => {
                 // Any track not fitted yet (none when `advance` said so).
                 let rest = tracks.get(fitted.len()..).unwrap_or_default();
