@@ -169,7 +169,9 @@ impl Monitor {
     /// sensitivity nor is unreliable. Such a point is found by comparing products
     /// instead of dividing ([`Monitor::all_within`]), and the smaller of those two values
     /// is returned for it: an upper bound of its sensitivity. So a [`ConditioningSummary`]
-    /// and every point's [`is_reliable`] are those of the exact values.
+    /// and every point's [`is_reliable`] are those of the exact values, for a summary
+    /// that takes every point of the curve in order, as all of this crate's do (one that
+    /// skipped points could see a bound above its own largest value).
     pub fn sensitivity(&mut self, s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
         self.advance_envelope(a);
         let bound = self.worst.min(SENSITIVITY_LIMIT);
