@@ -510,6 +510,29 @@ mod tests {
     use crate::estimate::filter::Sym2;
     use crate::model::{Scenario, Source, SourceModel, SvmeModel};
 
+    /// Scenarios of every kind for the monitor's tests, and their base: the four SVME
+    /// models, σ_n = 0, σ_am ≫ σ_n and two sources.
+    fn monitor_cases() -> (Scenario, Vec<Scenario>) {
+        let base = Scenario { rate_hz: 5.0, t_max_s: 40.0, tn_s: 30.0, sigma_n: 0.4, ..Scenario::default() };
+        let mut cases: Vec<Scenario> =
+            [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov, SvmeModel::Constant]
+                .into_iter()
+                .map(|svme| Scenario { svme, ..base.clone() })
+                .collect();
+        cases.push(Scenario { sigma_n: 0.0, ..base.clone() });
+        cases.push(Scenario { sigma_am: 1e7, sigma_n: 1e-3, ..base.clone() });
+        let mut two = base.clone();
+        two.extra_sources.push(Source {
+            name: "b".to_owned(),
+            model: SourceModel::Sine,
+            tn_s: 7.0,
+            sigma_am: 0.5,
+            modelled: true,
+        });
+        cases.push(two);
+        (base, cases)
+    }
+
     /// The sensitivity as it was computed one term at a time (until issue 17, stop 26):
     /// the oracle of [`Monitor::sensitivity`]'s branch-free form.
     fn term_by_term(m: &mut Monitor, s: &Scenario, a: &CurvePoint, b: &CurvePoint) -> f64 {
@@ -552,23 +575,7 @@ mod tests {
     /// subnormal, huge, infinite or NaN.
     #[test]
     fn the_branch_free_sensitivity_is_the_term_by_term_one() {
-        let base = Scenario { rate_hz: 5.0, t_max_s: 40.0, tn_s: 30.0, sigma_n: 0.4, ..Scenario::default() };
-        let mut cases: Vec<Scenario> =
-            [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov, SvmeModel::Constant]
-                .into_iter()
-                .map(|svme| Scenario { svme, ..base.clone() })
-                .collect();
-        cases.push(Scenario { sigma_n: 0.0, ..base.clone() });
-        cases.push(Scenario { sigma_am: 1e7, sigma_n: 1e-3, ..base.clone() });
-        let mut two = base.clone();
-        two.extra_sources.push(Source {
-            name: "b".to_owned(),
-            model: SourceModel::Sine,
-            tn_s: 7.0,
-            sigma_am: 0.5,
-            modelled: true,
-        });
-        cases.push(two);
+        let (_, cases) = monitor_cases();
         let mut compared = 0;
         for s in &cases {
             for kind in EstimatorKind::ALL {
@@ -645,28 +652,12 @@ mod tests {
     /// the well-conditioned curves (else it would save nothing).
     #[test]
     fn screened_points_give_the_exact_flags_and_summary() {
-        let base = Scenario { rate_hz: 5.0, t_max_s: 40.0, tn_s: 30.0, sigma_n: 0.4, ..Scenario::default() };
-        let mut cases: Vec<Scenario> =
-            [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::GaussMarkov, SvmeModel::Constant]
-                .into_iter()
-                .map(|svme| Scenario { svme, ..base.clone() })
-                .collect();
+        let (base, mut cases) = monitor_cases();
         cases.push(Scenario { rate_hz: 100.0, t_max_s: 60.0, tn_s: 60.0, ..base.clone() });
-        cases.push(Scenario { sigma_n: 0.0, ..base.clone() });
         cases.push(Scenario { sigma_am: 0.0, ..base.clone() });
-        cases.push(Scenario { sigma_am: 1e7, sigma_n: 1e-3, ..base.clone() });
-        cases.push(Scenario { sigma_n: 1e-150, sigma_am: 1e-148, ..base.clone() });
-        let mut two = base.clone();
-        two.extra_sources.push(Source {
-            name: "b".to_owned(),
-            model: SourceModel::Sine,
-            tn_s: 7.0,
-            sigma_am: 0.5,
-            modelled: true,
-        });
-        cases.push(two);
+        cases.push(Scenario { sigma_n: 1e-150, sigma_am: 1e-148, ..base });
         let (mut points, mut screened) = (0, 0);
-        for (i, s) in cases.iter().enumerate() {
+        for s in &cases {
             for kind in EstimatorKind::ALL {
                 let a: Vec<CurvePoint> = CurveStream::new(s, kind).map(|p| p.point).collect();
                 let mut shifted = s.clone();
@@ -683,8 +674,9 @@ mod tests {
                     sum2.add(pa.t_s, y);
                 }
                 assert_eq!(sum1, sum2, "{kind:?} {s:?}");
-                // The first five cases are well conditioned (σ_n > 0, σ_am ~ σ_n).
-                if i < 5 && kind != EstimatorKind::FixedSample {
+                // The well-conditioned cases: one source, σ_n > 0, σ_am ~ σ_n.
+                let well = s.is_single_source() && s.sigma_n > 0.0 && s.sigma_am > 0.0 && s.sigma_am < 10.0 * s.sigma_n;
+                if well && kind != EstimatorKind::FixedSample {
                     points += a.len();
                     screened += here;
                 }

@@ -857,6 +857,17 @@ mod tests {
     use crate::model::Calibration;
     use crate::model::track::simulate;
 
+    /// Four tracks' streams: the first whole, the second cut short in its main samples, the
+    /// third in its calibrations, the fourth to a single sample.
+    fn cut_streams(tracks: &[crate::model::track::Track]) -> Vec<(&[f64], &[f64])> {
+        vec![
+            (&tracks[0].z, &tracks[0].z_cal),
+            (&tracks[1].z[..30], &tracks[1].z_cal),
+            (&tracks[2].z, &tracks[2].z_cal[..tracks[2].z_cal.len().min(3)]),
+            (&tracks[3].z[..1], &tracks[3].z_cal),
+        ]
+    }
+
     /// The runner against the definition, stream by stream: every event takes the stream's
     /// next measurement of its kind (a main sample, or the next calibration); a stream
     /// that runs out stops. Streams of every length, with and without calibrations.
@@ -867,13 +878,7 @@ mod tests {
         for kind in [EstimatorKind::Recursive, EstimatorKind::Augmented, EstimatorKind::Consider] {
             let design = FilterDesign::new(&s, kind).expect("recursive");
             let tracks: Vec<_> = (0..4).map(|r| simulate(&s, r)).collect();
-            // Full streams, one cut short in its main samples, one in its calibrations, one of a single sample.
-            let streams: Vec<(&[f64], &[f64])> = vec![
-                (&tracks[0].z, &tracks[0].z_cal),
-                (&tracks[1].z[..30], &tracks[1].z_cal),
-                (&tracks[2].z, &tracks[2].z_cal[..tracks[2].z_cal.len().min(3)]),
-                (&tracks[3].z[..1], &tracks[3].z_cal),
-            ];
+            let streams = cut_streams(&tracks);
             let got = design.run_many(&streams);
             for ((z, z_cal), got) in streams.iter().zip(&got) {
                 let mut want = Vec::new();
@@ -911,13 +916,8 @@ mod tests {
         for kind in [EstimatorKind::Kalman, EstimatorKind::Augmented] {
             let design = FilterDesign::new(&s, kind).expect("recursive");
             let tracks: Vec<_> = (0..4).map(|r| simulate(&s, r)).collect();
-            let streams: Vec<(&[f64], &[f64])> = vec![
-                (&tracks[0].z, &tracks[0].z_cal),
-                (&tracks[1].z[..30], &tracks[1].z_cal),
-                (&tracks[2].z, &tracks[2].z_cal[..tracks[2].z_cal.len().min(3)]),
-                (&tracks[3].z[..1], &tracks[3].z_cal),
-                (&long.z, &long.z_cal),
-            ];
+            let mut streams = cut_streams(&tracks);
+            streams.push((&long.z, &long.z_cal));
             let full = design.run_many(&streams);
             for strides in [[1, 2, 3, 7, 1000], [0, 5, 1, 29, 4], [80, 80, 80, 80, 80]] {
                 let mut runner = TrackRunner::keeping_every(s.dt_s(), s.n_samples(), &streams, &strides);
