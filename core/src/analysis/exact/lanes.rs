@@ -97,6 +97,11 @@ fn in_lanes(group: &[Scenario], kind: EstimatorKind, shapes: Option<&SampleShape
 #[allow(clippy::needless_range_loop)] // Index arithmetic over 3 × 3 entries, as in `mul3`.
 fn advance(e: &mut [Lanes; 3], noise: &mut [[Lanes; 3]; 3], ev: &LaneEvent, beta_free_gain: bool) {
     let sp = Lanes::splat;
+    let r = ev.r_true * sp(1.0);
+    if beta_free_gain && r.positive() == [true; LANES] {
+        advance_beta_free_shape(e, noise, ev, r);
+        return;
+    }
     // Φ of a shape SVME (its transition is 1), row by row.
     let f = [[1.0, ev.dt_s, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     let g = ev.gain;
@@ -117,7 +122,6 @@ fn advance(e: &mut [Lanes; 3], noise: &mut [[Lanes; 3]; 3], ev: &LaneEvent, beta
     for i in 0..3 {
         e[i] = af[i][0] * e_old[0] + af[i][1] * e_old[1] + af[i][2] * e_old[2];
     }
-    let r = ev.r_true * sp(1.0);
     // `RecursiveState::advance` takes the `[U, U̇]` block alone where the gain has no β
     // part and r > 0, the whole sandwich elsewhere.
     let block = if beta_free_gain { r.positive() } else { [false; LANES] };
@@ -151,6 +155,33 @@ fn advance(e: &mut [Lanes; 3], noise: &mut [[Lanes; 3]; 3], ev: &LaneEvent, beta
             }
         }
     }
+}
+
+/// [`RecursiveState::advance_beta_free_shape`] in lanes (a gain without a β part, a shape
+/// SVME, `r > 0` in every lane): the same operations in the same order, so the same bits
+/// without the generic form's terms that multiply by an exact zero.
+#[inline(always)]
+fn advance_beta_free_shape(e: &mut [Lanes; 3], noise: &mut [[Lanes; 3]; 3], ev: &LaneEvent, r: Lanes) {
+    let sp = Lanes::splat;
+    let [g0, g1, _] = ev.gain;
+    let [h0, h1, h2] = ev.h.map(sp);
+    // A shape SVME's transition is 1 (`DesignLanes::step` checks it).
+    let (dt, phi) = (sp(ev.dt_s), sp(1.0));
+    // A = I − K·hᵀ, rows 0 and 1 (row 2 is e₂ᵀ: K_β = 0).
+    let (a00, a01, a02) = (sp(1.0) - g0 * h0, sp(0.0) - g0 * h1, sp(0.0) - g0 * h2);
+    let (a10, a11, a12) = (sp(0.0) - g1 * h0, sp(1.0) - g1 * h1, sp(0.0) - g1 * h2);
+    // A·Φ, Φ = [[1, Δt, 0], [0, 1, 0], [0, 0, φ]].
+    let (f00, f01, f02) = (a00, a00 * dt + a01, a02 * phi);
+    let (f10, f11, f12) = (a10, a10 * dt + a11, a12 * phi);
+    let [e0, e1, e2] = *e;
+    *e = [f00 * e0 + f01 * e1 + f02 * e2, f10 * e0 + f11 * e1 + f12 * e2, phi * e2];
+    let (n00, n01, n10, n11) = (noise[0][0], noise[0][1], noise[1][0], noise[1][1]);
+    let (m00, m01) = (f00 * n00 + f01 * n10, f00 * n01 + f01 * n11);
+    let (m10, m11) = (f10 * n00 + f11 * n10, f10 * n01 + f11 * n11);
+    noise[0][0] = (m00 * f00 + m01 * f01) + g0 * g0 * r;
+    noise[0][1] = (m00 * f10 + m01 * f11) + g0 * g1 * r;
+    noise[1][0] = (m10 * f00 + m11 * f01) + g1 * g0 * r;
+    noise[1][1] = (m10 * f10 + m11 * f11) + g1 * g1 * r;
 }
 
 #[cfg(test)]
