@@ -302,20 +302,125 @@ pub fn sweep_estimators(spec: &SweepSpec) -> Vec<crate::estimate::EstimatorKind>
 /// Whether each sweep cell (x fastest) is reliable: its scenario is invalid (`NaN`, nothing
 /// to decide) or the monitor finds the end point of every estimator the value comes from
 /// ([`sweep_estimators`]) not decided by rounding.
+///
+/// Cells with the same samples of a sine SVME (a column along σ_n, say) read its shape
+/// from one table, sampled once ([`conditioning::end_sensitivity_with`]: the same values).
 pub fn sweep_reliable(spec: &SweepSpec, r: &crate::analysis::sweep::SweepResult, parallel: bool) -> Vec<bool> {
     use crate::analysis::conditioning;
-    let cells: Vec<(f64, f64)> = r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| (x, y))).collect();
+    use crate::model::SampleShapes;
+    let cells: Vec<Scenario> = r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| spec.scenario_at(x, y))).collect();
     let kinds = sweep_estimators(spec);
-    let flag = |&(x, y): &(f64, f64)| {
-        let sc = spec.scenario_at(x, y);
+    let (tables, table_of) = shared_shapes(&cells);
+    let flag = |(sc, table): (&Scenario, &Option<usize>)| {
+        let shapes: Option<&SampleShapes> = table.and_then(|t| tables.get(t));
         sc.validate().is_err()
-            || kinds.iter().all(|&k| conditioning::is_reliable(conditioning::end_sensitivity(&sc, k)))
+            || kinds.iter().all(|&k| conditioning::is_reliable(conditioning::end_sensitivity_with(sc, k, shapes)))
     };
     #[cfg(not(target_arch = "wasm32"))]
     if parallel {
         use rayon::prelude::*;
-        return cells.par_iter().map(flag).collect();
+        return cells.par_iter().zip(&table_of).map(flag).collect();
     }
     let _ = parallel;
-    cells.iter().map(flag).collect()
+    cells.iter().zip(&table_of).map(flag).collect()
+}
+
+/// Room for the shared shape tables of [`sweep_reliable`], samples (128 MB).
+const SHARED_SHAPE_SAMPLES: usize = 16 << 20;
+
+/// What decides a valid cell's [`SampleShapes`]: its samples and the sine's period.
+fn shape_key(s: &Scenario) -> Option<[u64; 3]> {
+    (s.svme == SvmeModel::Sine && s.is_single_source() && s.validate().is_ok())
+        .then(|| [s.tn_s.to_bits(), s.rate_hz.to_bits(), s.n_samples() as u64])
+}
+
+/// One shape table for each key that two or more cells share, while they fit in
+/// [`SHARED_SHAPE_SAMPLES`], and each cell's table in it (`None`: the cell evaluates its
+/// shape itself).
+fn shared_shapes(cells: &[Scenario]) -> (Vec<crate::model::SampleShapes>, Vec<Option<usize>>) {
+    use std::collections::HashMap;
+    let keys: Vec<Option<[u64; 3]>> = cells.iter().map(shape_key).collect();
+    let mut count: HashMap<[u64; 3], usize> = HashMap::new();
+    for key in keys.iter().flatten() {
+        *count.entry(*key).or_insert(0) += 1;
+    }
+    let mut room = SHARED_SHAPE_SAMPLES;
+    let mut index: HashMap<[u64; 3], usize> = HashMap::new();
+    let mut tables = Vec::new();
+    let table_of = cells
+        .iter()
+        .zip(&keys)
+        .map(|(s, key)| {
+            let key = (*key)?;
+            if let Some(&i) = index.get(&key) {
+                return Some(i);
+            }
+            if count[&key] < 2 || s.n_samples() > room {
+                return None;
+            }
+            room -= s.n_samples();
+            index.insert(key, tables.len());
+            tables.push(crate::model::SampleShapes::of(s));
+            Some(tables.len() - 1)
+        })
+        .collect();
+    (tables, table_of)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::conditioning::{end_sensitivity, is_reliable};
+    use crate::analysis::sweep::{AxisScale, SweepAxis, SweepJob, SweepParam};
+
+    fn axis(param: SweepParam, lo: f64, hi: f64, n: usize) -> SweepAxis {
+        SweepAxis { param, lo, hi, scale: AxisScale::Log, n }
+    }
+
+    /// Cells reading a shared shape table get the flags of each cell's own computation
+    /// (the sine evaluated at every sample): along σ_n (a table per Tn), across σ_n and
+    /// σ_am (one table), and across Tn and the rate (no two cells alike, no table).
+    #[test]
+    fn cells_sharing_a_shape_table_get_their_own_flags() {
+        let base = SweepSpec::readme_case(EstimatorKind::Consider);
+        let specs = [
+            (
+                SweepSpec {
+                    x: axis(SweepParam::Tn, 10.0, 60.0, 4),
+                    y: axis(SweepParam::Noise, 1e-4, 1.0, 5),
+                    ..base.clone()
+                },
+                4,
+            ),
+            (
+                SweepSpec {
+                    x: axis(SweepParam::Noise, 1e-5, 1.0, 4),
+                    y: axis(SweepParam::SigmaAm, 1.0, 1e4, 3),
+                    estimator: EstimatorKind::Kalman,
+                    ..base.clone()
+                },
+                1,
+            ),
+            (SweepSpec { x: axis(SweepParam::Tn, 10.0, 40.0, 3), y: axis(SweepParam::Rate, 1.0, 5.0, 3), ..base }, 0),
+        ];
+        let (mut reliable, mut unreliable) = (0, 0);
+        for (spec, n_tables) in specs {
+            let mut job = SweepJob::new(spec.clone()).expect("valid");
+            job.run_all(false, |_| true);
+            let r = job.result();
+            let sp = &spec;
+            let cells: Vec<Scenario> =
+                r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| sp.scenario_at(x, y))).collect();
+            let (tables, table_of) = shared_shapes(&cells);
+            assert_eq!(tables.len(), n_tables, "{spec:?}");
+            assert_eq!(table_of.iter().filter(|t| t.is_some()).count(), if n_tables > 0 { cells.len() } else { 0 });
+            let own: Vec<bool> = cells.iter().map(|s| is_reliable(end_sensitivity(s, spec.estimator))).collect();
+            for parallel in [false, true] {
+                assert_eq!(sweep_reliable(&spec, &r, parallel), own, "{spec:?}");
+            }
+            reliable += own.iter().filter(|&&f| f).count();
+            unreliable += own.iter().filter(|&&f| !f).count();
+        }
+        assert!(reliable > 0 && unreliable > 0, "{reliable} reliable, {unreliable} not");
+    }
 }

@@ -17,7 +17,7 @@
 use super::exact::{CurvePoint, CurveStream};
 use crate::estimate::EstimatorKind;
 use crate::estimate::filter::Sym2;
-use crate::model::Scenario;
+use crate::model::{SampleShapes, Scenario};
 
 /// Relative change `δ` of the design variance in the monitor's second computation. It is
 /// the issue's own test size: a curve is reliable when a relative input change of 1e-11
@@ -187,7 +187,7 @@ impl Monitor {
 
     /// The SVME envelope at point `a`.
     #[inline(always)]
-    fn advance_envelope(&mut self, a: &CurvePoint) {
+    pub(crate) fn advance_envelope(&mut self, a: &CurvePoint) {
         let decay = if self.t_prev_s > 0.0 && a.t_s > self.t_prev_s { (self.t_prev_s / a.t_s).powi(4) } else { 1.0 };
         self.svme = [(self.svme[0] * decay).max(a.svme_psin.p11), (self.svme[1] * decay).max(a.svme_psin.p22)];
         self.t_prev_s = a.t_s;
@@ -428,16 +428,31 @@ pub fn conditioning(s: &Scenario, kind: EstimatorKind) -> Conditioning {
 }
 
 /// The sensitivity of the last point of the curve of `kind` (the end of tracking), for a
-/// valid scenario: what a sweep cell's value depends on. Exact when the point is
-/// unreliable or the largest of its curve, else an upper bound within the limit
-/// ([`Monitor::sensitivity`]), so its [`is_reliable`] is the exact value's.
+/// valid scenario: what a sweep cell's value depends on. Exact for a single source
+/// ([`CurveStream::end_sensitivity`]: the other points' sensitivities are not computed);
+/// for several sources the last point's value of the monitored stream, exact when the
+/// point is unreliable or the largest of its curve, else an upper bound within the limit
+/// ([`Monitor::sensitivity`]). Either way its [`is_reliable`] is the exact value's.
 pub fn end_sensitivity(s: &Scenario, kind: EstimatorKind) -> f64 {
+    end_sensitivity_with(s, kind, None)
+}
+
+/// [`end_sensitivity`] reading the SVME shape at the main samples from `shapes` (of the
+/// same samples, [`SampleShapes::of`]) instead of evaluating it: the same value.
+pub fn end_sensitivity_with(s: &Scenario, kind: EstimatorKind, shapes: Option<&SampleShapes>) -> f64 {
     // The fixed sample's weights do not depend on any ratio: every point's sensitivity is
     // 0 (see the module's docs), so there is no curve to compute.
     if kind == EstimatorKind::FixedSample {
         return 0.0;
     }
-    CurveStream::monitored(s, kind).last().map_or(0.0, |p| p.sensitivity)
+    let stream = || {
+        let st = CurveStream::monitored(s, kind);
+        match shapes {
+            Some(sh) => st.with_shapes(sh),
+            None => st,
+        }
+    };
+    stream().end_sensitivity().unwrap_or_else(|| stream().last().map_or(0.0, |p| p.sensitivity))
 }
 
 /// A summary collected while curves are streamed, with the command line's warning.

@@ -711,6 +711,40 @@ impl CurveStream {
         }
     }
 
+    /// The exact sensitivity of the stream's last point (the end of tracking), for a
+    /// single-source filter with the monitor ([`CurveStream::monitored`]): the monitor's
+    /// envelope follows every point, and only the last is measured, without the other
+    /// points' sensitivities or the shadow's points. `None` for any other stream.
+    pub fn end_sensitivity(mut self) -> Option<f64> {
+        let s = &self.s;
+        let last = s.n_samples().saturating_sub(1);
+        let StreamKind::Recursive { steps, state, first, shadow: Some(sh) } = &mut self.inner else {
+            return None;
+        };
+        let point = first.take()?;
+        if last == 1 {
+            return Some(sh.monitor.exact_sensitivity(s, &point, &sh.first));
+        }
+        sh.monitor.advance_envelope(&point);
+        // The events of `next_with`, in the same order, with the same states.
+        while let Some(ev) = steps.next() {
+            state.advance(&ev);
+            let e2 = match sh.design.as_mut() {
+                Some(d) => d.next()?,
+                None => Event { p_filter: steps.p_filter_at(1.0 + super::conditioning::PERTURBATION), ..ev },
+            };
+            sh.state.advance(&e2);
+            let Some(k) = ev.sample else { continue };
+            let point = state.point(s, ev.t_s, ev.p_filter);
+            if k == last {
+                let p2 = sh.state.point(s, e2.t_s, e2.p_filter);
+                return Some(sh.monitor.exact_sensitivity(s, &point, &p2));
+            }
+            sh.monitor.advance_envelope(&point);
+        }
+        None
+    }
+
     /// An empty [`Collection`] sized for every point of the stream (`kind`: its estimator).
     pub fn collection(&self, kind: EstimatorKind) -> Collection {
         let n = self.len_points();
@@ -974,6 +1008,77 @@ mod tests {
                 assert_eq!(read, designed, "{kind:?} in {s:?}");
                 assert!(read.iter().all(|p| p.sensitivity.is_finite()));
             }
+        }
+    }
+
+    /// The filter designed again at `r·(1 + δ)` (never read from the first design) and
+    /// propagated: the monitor's second computation, point by point.
+    fn shadow_points(s: &Scenario, kind: EstimatorKind) -> Vec<CurvePoint> {
+        let factor = 1.0 + PERTURBATION;
+        let d = DesignSteps::new(s, kind, CovarianceForm::SquareRoot, factor).expect("recursive");
+        let (mut st, first) = RecursiveState::start(s, &d.start, factor);
+        let mut out = vec![first];
+        for ev in d {
+            st.advance(&ev);
+            if ev.sample.is_some() {
+                out.push(st.point(s, ev.t_s, ev.p_filter));
+            }
+        }
+        out
+    }
+
+    /// `end_sensitivity` of a monitored stream is the exact sensitivity of its last point,
+    /// as the monitor computes it exactly at every point (the curve and the second design
+    /// each computed on their own), in every scenario above and at the edges (two samples,
+    /// a sensitivity above the limit, q > 0, the sine read from a table); its reliability
+    /// is that of the monitored stream's last point. Several sources have no end-only path.
+    #[test]
+    fn the_end_sensitivity_is_the_exact_one_of_the_last_point() {
+        use crate::analysis::conditioning::{Monitor, end_sensitivity, end_sensitivity_with, is_reliable};
+        let mut cases = scenarios();
+        let base = cases[0].clone();
+        cases.push(Scenario { rate_hz: 1.0, t_max_s: 1.0, ..base.clone() });
+        cases.push(Scenario { rate_hz: 1.0, t_max_s: 2.0, ..base.clone() });
+        cases.push(Scenario { sigma_am: 1e7, sigma_n: 1e-3, ..base.clone() });
+        let mut noisy = base.clone();
+        noisy.estimators.q = 0.01;
+        cases.push(noisy);
+        let (mut reliable, mut unreliable) = (0, 0);
+        for s in &cases {
+            for kind in EstimatorKind::ALL.into_iter().filter(|&k| k != EstimatorKind::FixedSample) {
+                let a: Vec<CurvePoint> = CurveStream::new(s, kind).map(|p| p.point).collect();
+                let b = shadow_points(s, kind);
+                assert_eq!(a.len(), b.len());
+                let mut m = Monitor::default();
+                let exact = a.iter().zip(&b).map(|(pa, pb)| m.exact_sensitivity(s, pa, pb)).last().expect("points");
+                let end = CurveStream::monitored(s, kind).end_sensitivity();
+                assert_eq!(end.map(f64::to_bits), Some(exact.to_bits()), "{kind:?} {s:?}");
+                assert_eq!(end_sensitivity(s, kind).to_bits(), exact.to_bits());
+                let shapes = SampleShapes::of(s);
+                assert_eq!(end_sensitivity_with(s, kind, Some(&shapes)).to_bits(), exact.to_bits());
+                let streamed = CurveStream::monitored(s, kind).last().expect("points").sensitivity;
+                assert_eq!(is_reliable(exact), is_reliable(streamed), "{kind:?} {s:?}");
+                assert!(exact <= streamed, "the stream's value is the exact one or a bound above it");
+                if is_reliable(exact) {
+                    reliable += 1;
+                } else {
+                    unreliable += 1;
+                }
+            }
+        }
+        assert!(reliable > 20 && unreliable >= 3, "{reliable} reliable, {unreliable} not");
+        let mut two = base;
+        two.extra_sources.push(crate::model::Source {
+            name: "b".to_owned(),
+            model: crate::model::SourceModel::Linear,
+            tn_s: 30.0,
+            sigma_am: 0.5,
+            modelled: true,
+        });
+        for kind in [EstimatorKind::Kalman, EstimatorKind::Consider] {
+            assert_eq!(CurveStream::monitored(&two, kind).end_sensitivity(), None);
+            let streamed = CurveStream::monitored(&two, kind).last().expect("points").sensitivity;
+            assert_eq!(end_sensitivity(&two, kind).to_bits(), streamed.to_bits());
         }
     }
 }
