@@ -308,13 +308,14 @@ pub fn sweep_estimators(spec: &SweepSpec) -> Vec<crate::estimate::EstimatorKind>
 pub fn sweep_reliable(spec: &SweepSpec, r: &crate::analysis::sweep::SweepResult, parallel: bool) -> Vec<bool> {
     use crate::analysis::conditioning;
     use crate::model::SampleShapes;
-    let cells: Vec<Scenario> = r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| spec.scenario_at(x, y))).collect();
+    let cells: Vec<(f64, f64)> = r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| (x, y))).collect();
     let kinds = sweep_estimators(spec);
-    let (tables, table_of) = shared_shapes(&cells);
-    let flag = |(sc, table): (&Scenario, &Option<usize>)| {
+    let (tables, table_of) = shared_shapes(cells.iter().map(|&(x, y)| spec.scenario_at(x, y)));
+    let flag = |(&(x, y), table): (&(f64, f64), &Option<usize>)| {
+        let sc = spec.scenario_at(x, y);
         let shapes: Option<&SampleShapes> = table.and_then(|t| tables.get(t));
         sc.validate().is_err()
-            || kinds.iter().all(|&k| conditioning::is_reliable(conditioning::end_sensitivity_with(sc, k, shapes)))
+            || kinds.iter().all(|&k| conditioning::is_reliable(conditioning::end_sensitivity_with(&sc, k, shapes)))
     };
     #[cfg(not(target_arch = "wasm32"))]
     if parallel {
@@ -337,21 +338,20 @@ fn shape_key(s: &Scenario) -> Option<[u64; 3]> {
 /// One shape table for each key that two or more cells share, while they fit in
 /// [`SHARED_SHAPE_SAMPLES`], and each cell's table in it (`None`: the cell evaluates its
 /// shape itself).
-fn shared_shapes(cells: &[Scenario]) -> (Vec<crate::model::SampleShapes>, Vec<Option<usize>>) {
+fn shared_shapes(
+    cells: impl Iterator<Item = Scenario> + Clone,
+) -> (Vec<crate::model::SampleShapes>, Vec<Option<usize>>) {
     use std::collections::HashMap;
-    let keys: Vec<Option<[u64; 3]>> = cells.iter().map(shape_key).collect();
     let mut count: HashMap<[u64; 3], usize> = HashMap::new();
-    for key in keys.iter().flatten() {
-        *count.entry(*key).or_insert(0) += 1;
+    for key in cells.clone().filter_map(|s| shape_key(&s)) {
+        *count.entry(key).or_insert(0) += 1;
     }
     let mut room = SHARED_SHAPE_SAMPLES;
     let mut index: HashMap<[u64; 3], usize> = HashMap::new();
     let mut tables = Vec::new();
     let table_of = cells
-        .iter()
-        .zip(&keys)
-        .map(|(s, key)| {
-            let key = (*key)?;
+        .map(|s| {
+            let key = shape_key(&s)?;
             if let Some(&i) = index.get(&key) {
                 return Some(i);
             }
@@ -360,7 +360,7 @@ fn shared_shapes(cells: &[Scenario]) -> (Vec<crate::model::SampleShapes>, Vec<Op
             }
             room -= s.n_samples();
             index.insert(key, tables.len());
-            tables.push(crate::model::SampleShapes::of(s));
+            tables.push(crate::model::SampleShapes::of(&s));
             Some(tables.len() - 1)
         })
         .collect();
@@ -411,7 +411,7 @@ mod tests {
             let sp = &spec;
             let cells: Vec<Scenario> =
                 r.ys.iter().flat_map(|&y| r.xs.iter().map(move |&x| sp.scenario_at(x, y))).collect();
-            let (tables, table_of) = shared_shapes(&cells);
+            let (tables, table_of) = shared_shapes(cells.iter().cloned());
             assert_eq!(tables.len(), n_tables, "{spec:?}");
             assert_eq!(table_of.iter().filter(|t| t.is_some()).count(), if n_tables > 0 { cells.len() } else { 0 });
             let own: Vec<bool> = cells.iter().map(|s| is_reliable(end_sensitivity(s, spec.estimator))).collect();

@@ -188,9 +188,15 @@ impl Monitor {
     /// The SVME envelope at point `a`.
     #[inline(always)]
     pub(crate) fn advance_envelope(&mut self, a: &CurvePoint) {
-        let decay = if self.t_prev_s > 0.0 && a.t_s > self.t_prev_s { (self.t_prev_s / a.t_s).powi(4) } else { 1.0 };
-        self.svme = [(self.svme[0] * decay).max(a.svme_psin.p11), (self.svme[1] * decay).max(a.svme_psin.p22)];
-        self.t_prev_s = a.t_s;
+        self.advance_envelope_to(a.t_s, &a.svme_psin);
+    }
+
+    /// The SVME envelope at a point at `t_s` whose SVME part is `svme` (its `svme_psin`).
+    #[inline(always)]
+    pub(crate) fn advance_envelope_to(&mut self, t_s: f64, svme: &Sym2) {
+        let decay = if self.t_prev_s > 0.0 && t_s > self.t_prev_s { (self.t_prev_s / t_s).powi(4) } else { 1.0 };
+        self.svme = [(self.svme[0] * decay).max(svme.p11), (self.svme[1] * decay).max(svme.p22)];
+        self.t_prev_s = t_s;
     }
 
     /// The total covariance of `a` and its scale.

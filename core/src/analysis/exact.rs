@@ -224,6 +224,13 @@ impl RecursiveState {
         (st, pt)
     }
 
+    /// The SVME part of the point now, as [`point`](Self::point) puts it in `svme_psin`.
+    #[inline(always)]
+    fn svme_psin(&self, s: &Scenario) -> Sym2 {
+        let unit = if self.gm { Sym2::from_uv_block(&self.c) } else { Sym2::outer(self.e[0], self.e[1]) };
+        unit.scaled(s.sigma_am * s.sigma_am)
+    }
+
     fn point(&self, s: &Scenario, t_s: f64, reported: Sym2) -> CurvePoint {
         let shape = if self.gm { None } else { Some((self.e[0], self.e[1])) };
         finish(s, t_s, shape, Sym2::from_uv_block(&self.c), Sym2::from_uv_block(&self.noise), reported)
@@ -713,8 +720,8 @@ impl CurveStream {
 
     /// The exact sensitivity of the stream's last point (the end of tracking), for a
     /// single-source filter with the monitor ([`CurveStream::monitored`]): the monitor's
-    /// envelope follows every point, and only the last is measured, without the other
-    /// points' sensitivities or the shadow's points. `None` for any other stream.
+    /// envelope follows every point (their SVME parts), and only the last is measured:
+    /// the other points are not formed. `None` for any other stream.
     pub fn end_sensitivity(mut self) -> Option<f64> {
         let s = &self.s;
         let last = s.n_samples().saturating_sub(1);
@@ -735,12 +742,13 @@ impl CurveStream {
             };
             sh.state.advance(&e2);
             let Some(k) = ev.sample else { continue };
-            let point = state.point(s, ev.t_s, ev.p_filter);
             if k == last {
+                let point = state.point(s, ev.t_s, ev.p_filter);
                 let p2 = sh.state.point(s, e2.t_s, e2.p_filter);
                 return Some(sh.monitor.exact_sensitivity(s, &point, &p2));
             }
-            sh.monitor.advance_envelope(&point);
+            // Of the other points the envelope reads only the SVME part.
+            sh.monitor.advance_envelope_to(ev.t_s, &state.svme_psin(s));
         }
         None
     }
