@@ -246,7 +246,7 @@ impl RecursiveState {
         }
         let f = Matrix3::new(1.0, ev.dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, ev.phi_bias);
         let a = Matrix3::identity() - ev.gain * ev.h.transpose();
-        let af = mul3(&a, &f);
+        let af = if !self.gm && shape_step(ev, &a) { times_shape_phi(&a, ev.dt_s) } else { mul3(&a, &f) };
         if self.gm {
             let mut pred = sandwich3(&f, &self.c);
             pred[(2, 2)] += (1.0 - ev.phi_bias * ev.phi_bias) * self.factor;
@@ -305,6 +305,28 @@ impl RecursiveState {
         self.noise[(1, 0)] = (m10 * f00 + m11 * f01) + g1 * g0 * r;
         self.noise[(1, 1)] = (m10 * f10 + m11 * f11) + g1 * g1 * r;
     }
+}
+
+/// Whether [`times_shape_phi`] gives `mul3(a, Φ)`'s bits for this event: a shape SVME's
+/// step (`Φ`'s β transition is 1) with a finite `A` (an infinite entry times Φ's zeros
+/// is NaN in the full product).
+#[inline(always)]
+pub(crate) fn shape_step(ev: &Event, a: &Matrix3<f64>) -> bool {
+    ev.phi_bias == 1.0 && a.iter().all(|x| x.is_finite())
+}
+
+/// `A·Φ` for `A = I − K·hᵀ` and a shape SVME's `Φ = [[1, Δt, 0], [0, 1, 0], [0, 0, 1]]`,
+/// without the products by Φ's zeros: where [`shape_step`] holds, the same bits as
+/// [`mul3`]. Every entry of `A` is `δ − Kᵢ·hⱼ` with `δ` +0 or 1, so never `−0`
+/// (`0 − (±0)` and `1 − 1` are +0), and neither is `aᵢ₀·Δt + aᵢ₁`; a sum of a term
+/// that is not `−0` and of `±0`s (the products by Φ's zeros) is that term.
+#[inline(always)]
+fn times_shape_phi(a: &Matrix3<f64>, dt_s: f64) -> Matrix3<f64> {
+    Matrix3::from_fn(|i, j| match j {
+        0 => a[(i, 0)],
+        1 => a[(i, 0)] * dt_s + a[(i, 1)],
+        _ => a[(i, 2)],
+    })
 }
 
 /// The curve of a recursive filter from its start and its events in time order (held in
@@ -952,6 +974,62 @@ mod tests {
             }
         }
         assert!(blocks > 10_000, "{blocks}");
+    }
+
+    /// The claim behind [`times_shape_phi`]: where [`shape_step`] holds, `A·Φ` without
+    /// the products by Φ's zeros has `mul3`'s bits, over every event of every scenario
+    /// and over made-up gains with zeros of both signs, huge and tiny entries and Δt = 0.
+    #[test]
+    fn the_shape_transition_product_without_its_zeros_is_the_whole_one() {
+        let same = |x: &Matrix3<f64>, y: &Matrix3<f64>| x.iter().zip(y.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
+        let phi = |dt_s: f64| Matrix3::new(1.0, dt_s, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
+        let mut checked = 0;
+        for s in scenarios() {
+            for kind in EstimatorKind::ALL {
+                let Some(d) = DesignSteps::new(&s, kind, CovarianceForm::SquareRoot, 1.0) else { continue };
+                for ev in d {
+                    let a = Matrix3::identity() - ev.gain * ev.h.transpose();
+                    if shape_step(&ev, &a) {
+                        assert!(same(&times_shape_phi(&a, ev.dt_s), &mul3(&a, &phi(ev.dt_s))), "{kind:?} {s:?}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 5_000, "{checked}");
+        let values = [0.0, -0.0, 1.0, -1.0, 0.5, -2.5, 1e-300, -1e300, 3.0e-310];
+        let mut made_up = 0;
+        for &g0 in &values {
+            for &g1 in &values {
+                for &g2 in &values {
+                    for h0 in [1.0, 0.0] {
+                        for &hb in &values {
+                            for dt_s in [0.0, 1e-3, 0.7] {
+                                let a = Matrix3::identity()
+                                    - Vector3::new(g0, g1, g2) * Vector3::new(h0, 0.0, hb).transpose();
+                                let ev = Event {
+                                    t_s: 1.0,
+                                    dt_s,
+                                    sample: Some(1),
+                                    h: Vector3::new(h0, 0.0, hb),
+                                    r_true: 1.0,
+                                    phi_bias: 1.0,
+                                    gain: Vector3::new(g0, g1, g2),
+                                    p_filter: Sym2::outer(1.0, 0.0),
+                                };
+                                if shape_step(&ev, &a) {
+                                    assert!(same(&times_shape_phi(&a, dt_s), &mul3(&a, &phi(dt_s))), "{a:?} {dt_s}");
+                                    made_up += 1;
+                                } else {
+                                    assert!(a.iter().any(|x| !x.is_finite()));
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(made_up > 10_000, "{made_up}");
     }
 
     /// The claim behind reading the monitor's second design from the first: a scale-free

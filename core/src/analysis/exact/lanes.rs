@@ -113,9 +113,17 @@ fn advance(e: &mut [Lanes; 3], noise: &mut [[Lanes; 3]; 3], ev: &LaneEvent, beta
         }
     }
     let mut af = zero;
-    for i in 0..3 {
-        for j in 0..3 {
-            af[i][j] = a[i][0] * sp(f[0][j]) + a[i][1] * sp(f[1][j]) + a[i][2] * sp(f[2][j]);
+    if a.iter().flatten().all(|x| x.0.iter().all(|v| v.is_finite())) {
+        // `times_shape_phi` in lanes (`shape_step` holds: Φ's β transition is 1): the
+        // same bits as the products below.
+        for i in 0..3 {
+            af[i] = [a[i][0], a[i][0] * sp(ev.dt_s) + a[i][1], a[i][2]];
+        }
+    } else {
+        for i in 0..3 {
+            for j in 0..3 {
+                af[i][j] = a[i][0] * sp(f[0][j]) + a[i][1] * sp(f[1][j]) + a[i][2] * sp(f[2][j]);
+            }
         }
     }
     let e_old = *e;
