@@ -520,8 +520,30 @@ impl FixedState {
 
 /// The fixed sample's points from a block of running sums ([`FixedState::point`] for a
 /// shape model, the same operations in the same order, nalgebra's 2 × 2 forms written out).
+/// Where the CPU has AVX2 (x86_64), compiled for it, as the sweep's lanes are
+/// (`lanes::propagate`): the same IEEE operations, four points to a register instead of
+/// two (`tests::the_fixed_samples_block_points_are_its_sample_by_sample_points`).
 #[inline(never)]
+#[allow(unsafe_code)] // As in `lanes::propagate`: a CPU feature, checked at run time.
 fn fixed_points(b: &FixedSums, var_n: f64, design_r: f64, var_am: f64, pts: &mut [CurvePoint; FIXED_BLOCK]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: `fixed_points_avx2` needs AVX2, and the CPU has it (just checked).
+        return unsafe { fixed_points_avx2(b, var_n, design_r, var_am, pts) };
+    }
+    fixed_points_baseline(b, var_n, design_r, var_am, pts);
+}
+
+/// [`fixed_points`] compiled for AVX2 (without FMA: no operation is fused).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn fixed_points_avx2(b: &FixedSums, var_n: f64, design_r: f64, var_am: f64, pts: &mut [CurvePoint; FIXED_BLOCK]) {
+    fixed_points_baseline(b, var_n, design_r, var_am, pts);
+}
+
+/// [`fixed_points`]' loop, inlined into each of its compilations.
+#[inline(always)]
+fn fixed_points_baseline(b: &FixedSums, var_n: f64, design_r: f64, var_am: f64, pts: &mut [CurvePoint; FIXED_BLOCK]) {
     for (j, pt) in pts.iter_mut().enumerate() {
         let (t, n, st, stt) = (b.t[j], b.n[j], b.st[j], b.stt[j]);
         // `(HᵀH)⁻¹` as nalgebra's `try_inverse` computes it.

@@ -42,6 +42,19 @@ pub fn exact_end_points(scenarios: &[Scenario], kind: EstimatorKind) -> Vec<Opti
 /// The end points of `group` (at most [`LANES`] scenarios, padded with its last) in
 /// lanes; `None` where the lanes do not apply.
 fn in_lanes(group: &[Scenario], kind: EstimatorKind, shapes: Option<&SampleShapes>) -> Option<Vec<Option<CurvePoint>>> {
+    in_lanes_by(group, kind, shapes, propagate)
+}
+
+/// The propagation loop of [`in_lanes`]: [`propagate`], or in tests its baseline alone.
+type Propagate = fn(&mut DesignLanes, &mut [Lanes; 3], &mut [[Lanes; 3]; 3], bool, usize) -> Option<f64>;
+
+/// [`in_lanes`] with the propagation loop `run`.
+fn in_lanes_by(
+    group: &[Scenario],
+    kind: EstimatorKind,
+    shapes: Option<&SampleShapes>,
+    run: Propagate,
+) -> Option<Vec<Option<CurvePoint>>> {
     let last_s = group.last()?;
     let padded: Vec<&Scenario> = group.iter().chain(std::iter::repeat(last_s)).take(LANES).collect();
     if !padded.iter().all(|s| s.is_single_source()) {
@@ -65,14 +78,7 @@ fn in_lanes(group: &[Scenario], kind: EstimatorKind, shapes: Option<&SampleShape
     let mut design = DesignLanes::new(steps)?;
     let mut e: [Lanes; 3] = from_fn(|i| Lanes(from_fn(|l| states[l].e[i])));
     let mut noise: [[Lanes; 3]; 3] = from_fn(|i| from_fn(|j| Lanes(from_fn(|l| states[l].noise[(i, j)]))));
-    let mut t_last = None;
-    while let Some(ev) = design.next() {
-        advance(&mut e, &mut noise, &ev, beta_free_gain);
-        if ev.sample == last {
-            t_last = Some(ev.t_s);
-        }
-    }
-    let Some(t_s) = t_last else {
+    let Some(t_s) = run(&mut design, &mut e, &mut noise, beta_free_gain, last) else {
         // No event reached the last sample: the two-point start is the end (two samples).
         return Some(firsts.into_iter().map(|p| (last == 1).then_some(p)).collect());
     };
@@ -87,6 +93,63 @@ fn in_lanes(group: &[Scenario], kind: EstimatorKind, shapes: Option<&SampleShape
         })
         .collect();
     Some(points)
+}
+
+/// Every event of `design` applied to `e` and `noise` ([`advance`]); the time of the
+/// event at sample `last`, if there is one. Where the CPU has AVX2 (x86_64), compiled for
+/// it: a lane group is one 256-bit register instead of two SSE2 ones (the x86_64 baseline),
+/// the same IEEE operations on each lane, so the same bits
+/// (`tests::avx2_lanes_give_the_baselines_bits`); about 30 % off the consider sweep.
+///
+/// `unsafe` (as in `exact::fixed_points`, the crate's only other one): calling a function
+/// compiled for a CPU feature after checking at run time that the CPU has it, which the
+/// compiler cannot check itself.
+#[allow(unsafe_code)]
+fn propagate(
+    design: &mut DesignLanes,
+    e: &mut [Lanes; 3],
+    noise: &mut [[Lanes; 3]; 3],
+    beta_free_gain: bool,
+    last: usize,
+) -> Option<f64> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: `propagate_avx2` needs AVX2, and the CPU has it (just checked).
+        return unsafe { propagate_avx2(design, e, noise, beta_free_gain, last) };
+    }
+    propagate_baseline(design, e, noise, beta_free_gain, last)
+}
+
+/// [`propagate`] compiled for AVX2 (without FMA: no operation is fused).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn propagate_avx2(
+    design: &mut DesignLanes,
+    e: &mut [Lanes; 3],
+    noise: &mut [[Lanes; 3]; 3],
+    beta_free_gain: bool,
+    last: usize,
+) -> Option<f64> {
+    propagate_baseline(design, e, noise, beta_free_gain, last)
+}
+
+/// [`propagate`]'s loop, inlined into each of its compilations.
+#[inline(always)]
+fn propagate_baseline(
+    design: &mut DesignLanes,
+    e: &mut [Lanes; 3],
+    noise: &mut [[Lanes; 3]; 3],
+    beta_free_gain: bool,
+    last: usize,
+) -> Option<f64> {
+    let mut t_last = None;
+    while let Some(ev) = design.next() {
+        advance(e, noise, &ev, beta_free_gain);
+        if ev.sample == last {
+            t_last = Some(ev.t_s);
+        }
+    }
+    t_last
 }
 
 /// [`RecursiveState::advance`] of an SVME-modelling filter's shape response and noise
@@ -239,6 +302,27 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The claim behind compiling the propagation for AVX2: the same bits as the baseline
+    /// (SSE2) compilation, for both SVME-modelling filters over every column (σ_n = 0 and
+    /// > 0, q, every shape). Where the CPU lacks AVX2 both runs are the baseline.
+    #[test]
+    fn avx2_lanes_give_the_baselines_bits() {
+        let mut groups = 0;
+        for kind in [EstimatorKind::Augmented, EstimatorKind::Consider] {
+            for col in columns() {
+                for group in col.chunks(LANES) {
+                    let dispatched = in_lanes_by(group, kind, None, propagate);
+                    let baseline = in_lanes_by(group, kind, None, propagate_baseline);
+                    assert!(dispatched.is_some(), "{kind:?} {group:?}");
+                    let as_bits = |v: &Option<Vec<Option<CurvePoint>>>| format!("{v:?}");
+                    assert_eq!(as_bits(&dispatched), as_bits(&baseline), "{kind:?} {group:?}");
+                    groups += 1;
+                }
+            }
+        }
+        assert!(groups >= 100, "{groups}");
     }
 
     #[test]
