@@ -4,11 +4,13 @@
 //! reassociation), so a computation written once for [`Lanes`] gives in every lane the
 //! bits of the same computation on `f64`. The compiler turns the fixed-size loops into
 //! SIMD instructions (SSE2 on x86_64, simd128 in the browser build), so four lanes cost
-//! little more than one scalar computation.
+//! little more than one scalar computation; the sweep's propagation loop also has a copy
+//! compiled for AVX2, one register a value (`analysis::exact::lanes::propagate`).
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// Lanes per value: four `f64` (two SSE2 registers).
+/// Lanes per value: four `f64` (two SSE2 registers, one AVX2 register). Eight measured
+/// faster with the AVX2 copy (README, issue 17 stop 29), slower on SSE2.
 pub const LANES: usize = 4;
 
 /// [`LANES`] independent `f64`.
