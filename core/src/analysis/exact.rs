@@ -311,7 +311,7 @@ impl RecursiveState {
 /// step (`Φ`'s β transition is 1) with a finite `A` (an infinite entry times Φ's zeros
 /// is NaN in the full product).
 #[inline(always)]
-pub(crate) fn shape_step(ev: &Event, a: &Matrix3<f64>) -> bool {
+fn shape_step(ev: &Event, a: &Matrix3<f64>) -> bool {
     ev.phi_bias == 1.0 && a.iter().all(|x| x.is_finite())
 }
 

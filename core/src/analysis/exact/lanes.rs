@@ -46,7 +46,17 @@ fn in_lanes(group: &[Scenario], kind: EstimatorKind, shapes: Option<&SampleShape
 }
 
 /// The propagation loop of [`in_lanes`]: [`propagate`], or in tests its baseline alone.
-type Propagate = fn(&mut DesignLanes, &mut [Lanes; 3], &mut [[Lanes; 3]; 3], bool, usize) -> Option<f64>;
+type Propagate = fn(&mut LaneRun) -> Option<f64>;
+
+/// What the propagation loop advances: the lanes' design, their SVME responses and noise
+/// covariances, and the index of the last sample.
+struct LaneRun {
+    design: DesignLanes,
+    e: [Lanes; 3],
+    noise: [[Lanes; 3]; 3],
+    beta_free_gain: bool,
+    last: usize,
+}
 
 /// [`in_lanes`] with the propagation loop `run`.
 fn in_lanes_by(
@@ -74,15 +84,19 @@ fn in_lanes_by(
     if states.iter().any(|st| st.gm || st.factor != 1.0) {
         return None;
     }
-    let beta_free_gain = states[0].beta_free_gain;
-    let mut design = DesignLanes::new(steps)?;
-    let mut e: [Lanes; 3] = from_fn(|i| Lanes(from_fn(|l| states[l].e[i])));
-    let mut noise: [[Lanes; 3]; 3] = from_fn(|i| from_fn(|j| Lanes(from_fn(|l| states[l].noise[(i, j)]))));
-    let Some(t_s) = run(&mut design, &mut e, &mut noise, beta_free_gain, last) else {
+    let mut lanes = LaneRun {
+        design: DesignLanes::new(steps)?,
+        e: from_fn(|i| Lanes(from_fn(|l| states[l].e[i]))),
+        noise: from_fn(|i| from_fn(|j| Lanes(from_fn(|l| states[l].noise[(i, j)])))),
+        beta_free_gain: states[0].beta_free_gain,
+        last,
+    };
+    let Some(t_s) = run(&mut lanes) else {
         // No event reached the last sample: the two-point start is the end (two samples).
         return Some(firsts.into_iter().map(|p| (last == 1).then_some(p)).collect());
     };
-    let reported = design.p_filters();
+    let reported = lanes.design.p_filters();
+    let (e, noise) = (lanes.e, lanes.noise);
     let points = states
         .iter_mut()
         .enumerate()
@@ -95,8 +109,8 @@ fn in_lanes_by(
     Some(points)
 }
 
-/// Every event of `design` applied to `e` and `noise` ([`advance`]); the time of the
-/// event at sample `last`, if there is one. Where the CPU has AVX2 (x86_64), compiled for
+/// Every event of the lanes' design applied to their responses and covariances
+/// ([`advance`]); the time of the event at the last sample, if there is one. Where the CPU has AVX2 (x86_64), compiled for
 /// it: a lane group is one 256-bit register instead of two SSE2 ones (the x86_64 baseline),
 /// the same IEEE operations on each lane, so the same bits
 /// (`tests::avx2_lanes_give_the_baselines_bits`); about 30 % off the consider sweep.
@@ -105,47 +119,29 @@ fn in_lanes_by(
 /// compiled for a CPU feature after checking at run time that the CPU has it, which the
 /// compiler cannot check itself.
 #[allow(unsafe_code)]
-fn propagate(
-    design: &mut DesignLanes,
-    e: &mut [Lanes; 3],
-    noise: &mut [[Lanes; 3]; 3],
-    beta_free_gain: bool,
-    last: usize,
-) -> Option<f64> {
+fn propagate(lanes: &mut LaneRun) -> Option<f64> {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: `propagate_avx2` needs AVX2, and the CPU has it (just checked).
-        return unsafe { propagate_avx2(design, e, noise, beta_free_gain, last) };
+        return unsafe { propagate_avx2(lanes) };
     }
-    propagate_baseline(design, e, noise, beta_free_gain, last)
+    propagate_baseline(lanes)
 }
 
 /// [`propagate`] compiled for AVX2 (without FMA: no operation is fused).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn propagate_avx2(
-    design: &mut DesignLanes,
-    e: &mut [Lanes; 3],
-    noise: &mut [[Lanes; 3]; 3],
-    beta_free_gain: bool,
-    last: usize,
-) -> Option<f64> {
-    propagate_baseline(design, e, noise, beta_free_gain, last)
+fn propagate_avx2(lanes: &mut LaneRun) -> Option<f64> {
+    propagate_baseline(lanes)
 }
 
 /// [`propagate`]'s loop, inlined into each of its compilations.
 #[inline(always)]
-fn propagate_baseline(
-    design: &mut DesignLanes,
-    e: &mut [Lanes; 3],
-    noise: &mut [[Lanes; 3]; 3],
-    beta_free_gain: bool,
-    last: usize,
-) -> Option<f64> {
+fn propagate_baseline(lanes: &mut LaneRun) -> Option<f64> {
     let mut t_last = None;
-    while let Some(ev) = design.next() {
-        advance(e, noise, &ev, beta_free_gain);
-        if ev.sample == last {
+    while let Some(ev) = lanes.design.next() {
+        advance(&mut lanes.e, &mut lanes.noise, &ev, lanes.beta_free_gain);
+        if ev.sample == lanes.last {
             t_last = Some(ev.t_s);
         }
     }
