@@ -633,10 +633,10 @@ impl SweepSpec {
 }
 
 /// The samples that one [`SweepJob::step`] propagates in lanes, over all its cells, before
-/// it stops: two lane groups of the README sweep's longest cells (6,001 samples; ~2 ms
-/// natively, about what its four cells took one by one before the lanes, so that a
-/// browser frame waits no longer). Where one group is longer, a step computes that one
-/// group (four cells in about 1.2 times one cell's time computed alone).
+/// it stops: two lane groups of the README sweep's longest cells (6,001 samples; ~2 ms in
+/// the browser's four lanes, about what four cells took one by one before the lanes, so
+/// that a browser frame waits no longer). Where one group is longer, a step computes that
+/// one group (its cells in little more than one cell's time computed alone).
 const STEP_SAMPLES: usize = 2 * crate::estimate::lane::LANES * 6_001;
 
 /// What a cell costs beyond its samples, in samples propagated: the metric of an end point
@@ -1152,7 +1152,9 @@ mod tests {
     #[test]
     fn a_step_takes_fewer_lane_groups_of_longer_cells() {
         use crate::estimate::lane::LANES;
-        let noise = SweepAxis { param: SweepParam::Noise, lo: 0.1, hi: 1.0, scale: AxisScale::Linear, n: 20 };
+        // More σ cells than four groups take.
+        let n = 4 * LANES + 4;
+        let noise = SweepAxis { param: SweepParam::Noise, lo: 0.1, hi: 1.0, scale: AxisScale::Linear, n };
         let tn = SweepAxis { param: SweepParam::Tn, lo: 10.0, hi: 60.0, scale: AxisScale::Linear, n: 3 };
         // 601 samples a cell: STEP_SAMPLES holds 19 groups of them; 60,001: not one.
         for (rate_hz, want) in [(10.0, 4 * LANES), (1000.0, LANES)] {

@@ -3,14 +3,21 @@
 //! Each operation is the scalar IEEE operation lane by lane (no fused multiply–add, no
 //! reassociation), so a computation written once for [`Lanes`] gives in every lane the
 //! bits of the same computation on `f64`. The compiler turns the fixed-size loops into
-//! SIMD instructions (SSE2 on x86_64, simd128 in the browser build), so four lanes cost
+//! SIMD instructions (SSE2 on x86_64, simd128 in the browser build), so the lanes cost
 //! little more than one scalar computation; the sweep's propagation loop also has a copy
-//! compiled for AVX2, one register a value (`analysis::exact::lanes::propagate`).
+//! compiled for AVX2, two registers a value (`analysis::exact::lanes::propagate`).
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// Lanes per value: four `f64` (two SSE2 registers, one AVX2 register). Eight measured
-/// faster with the AVX2 copy (README, issue 17 stop 29), slower on SSE2.
+/// Lanes per value on x86_64: eight `f64` (two AVX2 registers, whose two chains of
+/// divisions overlap in the sweep's AVX2 copy: the consider sweep ~20 % faster than with
+/// four, README issue 17 stop 30). A CPU without AVX2 runs them as four SSE2 registers.
+#[cfg(target_arch = "x86_64")]
+pub const LANES: usize = 8;
+
+/// Lanes per value elsewhere (the browser's simd128): four `f64`, two 128-bit registers;
+/// eight measured slower on 128-bit SIMD (README, issue 17 stop 28).
+#[cfg(not(target_arch = "x86_64"))]
 pub const LANES: usize = 4;
 
 /// [`LANES`] independent `f64`.
@@ -94,10 +101,15 @@ pub fn or(a: [bool; LANES], b: [bool; LANES]) -> [bool; LANES] {
 mod tests {
     use super::*;
 
+    /// `values` repeated to fill the lanes, whatever their number.
+    fn lanes_of<T: Copy>(values: [T; 4]) -> [T; LANES] {
+        std::array::from_fn(|l| values[l % 4])
+    }
+
     #[test]
     fn each_lane_is_the_scalar_operation() {
-        let a = Lanes([1.0, -0.0, 3.0e300, f64::MIN_POSITIVE]);
-        let b = Lanes([3.0, 0.0, 1.0e-300, 0.1]);
+        let a = Lanes(lanes_of([1.0, -0.0, 3.0e300, f64::MIN_POSITIVE]));
+        let b = Lanes(lanes_of([3.0, 0.0, 1.0e-300, 0.1]));
         // The same bits, or both NaN (a NaN's sign and payload are not specified).
         let same = |u: f64, v: f64| u.to_bits() == v.to_bits() || (u.is_nan() && v.is_nan());
         for l in 0..LANES {
@@ -109,13 +121,17 @@ mod tests {
             assert!(same((-a).0[l], -x));
         }
         assert!((a / b).0[1].is_nan(), "−0/0");
-        assert_eq!(a.positive(), [true, false, true, true]);
-        assert_eq!(a.nonzero(), [true, false, true, true]);
-        let picked = Lanes::select([true, false, false, true], a, b);
-        assert_eq!(picked.0.map(f64::to_bits), [1.0, 0.0, 1.0e-300, f64::MIN_POSITIVE].map(f64::to_bits));
+        assert_eq!(a.positive(), lanes_of([true, false, true, true]));
+        assert_eq!(a.nonzero(), lanes_of([true, false, true, true]));
+        let picked = Lanes::select(lanes_of([true, false, false, true]), a, b);
+        assert_eq!(picked.0.map(f64::to_bits), lanes_of([1.0, 0.0, 1.0e-300, f64::MIN_POSITIVE]).map(f64::to_bits));
         assert_eq!(
-            Lanes([-1.0, 2.0, f64::NAN, -3.0]).max0().0.map(f64::to_bits),
-            [0.0, 2.0, 0.0, 0.0].map(f64::to_bits)
+            Lanes(lanes_of([-1.0, 2.0, f64::NAN, -3.0])).max0().0.map(f64::to_bits),
+            lanes_of([0.0, 2.0, 0.0, 0.0]).map(f64::to_bits)
+        );
+        assert_eq!(
+            or(lanes_of([true, false, false, true]), lanes_of([false, false, true, true])),
+            lanes_of([true, false, true, true])
         );
     }
 }

@@ -318,7 +318,9 @@ mod tests {
                 }
             }
         }
-        assert!(groups >= 100, "{groups}");
+        // Every column, in as many groups as its scenarios fill.
+        let want: usize = columns().iter().map(|c| c.len().div_ceil(LANES)).sum();
+        assert_eq!(groups, 2 * want);
     }
 
     #[test]
@@ -335,7 +337,7 @@ mod tests {
         assert!(in_lanes(&cal, EstimatorKind::Augmented, None).is_none());
         // Scenarios whose events differ are each computed alone, with their own bits.
         let mixed: Vec<Scenario> =
-            (0..6).map(|i| Scenario { tn_s: 30.0 + i as f64, sigma_n: 0.2, ..Scenario::default() }).collect();
+            (0..LANES + 2).map(|i| Scenario { tn_s: 30.0 + i as f64, sigma_n: 0.2, ..Scenario::default() }).collect();
         assert!(in_lanes(&mixed[..LANES], EstimatorKind::Consider, None).is_none());
         for (s, p) in mixed.iter().zip(exact_end_points(&mixed, EstimatorKind::Consider)) {
             assert_eq!(bits(&p), bits(&exact_end_point(s, EstimatorKind::Consider)));

@@ -238,11 +238,13 @@ mod tests {
         let mut sets = Vec::new();
         for svme in [SvmeModel::Sine, SvmeModel::Linear, SvmeModel::Constant] {
             for q in [0.0, 1e-3] {
-                for pairs in [
-                    [(0.3, 1.0), (1e-3, 1.0), (10.0, 1.0), (0.0, 2.0)],
-                    [(1.0, 0.0), (1.0, 1e6), (1e-8, 1e-8), (3.0, 0.01)],
-                ] {
-                    let set = pairs
+                // (σ_n, σ_am) of the lanes, taken LANES at a time from two starting points.
+                let pairs = [(0.3, 1.0), (1e-3, 1.0), (10.0, 1.0), (0.0, 2.0)];
+                let more = [(1.0, 0.0), (1.0, 1e6), (1e-8, 1e-8), (3.0, 0.01)];
+                let all: Vec<(f64, f64)> = pairs.into_iter().chain(more).collect();
+                for first in [0, 4] {
+                    let set = (0..LANES)
+                        .map(|l| all[(first + l) % all.len()])
                         .map(|(sigma_n, sigma_am)| {
                             let mut s = Scenario {
                                 svme,
@@ -255,7 +257,7 @@ mod tests {
                             s.estimators.q = q;
                             s
                         })
-                        .to_vec();
+                        .collect();
                     sets.push(set);
                 }
             }
