@@ -547,7 +547,12 @@ impl DesignSteps {
                     None => Vector3::new(k_opt[0], k_opt[1], 0.0),
                 };
                 let dk = gain - k_opt;
-                if dk != Vector3::zeros() {
+                if dk[0] == 0.0 && dk[1] == 0.0 {
+                    // The consider filter: a β part alone.
+                    if dk[2] != 0.0 {
+                        ud.rank_one_bias(innov_var, dk[2]);
+                    }
+                } else {
                     ud.rank_one(innov_var, [dk[2], dk[0], dk[1]]);
                 }
                 gain

@@ -82,6 +82,15 @@ impl Ud3 {
         self.d[0] += c * a[0] * a[0];
     }
 
+    /// [`Ud3::rank_one`] of `a = [a₀, 0, 0]` (the consider filter's correction for the β
+    /// gain it does not apply): `a` is `U`'s first column times `a₀`, so only `D₀` changes.
+    /// The zero pivots of [`Ud3::rank_one`] would divide `c` by `D_j` and multiply it
+    /// back, which in exact arithmetic is `c`; here `c` is exact.
+    #[inline(always)]
+    pub fn rank_one_bias(&mut self, c: f64, a0: f64) {
+        self.d[0] += c * a0 * a0;
+    }
+
     /// Time update of a straight track with a constant or Gauss–Markov SVME state:
     /// `P ← Φ·P·Φᵀ` with `Φ = [[φ, 0, 0], [0, 1, Δt], [0, 0, 1]]` (state order `[β, U, U̇]`),
     /// exact in the factor (`Φ·U` is upper triangular).
@@ -365,6 +374,35 @@ mod tests {
         for i in 0..3 {
             for j in 0..3 {
                 assert!(close(q[i][j], p[i][j], 10.0), "{i}{j}: {} vs {}", q[i][j], p[i][j]);
+            }
+        }
+    }
+
+    /// A bias-only rank-one update is `P + c·a₀²·e₀·e₀ᵀ` (checked on the plain matrix) and
+    /// leaves `U`, `D₁`, `D₂` as they were, bit for bit; the whole update of the same
+    /// vector agrees to rounding.
+    #[test]
+    fn the_bias_rank_one_adds_to_the_bias_variance_alone() {
+        let mut start = Ud3::default();
+        for (c, a) in [(2.0, [1.0, -0.5, 0.25]), (0.5, [0.0, 1.0, 3.0]), (1.5, [0.3, 0.2, -1.0])] {
+            start.rank_one(c, a);
+        }
+        for (c, a0) in [(0.7, -0.3), (3.0e5, 2.0e-4), (1.0, 0.0)] {
+            let mut p = start.cov();
+            plain_add(&mut p, c, [a0, 0.0, 0.0]);
+            let mut ud = start;
+            ud.rank_one_bias(c, a0);
+            assert_eq!(ud.u.map(f64::to_bits), start.u.map(f64::to_bits));
+            assert_eq!([ud.d[1], ud.d[2]].map(f64::to_bits), [start.d[1], start.d[2]].map(f64::to_bits));
+            let mut whole = start;
+            whole.rank_one(c, [a0, 0.0, 0.0]);
+            let (q, w) = (ud.cov(), whole.cov());
+            for i in 0..3 {
+                for j in 0..3 {
+                    let scale = 10.0 * (1.0 + p[i][j].abs());
+                    assert!(close(q[i][j], p[i][j], scale), "{i}{j}: {} vs {}", q[i][j], p[i][j]);
+                    assert!(close(q[i][j], w[i][j], scale), "{i}{j}: {} vs {}", q[i][j], w[i][j]);
+                }
             }
         }
     }

@@ -201,13 +201,20 @@ impl DesignLanes {
         let k_opt = [k_opt[1], k_opt[2], k_opt[0]];
         let gain = if estimates_bias { k_opt } else { [k_opt[0], k_opt[1], sp(0.0)] };
         let dk = [gain[0] - k_opt[0], gain[1] - k_opt[1], gain[2] - k_opt[2]];
-        let any = or(or(dk[0].nonzero(), dk[1].nonzero()), dk[2].nonzero());
-        if any == [true; LANES] {
+        // Lanes whose correction has a `[U, U̇]` part take the whole rank-one update; those
+        // with a β part alone (the consider filter's) `Ud3::rank_one_bias`.
+        let whole = or(dk[0].nonzero(), dk[1].nonzero());
+        let bias_only: [bool; LANES] = std::array::from_fn(|l| !whole[l] && dk[2].0[l] != 0.0);
+        if whole == [true; LANES] {
             ud.rank_one(innov_var, [dk[2], dk[0], dk[1]]);
-        } else if any.contains(&true) {
+        } else if whole.contains(&true) {
             let mut corrected = *ud;
             corrected.rank_one(innov_var, [dk[2], dk[0], dk[1]]);
-            ud.take_where(any, &corrected);
+            ud.take_where(whole, &corrected);
+        }
+        if bias_only.contains(&true) {
+            let d0 = ud.d[0] + innov_var * dk[2] * dk[2];
+            ud.d[0] = Lanes::select(bias_only, d0, ud.d[0]);
         }
         gain
     }
