@@ -111,7 +111,7 @@ fn in_lanes_by(
 
 /// Every event of the lanes' design applied to their responses and covariances
 /// ([`advance`]); the time of the event at the last sample, if there is one. Where the CPU has AVX2 (x86_64), compiled for
-/// it: a lane group is one 256-bit register instead of two SSE2 ones (the x86_64 baseline),
+/// it: a lane group is two 256-bit registers instead of four SSE2 ones (the x86_64 baseline),
 /// the same IEEE operations on each lane, so the same bits
 /// (`tests::avx2_lanes_give_the_baselines_bits`); about 30 % off the consider sweep.
 ///

@@ -55,6 +55,12 @@ impl UdLanes {
         self.d[0] = self.d[0] + c * a0 * a0;
     }
 
+    /// [`Ud3::rank_one_bias`].
+    #[inline(always)]
+    fn rank_one_bias(&mut self, c: Lanes, a0: Lanes) {
+        self.d[0] = self.d[0] + c * a0 * a0;
+    }
+
     /// [`Ud3::update`].
     #[inline(always)]
     fn update(&mut self, h: [Lanes; 3], r: Lanes) -> ([Lanes; 3], Lanes) {
@@ -213,8 +219,9 @@ impl DesignLanes {
             ud.take_where(whole, &corrected);
         }
         if bias_only.contains(&true) {
-            let d0 = ud.d[0] + innov_var * dk[2] * dk[2];
-            ud.d[0] = Lanes::select(bias_only, d0, ud.d[0]);
+            let mut corrected = *ud;
+            corrected.rank_one_bias(innov_var, dk[2]);
+            ud.d[0] = Lanes::select(bias_only, corrected.d[0], ud.d[0]);
         }
         gain
     }
